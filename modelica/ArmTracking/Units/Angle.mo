@@ -1,0 +1,2 @@
+within ArmTracking.Units;
+type Angle = Real(unit="rad") "Angle [rad]";

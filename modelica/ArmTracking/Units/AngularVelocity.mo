@@ -1,0 +1,2 @@
+within ArmTracking.Units;
+type AngularVelocity = Real(unit="rad/s") "Angular velocity [rad/s]";

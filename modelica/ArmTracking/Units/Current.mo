@@ -1,0 +1,2 @@
+within ArmTracking.Units;
+type Current = Real(unit="A") "Electrical current [A]";

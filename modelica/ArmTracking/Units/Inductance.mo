@@ -1,0 +1,2 @@
+within ArmTracking.Units;
+type Inductance = Real(unit="H") "Inductance [H]";

@@ -1,0 +1,2 @@
+within ArmTracking.Units;
+type Length = Real(unit="m") "Length [m]";

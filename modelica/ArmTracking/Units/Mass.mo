@@ -1,0 +1,2 @@
+within ArmTracking.Units;
+type Mass = Real(unit="kg") "Mass [kg]";

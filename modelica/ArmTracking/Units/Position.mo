@@ -1,0 +1,2 @@
+within ArmTracking.Units;
+type Position = Real(unit="m") "Cartesian position [m]";

@@ -1,0 +1,2 @@
+within ArmTracking.Units;
+type Resistance = Real(unit="Ohm") "Electrical resistance [Ohm]";

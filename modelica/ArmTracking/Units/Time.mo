@@ -1,0 +1,2 @@
+within ArmTracking.Units;
+type Time = Real(unit="s") "Time [s]";

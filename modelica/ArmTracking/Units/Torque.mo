@@ -1,0 +1,2 @@
+within ArmTracking.Units;
+type Torque = Real(unit="N.m") "Torque [N.m]";

@@ -1,0 +1,2 @@
+within ArmTracking.Units;
+type Voltage = Real(unit="V") "Electrical voltage [V]";
