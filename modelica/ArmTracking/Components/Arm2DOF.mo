@@ -34,15 +34,14 @@ model Arm2DOF
   Units.Torque tau1 "Joint torque applied to joint 1 (= M qdd + h + friction, row 1)";
   Units.Torque tau2 "Joint torque applied to joint 2";
   Units.Mass mP "Payload currently carried";
-  Real M[2, 2](each unit="kg.m2") "Inertia matrix D(q), d11 d12; d21 d22 (eq 3.8)";
-  Real h[2](each unit="N.m") "Coriolis, centrifugal and gravity torques h(q, qd)";
-  Real tau_f[2](each unit="N.m") "Joint friction torques";
-protected
+  Units.Inertia M[2, 2] "Inertia matrix D(q), d11 d12; d21 d22 (eq 3.8)";
+  Units.Torque h[2] "Coriolis, centrifugal and gravity torques h(q, qd)";
+  Units.Torque tau_f[2] "Joint friction torques";
   Real c1 "cos q1";
   Real c2 "cos q2";
   Real s2 "sin q2";
   Real c12 "cos(q1+q2)";
-  Real k "m2 a1 a2/2 + mP a1 a2: coefficient of the velocity-product terms";
+  Real k(unit="kg.m2") "m2 a1 a2/2 + mP a1 a2: coefficient of the velocity-product terms";
 equation
   if time >= t_payload then
     mP = mL;

@@ -10,7 +10,6 @@ model CartesianPathIK
   output Real y_err(unit="m") "Forward kinematics of (q1, q2) minus path y";
   output Real qm1(unit="rad") "Shoulder motor reference";
   output Real dqm1(unit="rad/s") "Its derivative";
-protected
   Real p[2] "Forward kinematics of the joint references";
 equation
   p = Functions.forwardKinematics(path.q1, path.q2, path.a1, path.a2);

@@ -4,7 +4,7 @@ function forwardKinematics "End-effector position {x, y} of the planar 2-DOF arm
   input Units.Angle q2 "Elbow joint angle (relative to link 1)";
   input Units.Length a1 "Length of link 1";
   input Units.Length a2 "Length of link 2";
-  output Real p[2](each unit="m") "{x_ee, y_ee}: x = a1 cos q1 + a2 cos(q1+q2), y = a1 sin q1 + a2 sin(q1+q2)";
+  output Units.Position p[2] "{x_ee, y_ee}: x = a1 cos q1 + a2 cos(q1+q2), y = a1 sin q1 + a2 sin(q1+q2)";
 algorithm
   p := {a1*cos(q1) + a2*cos(q1 + q2), a1*sin(q1) + a2*sin(q1 + q2)};
 end forwardKinematics;

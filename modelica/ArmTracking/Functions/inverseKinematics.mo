@@ -5,7 +5,7 @@ function inverseKinematics
   input Units.Position y "End-effector y";
   input Units.Length a1 "Length of link 1";
   input Units.Length a2 "Length of link 2";
-  output Real q[2](each unit="rad") "{q1, q2}";
+  output Units.Angle q[2] "{q1, q2}";
 protected
   Real c2 "cos(q2), clamped to [-1, 1] for unreachable points";
   Real s2 "sin(q2) >= 0";

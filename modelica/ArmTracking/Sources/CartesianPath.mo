@@ -25,7 +25,6 @@ block CartesianPath
   Interfaces.RealOutput dqm2(unit="rad/s") "1st derivative of qm2";
   Interfaces.RealOutput d2qm2(unit="rad/s2") "2nd derivative of qm2";
   Interfaces.RealOutput d3qm2(unit="rad/s3") "3rd derivative of qm2";
-protected
   Real s[4] "Path parameter in [0,1] and its derivatives";
   Real p[2, 4] "Path and derivatives";
   Real qq[2, 4] "Joint angles and derivatives";

@@ -16,7 +16,6 @@ block PickAndPlace
   Interfaces.RealOutput dy(unit="rad/s") "First time derivative of y";
   Interfaces.RealOutput d2y(unit="rad/s2") "Second time derivative of y";
   Interfaces.RealOutput d3y(unit="rad/s3") "Third time derivative of y (jerk, continuous)";
-protected
   Real p[4] "{y, dy, d2y, d3y}";
 equation
   // Function call: the phase switches generate no events (the profile is C3, none are needed).
