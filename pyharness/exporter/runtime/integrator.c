@@ -1,0 +1,446 @@
+/*
+ * Co-Simulation solver: Rosenbrock 2(3) "ode23s" pair (Shampine & Reichelt,
+ * SIAM J. Sci. Comput. 18(1), 1997).  Second-order, L-stable, one LU of
+ * W = I - h*d*J per step, a third-order companion for the error estimate
+ * and a free continuous extension used to locate state events.
+ *
+ * Error control: per state e_i = h/6 |k1 - 2 k2 + k3|_i, weighted by
+ * sc_i = atol + rtol * max(|y_i|, |ynew_i|) with atol = rtol * nominal and
+ * nominal = 1 (the interface has no nominals).  A step is accepted when
+ * max_i e_i / sc_i <= 1; the next step is h * min(5, max(0.1, 0.8 err^-1/3)).
+ */
+#include <math.h>
+#include <float.h>
+#include <stdio.h>
+#include <string.h>
+#include "integrator.h"
+
+#define RT_EVENT_ITER_MAX 100
+#define RT_LOCATE_ITER_MAX 200
+#define RT_MAX_STEPS_PER_CALL 50000000L
+
+static const double ROS_D = 0.29289321881345247560;  /* 1 / (2 + sqrt(2)) */
+static const double ROS_E32 = 7.41421356237309504880; /* 6 + sqrt(2)      */
+
+int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
+                       rt_alloc_fn alloc)
+{
+    memset(it, 0, sizeof *it);
+    it->n = n;
+    it->nz = nz;
+    rt_integrator_set_tolerance(it, rtol);
+    it->next_time = 1e300;
+
+    size_t nd = 18 * n + 5 * nz + 2 * n * n + 2;
+    it->block = (double *)alloc(nd, sizeof(double));
+    it->piv = (int *)alloc(n + 1, sizeof(int));
+    if (!it->block || !it->piv) return 1;
+
+    double *p = it->block;
+    it->y = p;    p += n;  it->ynew = p; p += n;
+    it->f0 = p;   p += n;  it->f1 = p;   p += n;  it->f2 = p;  p += n;
+    it->k1 = p;   p += n;  it->k2 = p;   p += n;  it->k3 = p;  p += n;
+    it->dfdt = p; p += n;  it->ytmp = p; p += n;  it->ftmp = p; p += n;
+    it->yhi = p;  p += n;  it->ymid = p; p += n;
+    it->J = p;    p += n * n;
+    it->W = p;    p += n * n;
+    it->za = p;   p += nz; it->zb = p;   p += nz;
+    it->zlo = p;  p += nz; it->zhi = p;  p += nz; it->zmid = p; p += nz;
+    return 0;
+}
+
+void rt_integrator_free(RtIntegrator *it, rt_free_fn dealloc)
+{
+    if (it->block) dealloc(it->block);
+    if (it->piv) dealloc(it->piv);
+    it->block = NULL;
+    it->piv = NULL;
+}
+
+void rt_integrator_set_tolerance(RtIntegrator *it, double rtol)
+{
+    if (!(rtol > 0.0) || !isfinite(rtol)) rtol = 1e-6;
+    if (rtol < 1e-12) rtol = 1e-12;   /* a 2nd-order method below this only burns steps */
+    it->rtol = rtol;
+    it->atol = rtol * 1.0;            /* rtol * max(1, |nominal|), nominal = 1 */
+}
+
+void rt_integrator_restart(RtIntegrator *it)
+{
+    it->h = 0.0;
+}
+
+int rt_event_iteration(ModelData *m, int *terminate, double *next_time,
+                       char *msg, size_t msg_len)
+{
+    *terminate = 0;
+    *next_time = 1e300;
+    for (int k = 0; k < RT_EVENT_ITER_MAX; k++) {
+        int again = 0, term = 0;
+        double nt = 1e300;
+        m->event_mode = 1;
+        int rc = model_event_update(m, &again, &term, &nt);
+        m->event_mode = 0;
+        if (rc) {
+            snprintf(msg, msg_len, "event update failed at t = %.17g: %s",
+                     m->time, m->error);
+            return 1;
+        }
+        if (term) { *terminate = 1; return 0; }
+        if (!again) {
+            if (nt <= m->time) {
+                snprintf(msg, msg_len, "model reported next time event %.17g, "
+                         "not after the current time %.17g", nt, m->time);
+                return 1;
+            }
+            *next_time = nt;
+            return 0;
+        }
+    }
+    snprintf(msg, msg_len, "event iteration did not converge after %d "
+             "iterations at t = %.17g", RT_EVENT_ITER_MAX, m->time);
+    return 1;
+}
+
+/* ---- helpers -------------------------------------------------------- */
+
+static void put_states(ModelData *m, size_t n, const double *y)
+{
+    for (size_t i = 0; i < n; i++) m->r[model_state_vr[i]] = y[i];
+}
+
+static void get_states(const ModelData *m, size_t n, double *y)
+{
+    for (size_t i = 0; i < n; i++) y[i] = m->r[model_state_vr[i]];
+}
+
+/* f = der(x) at (t, y); leaves m->r consistent with (t, y). */
+static int rhs(RtIntegrator *it, ModelData *m, double t, const double *y,
+               double *f)
+{
+    m->time = t;
+    put_states(m, it->n, y);
+    it->n_rhs++;
+    if (model_eval(m)) {
+        snprintf(it->msg, sizeof it->msg,
+                 "model evaluation failed at t = %.17g: %s", t, m->error);
+        return 1;
+    }
+    for (size_t i = 0; i < it->n; i++) f[i] = m->r[model_deriv_vr[i]];
+    return 0;
+}
+
+/* Domain of an event indicator as FMI defines it (z > 0 or not).  An
+ * indicator exactly zero at the start of the interval is at the event
+ * just handled and is not counted as crossing. */
+static int crossed(double zl, double zr)
+{
+    if (zl == 0.0) return 0;
+    return (zl > 0.0) != (zr > 0.0);
+}
+
+static int any_crossed(size_t nz, const double *zl, const double *zr)
+{
+    for (size_t i = 0; i < nz; i++)
+        if (crossed(zl[i], zr[i])) return 1;
+    return 0;
+}
+
+/* Forward-difference Jacobian J = df/dy and time derivative df/dt at (t, y). */
+static int jacobian(RtIntegrator *it, ModelData *m, double t, const double *y,
+                    const double *f0)
+{
+    size_t n = it->n;
+    double sq = sqrt(DBL_EPSILON);
+    memcpy(it->ytmp, y, n * sizeof(double));
+    for (size_t j = 0; j < n; j++) {
+        double d = sq * fmax(fabs(y[j]), it->atol / it->rtol);
+        it->ytmp[j] = y[j] + d;
+        d = it->ytmp[j] - y[j];
+        if (rhs(it, m, t, it->ytmp, it->ftmp)) return 1;
+        for (size_t i = 0; i < n; i++) it->J[i * n + j] = (it->ftmp[i] - f0[i]) / d;
+        it->ytmp[j] = y[j];
+    }
+    double dt = sq * fmax(fabs(t), 1.0);
+    double t1 = t + dt;
+    dt = t1 - t;
+    if (rhs(it, m, t1, y, it->ftmp)) return 1;
+    for (size_t i = 0; i < n; i++) it->dfdt[i] = (it->ftmp[i] - f0[i]) / dt;
+    it->n_jac++;
+    return 0;
+}
+
+/* Starting step as in ode23s: h ~ 0.8 rtol^(1/3) / |f/y|. */
+static double initial_step(const RtIntegrator *it, const double *y,
+                           const double *f, double span)
+{
+    double thr = it->atol / it->rtol, rh = 0.0;
+    for (size_t i = 0; i < it->n; i++) {
+        double r = fabs(f[i]) / fmax(fabs(y[i]), thr);
+        if (r > rh) rh = r;
+    }
+    rh = rh / 0.8 / cbrt(it->rtol);
+    double h = span;
+    if (h * rh > 1.0) h = 1.0 / rh;
+    return h;
+}
+
+/* Continuous extension of the step [t, t+h] (ode23s, ntrp23s). */
+static void interpolate(const RtIntegrator *it, double t, double h, double tau,
+                        double *yout)
+{
+    double s = (tau - t) / h;
+    double c1 = s * (1.0 - s) / (1.0 - 2.0 * ROS_D);
+    double c2 = s * (s - 2.0 * ROS_D) / (1.0 - 2.0 * ROS_D);
+    for (size_t i = 0; i < it->n; i++)
+        yout[i] = it->y[i] + h * (c1 * it->k1[i] + c2 * it->k2[i]);
+}
+
+/* Locate the first zero crossing in (t, tnew] by Illinois-modified regula
+ * falsi on the continuous extension (the scheme CVODE uses).  On return
+ * *tev is just past the crossing and it->yhi holds the states there. */
+static int locate_event(RtIntegrator *it, ModelData *m, double t, double h,
+                        double tnew, double *tev)
+{
+    size_t nz = it->nz, n = it->n;
+    double tlo = t, thi = tnew;
+    double ttol = 100.0 * DBL_EPSILON * (fabs(tnew) + fabs(h));
+    memcpy(it->zlo, it->za, nz * sizeof(double));
+    memcpy(it->zhi, it->zb, nz * sizeof(double));
+    memcpy(it->yhi, it->ynew, n * sizeof(double));
+
+    double alpha = 1.0;
+    int side = 0, sideprev = -1;
+    for (int iter = 0; iter < RT_LOCATE_ITER_MAX && thi - tlo > ttol; iter++) {
+        if (sideprev == side) alpha = (side == 2) ? alpha * 2.0 : alpha * 0.5;
+        else alpha = 1.0;
+
+        /* earliest secant estimate among the indicators that changed */
+        double best = -1.0;
+        size_t imax = 0;
+        for (size_t i = 0; i < nz; i++) {
+            if (!crossed(it->zlo[i], it->zhi[i])) continue;
+            double den = it->zhi[i] - alpha * it->zlo[i];
+            double frac = den != 0.0 ? fabs(it->zhi[i] / den) : 0.5;
+            if (frac > best) { best = frac; imax = i; }
+        }
+        if (best < 0.0) break;
+        double den = it->zhi[imax] - alpha * it->zlo[imax];
+        double tmid = den != 0.0
+            ? thi - (thi - tlo) * it->zhi[imax] / den
+            : 0.5 * (tlo + thi);
+        if (!(tmid > tlo && tmid < thi)) tmid = 0.5 * (tlo + thi);
+
+        /* keep the trial point away from the bracket ends */
+        if (tmid - tlo < 0.5 * ttol) {
+            double fi = (thi - tlo) / ttol;
+            tmid = tlo + ((fi > 5.0) ? 0.1 : 0.5 / fi) * (thi - tlo);
+        }
+        if (thi - tmid < 0.5 * ttol) {
+            double fi = (thi - tlo) / ttol;
+            tmid = thi - ((fi > 5.0) ? 0.1 : 0.5 / fi) * (thi - tlo);
+        }
+
+        interpolate(it, t, h, tmid, it->ymid);
+        if (rhs(it, m, tmid, it->ymid, it->ftmp)) return 1;
+        model_zero_crossings(m, it->zmid);
+
+        sideprev = side;
+        if (any_crossed(nz, it->zlo, it->zmid)) {
+            thi = tmid;
+            memcpy(it->zhi, it->zmid, nz * sizeof(double));
+            memcpy(it->yhi, it->ymid, n * sizeof(double));
+            side = 1;
+        } else {
+            tlo = tmid;
+            memcpy(it->zlo, it->zmid, nz * sizeof(double));
+            side = 2;
+        }
+    }
+    *tev = thi;
+    return 0;
+}
+
+/* After an event: take the states the event iteration left in r, refresh
+ * f0 and the indicator baseline, forget the step history. */
+static int restart_after_event(RtIntegrator *it, ModelData *m, double t)
+{
+    get_states(m, it->n, it->y);
+    if (rhs(it, m, t, it->y, it->f0)) return 1;
+    model_zero_crossings(m, it->za);
+    rt_integrator_restart(it);
+    return 0;
+}
+
+static int handle_event(RtIntegrator *it, ModelData *m, double t)
+{
+    int term = 0;
+    double nt;
+    m->time = t;
+    put_states(m, it->n, it->y);
+    if (model_eval(m)) {
+        snprintf(it->msg, sizeof it->msg,
+                 "model evaluation failed at t = %.17g: %s", t, m->error);
+        return 1;
+    }
+    if (rt_event_iteration(m, &term, &nt, it->msg, sizeof it->msg)) return 1;
+    if (term) { it->terminated = 1; return 0; }
+    it->next_time = nt;
+    return restart_after_event(it, m, t);
+}
+
+int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
+{
+    size_t n = it->n, nz = it->nz;
+    int ni = (int)n;
+    double t = m->time;
+    const double d = ROS_D;
+    it->terminated = 0;
+    it->msg[0] = '\0';
+
+    if (!(t_end >= t)) {
+        snprintf(it->msg, sizeof it->msg,
+                 "end time %.17g is before the current time %.17g", t_end, t);
+        return 1;
+    }
+
+    it->t_reached = t;
+    get_states(m, n, it->y);
+    if (rhs(it, m, t, it->y, it->f0)) return 1;
+    model_zero_crossings(m, it->za);
+
+    int need_jac = 1;
+    int fresh = 1;      /* r holds the evaluation at (t, y) */
+    long steps = 0;
+
+    for (;;) {
+        if (it->next_time <= t) {
+            it->n_time_events++;
+            if (handle_event(it, m, t)) return 1;
+            if (it->terminated) return 0;
+            need_jac = 1;
+            fresh = 1;
+        }
+        if (t >= t_end) break;
+
+        double target = t_end < it->next_time ? t_end : it->next_time;
+        double tiny = 64.0 * DBL_EPSILON * fmax(fabs(t), 1.0);
+        if (target - t <= tiny) {
+            /* gap below time resolution (rounded communication points) */
+            t = target;
+            it->t_reached = t;
+            fresh = 0;
+            continue;
+        }
+
+        /* one accepted step, possibly after rejections */
+        double hmin = 16.0 * DBL_EPSILON * fmax(fabs(t), 1.0);
+        int rejected = 0;
+        double h, tnew, err;
+        for (;;) {
+            if (++steps > RT_MAX_STEPS_PER_CALL) {
+                snprintf(it->msg, sizeof it->msg,
+                         "too many steps in one communication step; reached t = %.17g", t);
+                return 1;
+            }
+            if (!(it->h > 0.0)) it->h = initial_step(it, it->y, it->f0, t_end - t);
+            if (it->h < hmin) it->h = hmin;
+            h = it->h;
+            int clipped = 0;
+            if (t + 1.1 * h >= target) { h = target - t; clipped = 1; }
+            tnew = clipped ? target : t + h;
+
+            if (need_jac) {
+                if (jacobian(it, m, t, it->y, it->f0)) return 1;
+                need_jac = 0;
+            }
+
+            /* W = I - h d J */
+            for (size_t i = 0; i < n * n; i++) it->W[i] = -h * d * it->J[i];
+            for (size_t i = 0; i < n; i++) it->W[i * n + i] += 1.0;
+            int singular = rt_lu_factor(ni, it->W, it->piv);
+
+            int bad = singular;
+            if (!bad) {
+                for (size_t i = 0; i < n; i++) it->k1[i] = it->f0[i] + h * d * it->dfdt[i];
+                rt_lu_solve(ni, it->W, it->piv, it->k1);
+                for (size_t i = 0; i < n; i++) it->ytmp[i] = it->y[i] + 0.5 * h * it->k1[i];
+                if (rhs(it, m, t + 0.5 * h, it->ytmp, it->f1)) return 1;
+                for (size_t i = 0; i < n; i++) it->k2[i] = it->f1[i] - it->k1[i];
+                rt_lu_solve(ni, it->W, it->piv, it->k2);
+                for (size_t i = 0; i < n; i++) {
+                    it->k2[i] += it->k1[i];
+                    it->ynew[i] = it->y[i] + h * it->k2[i];
+                }
+                if (rhs(it, m, tnew, it->ynew, it->f2)) return 1;
+                for (size_t i = 0; i < n; i++)
+                    it->k3[i] = it->f2[i] - ROS_E32 * (it->k2[i] - it->f1[i])
+                              - 2.0 * (it->k1[i] - it->f0[i]) + h * d * it->dfdt[i];
+                rt_lu_solve(ni, it->W, it->piv, it->k3);
+
+                err = 0.0;
+                for (size_t i = 0; i < n; i++) {
+                    double sc = it->atol + it->rtol * fmax(fabs(it->y[i]), fabs(it->ynew[i]));
+                    double e = fabs(h / 6.0 * (it->k1[i] - 2.0 * it->k2[i] + it->k3[i])) / sc;
+                    if (!(e <= err)) err = e;   /* NaN propagates */
+                }
+                bad = !isfinite(err);
+            }
+
+            if (bad || err > 1.0) {
+                it->n_rejected++;
+                double fac = bad ? 0.25 : fmax(0.1, 0.8 * pow(err, -1.0 / 3.0));
+                if (rejected) fac = fmin(fac, 0.5);
+                rejected = 1;
+                it->h = h * fac;
+                if (it->h < hmin) {
+                    snprintf(it->msg, sizeof it->msg,
+                             "step size too small (h = %.3g) at t = %.17g%s", it->h, t,
+                             singular ? " (singular iteration matrix)" :
+                             bad ? " (non-finite solution)" : "");
+                    return 1;
+                }
+                continue;
+            }
+
+            /* accepted */
+            it->n_steps++;
+            double fac = err > 0.0 ? fmin(5.0, fmax(0.1, 0.8 * pow(err, -1.0 / 3.0))) : 5.0;
+            if (rejected) fac = fmin(fac, 1.0);
+            double hnext = h * fac;
+            /* a step shortened to hit a target says little about the scale */
+            if (clipped && hnext < it->h && fac >= 1.0) hnext = it->h;
+            it->h = hnext;
+            break;
+        }
+
+        /* r is consistent with (tnew, ynew): f2 was the last evaluation */
+        if (nz > 0) model_zero_crossings(m, it->zb);
+        if (nz > 0 && any_crossed(nz, it->za, it->zb)) {
+            double tev;
+            if (locate_event(it, m, t, h, tnew, &tev)) return 1;
+            t = tev;
+            it->t_reached = t;
+            memcpy(it->y, it->yhi, n * sizeof(double));
+            it->n_state_events++;
+            if (handle_event(it, m, t)) return 1;
+            if (it->terminated) return 0;
+            need_jac = 1;
+            fresh = 1;
+            continue;
+        }
+
+        t = tnew;
+        it->t_reached = t;
+        memcpy(it->y, it->ynew, n * sizeof(double));
+        memcpy(it->f0, it->f2, n * sizeof(double));
+        if (nz > 0) memcpy(it->za, it->zb, nz * sizeof(double));
+        need_jac = 1;
+        fresh = 1;
+    }
+
+    /* leave r consistent at exactly t_end */
+    if (!fresh || m->time != t_end)
+        if (rhs(it, m, t_end, it->y, it->f0)) return 1;
+    return 0;
+}

@@ -1,0 +1,66 @@
+/*
+ * Co-Simulation solver of the FMI 2.0 runtime: a variable-step, L-stable
+ * Rosenbrock 2(3) method (Shampine & Reichelt, the formula of MATLAB's
+ * ode23s) with a finite-difference Jacobian, time-event landing and
+ * state-event location on the step's continuous extension.
+ *
+ * Runtime-internal: generated model code only needs model_interface.h.
+ */
+#ifndef RT_INTEGRATOR_H
+#define RT_INTEGRATOR_H
+
+#include <stddef.h>
+#include "model_interface.h"
+
+/* Dense LU with partial pivoting (linalg.c).  A is n x n row-major and is
+ * overwritten by its factors; returns 1 if A is singular. */
+int  rt_lu_factor(int n, double *A, int *piv);
+void rt_lu_solve(int n, const double *LU, const int *piv, double *b);
+
+typedef void *(*rt_alloc_fn)(size_t nobj, size_t size);
+typedef void  (*rt_free_fn)(void *obj);
+
+typedef struct RtIntegrator {
+    size_t n;           /* continuous states (model_n_states)          */
+    size_t nz;          /* zero-crossing functions (model_n_relations) */
+    double rtol;        /* relative tolerance                          */
+    double atol;        /* absolute tolerance, rtol * nominal (= 1)    */
+    double h;           /* step proposal kept across calls; 0 = choose a new one */
+    double next_time;   /* next time event reported by model_event_update */
+    int    terminated;  /* set when the model called terminate()       */
+    double t_reached;   /* last time with an accepted, consistent solution */
+
+    /* statistics */
+    long n_steps, n_rejected, n_rhs, n_jac, n_state_events, n_time_events;
+
+    /* work storage (one allocation) */
+    double *block;
+    double *y, *ynew, *f0, *f1, *f2, *k1, *k2, *k3, *dfdt, *ytmp, *ftmp;
+    double *J, *W;
+    double *za, *zb, *zlo, *zhi, *zmid, *yhi, *ymid;
+    int    *piv;
+
+    char msg[1024];     /* reason of the last failure */
+} RtIntegrator;
+
+int  rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
+                        rt_alloc_fn alloc);
+void rt_integrator_free(RtIntegrator *it, rt_free_fn dealloc);
+void rt_integrator_set_tolerance(RtIntegrator *it, double rtol);
+
+/* Forget the step-size history (after an event or a reset). */
+void rt_integrator_restart(RtIntegrator *it);
+
+/* Event iteration at m->time: model_event_update until again == 0.
+ * Returns 0, or 1 with a message in msg (model error, no convergence,
+ * bad next time event).  *terminate is set if the model asked to stop. */
+int rt_event_iteration(ModelData *m, int *terminate, double *next_time,
+                       char *msg, size_t msg_len);
+
+/* Integrate from m->time to exactly t_end, handling time and state events.
+ * On return m->time and m->r are consistent at the time reached, which is
+ * t_end unless the model terminated (it->terminated) or an error occurred.
+ * Returns 0 on success (also on termination), 1 on failure (it->msg). */
+int rt_integrate(RtIntegrator *it, ModelData *m, double t_end);
+
+#endif
