@@ -10,7 +10,9 @@ model MotorPDStep
   parameter Units.DerivativeGain pd_Kd = 0.0345 "PD derivative gain (Appendix B)";
   parameter Units.Angle ref_height = 1 "Reference step height (motor angle)";
   parameter Units.Time ref_startTime = 0 "Reference step time";
-  Sources.Step ref(height=ref_height, startTime=ref_startTime) "Reference step (dy = 0)";
+  parameter Units.Time ref_riseTime = 0
+    "0: ideal step with dy = 0, so the PD's derivative acts on the measured speed only (2 % settling 25 ms); a short smooth rise (e.g. 1e-4 s) approximates a PD on the error including the step's impulse (19 ms)";
+  Sources.Step ref(height=ref_height, startTime=ref_startTime, riseTime=ref_riseTime) "Reference step";
   Controllers.PD pd(Kp=pd_Kp, Kd=pd_Kd) "PD controller";
   Components.DCMotor motor(R=plant_R, L=plant_L, Kb=plant_K, Km=plant_K, Jm=plant_Jm, Bm=plant_Bm, theta_m(fixed=true), w_m(fixed=true)) "Motor, free shaft";
   output Real theta_m(unit="rad") "Motor angle";
