@@ -92,6 +92,8 @@ def mass_matrix(q, params: ArmParams = ARM_NOMINAL) -> np.ndarray:
     """
     q = np.asarray(q, dtype=float)
     d11, d12, d22, _, _ = dynamics_terms(q[0], q[1], 0.0, 0.0, params)
+    # d22 does not depend on q: broadcast it to the shape of the others.
+    d11, d12, d22 = np.broadcast_arrays(d11, d12, d22)
     return np.array([[d11, d12], [d12, d22]])
 
 
