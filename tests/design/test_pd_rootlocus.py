@@ -5,9 +5,13 @@ import math
 import numpy as np
 import pytest
 
-control = pytest.importorskip("control")
-
 from pyharness.design import PDDesign, design_pd, motor_transfer_function
+
+try:
+    import control
+except ImportError:                      # only the python-control cross-checks need it
+    control = None
+needs_control = pytest.mark.skipif(control is None, reason="python-control not installed")
 
 NOMINAL = dict(R=3.5, L=1.3e-3, Kb=0.047, Km=0.047, Jm=3.3e-6, Bm=1e-4)
 
@@ -92,6 +96,7 @@ def test_root_locus_conditions(thesis_design):
     assert abs(1.0 + d.K * (s + d.zero) * Ls) < 1e-10
 
 
+@needs_control
 def test_python_control_closed_loop(thesis_design):
     d = thesis_design
     T = control.feedback(_loop(d), 1)
@@ -99,6 +104,7 @@ def test_python_control_closed_loop(thesis_design):
     np.testing.assert_allclose(poles, np.sort_complex(d.closed_loop_poles), rtol=1e-6)
 
 
+@needs_control
 def test_python_control_root_locus_passes_design_point(thesis_design):
     d = thesis_design
     base = control.tf([1.0, d.zero], [1.0]) * control.tf(d.num, d.den)
@@ -107,6 +113,7 @@ def test_python_control_root_locus_passes_design_point(thesis_design):
     assert np.min(np.abs(loci - d.design_point)) < 1e-6
 
 
+@needs_control
 def test_python_control_step_info(thesis_design):
     d = thesis_design
     T = control.feedback(_loop(d), 1)
