@@ -1,0 +1,1179 @@
+"""Turning Modelica expressions, equations and statements into sympy and C.
+
+Arrays are numpy object arrays of sympy scalars, so matrix algebra is numpy's.
+In equation sections every element is a symbol that later stages can solve
+for; in algorithm sections and functions the statements become C directly
+(loops stay loops), with array elements addressed by runtime offsets where a
+subscript depends on a loop variable.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+from . import ast as A
+from .errors import ModelError, UnsupportedConstruct
+from .flatten import (INITIAL, PRE_BASE, R_BASE, TIME, Block, Ctx, Equation, FlatVar,
+                      FunctionDef, Instance, WhenClause)
+from .cprint import ModelPrinter
+
+__all__ = ["Evaluator"]
+
+_ELEMENTWISE = {
+    "sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "asin": sp.asin, "acos": sp.acos,
+    "atan": sp.atan, "sinh": sp.sinh, "cosh": sp.cosh, "tanh": sp.tanh, "exp": sp.exp,
+    "log": sp.log, "sqrt": sp.sqrt, "abs": sp.Abs, "sign": sp.sign, "floor": sp.floor,
+    "ceil": sp.ceiling, "integer": sp.floor,
+    "log10": lambda x: sp.log(x, 10),
+}
+
+
+@dataclass
+class Storage:
+    """Where an array's elements live, for subscripts only known at run time."""
+    base: sp.IndexedBase
+    offset: int
+    dims: tuple
+
+
+@dataclass
+class LocalVar:
+    """A variable of a function body (a C array)."""
+    name: str
+    dims: tuple
+    elements: np.ndarray
+    storage: Storage
+
+
+def is_arr(x):
+    return isinstance(x, np.ndarray)
+
+
+def shape(x):
+    return x.shape if is_arr(x) else ()
+
+
+def elementwise(f, *args):
+    arrs = [a for a in args if is_arr(a)]
+    if not arrs:
+        return f(*args)
+    shp = arrs[0].shape
+    for a in arrs:
+        if a.shape != shp:
+            raise ValueError(f"array sizes {shp} and {a.shape} differ")
+    out = np.empty(shp, dtype=object)
+    for idx in np.ndindex(*shp):
+        out[idx] = f(*[a[idx] if is_arr(a) else a for a in args])
+    return out
+
+
+class Evaluator:
+    def __init__(self, flattener, quiet=False):
+        self.fl = flattener
+        self.fm = flattener.fm
+        self.lib = flattener.lib
+        self.mode = "eq"            # eq | alg | func | when
+        self.no_event = False
+        self.code = None            # C lines being written (alg/func/when modes)
+        self.indent = 1
+        self.reads = None
+        self.writes = None
+        self.tmp_counter = 0
+        self.quiet = quiet          # evaluating sizes/bindings: no side effects
+        self.file = ""
+        self.printer = ModelPrinter(self.fm)
+        self.cur_func = None
+
+    # ================================================================ errors
+    def err(self, msg, node, ctx):
+        return ModelError(msg, ctx.cls.file if ctx and ctx.cls else self.fm.file,
+                          getattr(node, "line", 0))
+
+    def unsupported(self, what, node, ctx, hint=""):
+        return UnsupportedConstruct(what, ctx.cls.file if ctx and ctx.cls else self.fm.file,
+                                    getattr(node, "line", 0), hint)
+
+    # ============================================================ expressions
+    def value(self, e, ctx):
+        """Evaluate an expression to a sympy scalar or a numpy object array."""
+        m = getattr(self, "_v_" + type(e).__name__, None)
+        if m is None:
+            raise self.unsupported(f"expression {type(e).__name__}", e, ctx)
+        return m(e, ctx)
+
+    def scalar(self, e, ctx):
+        v = self.value(e, ctx)
+        if is_arr(v):
+            if v.size == 1 and False:
+                return v.reshape(-1)[0]
+            raise self.err(f"expected a scalar, got an array of size {v.shape}", e, ctx)
+        return v
+
+    def _v_Num(self, e, ctx):
+        return sp.Integer(int(e.value)) if e.is_int else sp.Float(e.value)
+
+    def _v_Bool(self, e, ctx):
+        return sp.true if e.value else sp.false
+
+    def _v_Str(self, e, ctx):
+        raise self.unsupported("string expression", e, ctx)
+
+    def _v_End(self, e, ctx):
+        if "__end__" not in ctx.env:
+            raise self.err("'end' outside a subscript", e, ctx)
+        return sp.Integer(ctx.env["__end__"])
+
+    def _v_Range(self, e, ctx):
+        start = self.scalar(e.start, ctx)
+        step = self.scalar(e.step, ctx) if e.step is not None else sp.Integer(1)
+        stop = self.scalar(e.stop, ctx)
+        try:
+            a, s, b = (self.const_number(x, e, ctx) for x in (start, step, stop))
+        except ModelError:
+            raise self.unsupported("range with bounds that change at run time", e, ctx)
+        if s == 0:
+            raise self.err("range step is zero", e, ctx)
+        n = int(np.floor((b - a) / s + 1e-9)) + 1
+        vals = [a + k * s for k in range(max(n, 0))]
+        out = np.empty(len(vals), dtype=object)
+        for k, x in enumerate(vals):
+            out[k] = sp.Integer(int(x)) if float(x).is_integer() else sp.Float(x)
+        return out
+
+    def const_number(self, x, node, ctx):
+        x = sp.sympify(x)
+        if x.free_symbols:
+            # parameters: use their values at export time (structural)
+            try:
+                return self.fl.param_value(x, ctx.cls.file if ctx.cls else "", node.line)
+            except ModelError:
+                raise self.err(f"'{x}' must be known when the model is exported", node, ctx)
+        return float(x)
+
+    def _v_ArrayCons(self, e, ctx):
+        vals = [self.value(x, ctx) for x in e.elements]
+        if not vals:
+            return np.empty(0, dtype=object)
+        shp = shape(vals[0])
+        if any(shape(v) != shp for v in vals):
+            raise self.err("array constructor elements differ in size", e, ctx)
+        out = np.empty((len(vals),) + shp, dtype=object)
+        for k, v in enumerate(vals):
+            out[k] = v
+        return out
+
+    def _v_ArrayComp(self, e, ctx):
+        if len(e.iterators) != 1:
+            raise self.unsupported("array comprehension with several iterators", e, ctx)
+        name, rng = e.iterators[0]
+        vals = self.value(rng, ctx)
+        items = [self.value(e.expr, ctx.with_env(**{name: v})) for v in vals.reshape(-1)]
+        if not items:
+            return np.empty(0, dtype=object)
+        out = np.empty((len(items),) + shape(items[0]), dtype=object)
+        for k, v in enumerate(items):
+            out[k] = v
+        return out
+
+    def _v_MatrixCons(self, e, ctx):
+        rows = []
+        for row in e.rows:
+            parts = []
+            for x in row:
+                v = self.value(x, ctx)
+                if not is_arr(v):
+                    v = np.array([[v]], dtype=object)
+                elif v.ndim == 1:
+                    v = v.reshape(-1, 1)
+                elif v.ndim > 2:
+                    raise self.err("matrix constructor of a 3-D array", e, ctx)
+                parts.append(v)
+            try:
+                rows.append(np.concatenate(parts, axis=1))
+            except ValueError:
+                raise self.err("matrix constructor: row blocks differ in height", e, ctx)
+        try:
+            return np.concatenate(rows, axis=0)
+        except ValueError:
+            raise self.err("matrix constructor: rows differ in width", e, ctx)
+
+    def _v_Tuple(self, e, ctx):
+        raise self.unsupported("parenthesised list outside a multi-output assignment", e, ctx)
+
+    def _v_IfExpr(self, e, ctx):
+        conds = [self.condition(c, ctx) for c, _ in e.branches]
+        vals = [self.value(v, ctx) for _, v in e.branches]
+        else_ = self.value(e.else_, ctx)
+        # conditions known when exporting pick a branch
+        for c, v in zip(conds, vals):
+            if c == sp.true:
+                return v
+            if c == sp.false:
+                continue
+            break
+        else:
+            return else_
+        pairs = [(c, v) for c, v in zip(conds, vals) if c != sp.false]
+
+        def pw(*xs):
+            args = [(x, c) for x, (c, _) in zip(xs[:-1], pairs)] + [(xs[-1], True)]
+            return sp.Piecewise(*args)
+        try:
+            return elementwise(pw, *[v for _, v in pairs], else_)
+        except ValueError as exc:
+            raise self.err(f"if-expression branches differ in size: {exc}", e, ctx)
+
+    def condition(self, c, ctx):
+        v = self.scalar(c, ctx)
+        if isinstance(v, (bool,)):
+            return sp.true if v else sp.false
+        return v
+
+    def _v_UnOp(self, e, ctx):
+        v = self.value(e.operand, ctx)
+        if e.op == "-":
+            return -v
+        if e.op == "not":
+            return elementwise(sp.Not, v)
+        raise self.unsupported(f"operator {e.op}", e, ctx)
+
+    def _v_BinOp(self, e, ctx):
+        op = e.op
+        if op in ("<", "<=", ">", ">=", "==", "<>"):
+            return self.relation(op, self.scalar(e.left, ctx), self.scalar(e.right, ctx), e, ctx)
+        a = self.value(e.left, ctx)
+        b = self.value(e.right, ctx)
+        try:
+            if op == "and":
+                return elementwise(lambda x, y: sp.And(x, y), a, b)
+            if op == "or":
+                return elementwise(lambda x, y: sp.Or(x, y), a, b)
+            if op in ("+", ".+"):
+                if op == "+" and shape(a) != shape(b) and is_arr(a) and is_arr(b):
+                    raise ValueError(f"sizes {shape(a)} and {shape(b)} differ")
+                return elementwise(lambda x, y: x + y, a, b)
+            if op in ("-", ".-"):
+                if op == "-" and shape(a) != shape(b) and is_arr(a) and is_arr(b):
+                    raise ValueError(f"sizes {shape(a)} and {shape(b)} differ")
+                return elementwise(lambda x, y: x - y, a, b)
+            if op == ".*":
+                return elementwise(lambda x, y: x * y, a, b)
+            if op == "./":
+                return elementwise(lambda x, y: x / y, a, b)
+            if op == ".^":
+                return elementwise(lambda x, y: x ** y, a, b)
+            if op == "*":
+                if not is_arr(a) or not is_arr(b):
+                    return a * b
+                if a.ndim > 2 or b.ndim > 2:
+                    raise ValueError("product of arrays with more than 2 dimensions")
+                if a.shape[-1] != b.shape[0]:
+                    raise ValueError(f"matrix product of sizes {a.shape} and {b.shape}")
+                r = np.dot(a, b)
+                return r if is_arr(r) and r.ndim else sp.sympify(r if not is_arr(r) else r.item())
+            if op == "/":
+                if is_arr(b):
+                    raise ValueError("division by an array")
+                return elementwise(lambda x: x / b, a) if is_arr(a) else a / b
+            if op == "^":
+                if is_arr(a) or is_arr(b):
+                    raise ValueError("'^' of an array (matrix power is not supported)")
+                if a == 0 and b == 0:
+                    return sp.Integer(1)
+                return a ** b
+        except ValueError as exc:
+            raise self.err(str(exc), e, ctx)
+        raise self.unsupported(f"operator {op}", e, ctx)
+
+    def relation(self, op, a, b, node, ctx):
+        if is_arr(a) or is_arr(b):
+            raise self.err("relation between arrays", node, ctx)
+        if op in ("==", "<>"):
+            r = sp.Eq(a, b) if op == "==" else sp.Ne(a, b)
+            return r
+        fn = {"<": sp.Lt, "<=": sp.Le, ">": sp.Gt, ">=": sp.Ge}[op]
+        direct = fn(a, b)
+        if direct in (sp.true, sp.false) or self.quiet:
+            return direct
+        iter_syms = {s for s in direct.free_symbols if s.name.startswith("i_")}
+        if self.no_event or self.mode in ("func", "when") or iter_syms:
+            return direct
+        # parameters only: no event needed
+        moving = [s for s in direct.free_symbols
+                  if not (s in self.fm.sym_info and
+                          self.fm.sym_info[s][0].variability in ("parameter", "constant"))]
+        if not moving:
+            return direct
+        return self.fm.relation(op, sp.sympify(a), sp.sympify(b))
+
+    # ------------------------------------------------------------ references
+    def _v_Ref(self, e, ctx):
+        return self.reference(e, ctx, pre=False)
+
+    def reference(self, e, ctx, pre=False, lvalue=False):
+        name0, subs0 = e.parts[0]
+        if len(e.parts) == 1 and name0 in ctx.env:
+            val = ctx.env[name0]
+            if isinstance(val, LocalVar):
+                if pre:
+                    raise self.err("pre() of a function variable", e, ctx)
+                return self.subscript(val.elements, subs0, ctx, val.storage) if subs0 \
+                    else val.elements if val.dims else val.elements.item()
+            if subs0:
+                if not is_arr(val):
+                    raise self.err(f"subscript of scalar '{name0}'", e, ctx)
+                return self.subscript(val, subs0, ctx, None)
+            return val
+        if name0 == "time" and len(e.parts) == 1 and not subs0:
+            if lvalue:
+                raise self.err("cannot assign to time", e, ctx)
+            return TIME
+        obj = ctx.inst
+        k = 0
+        if isinstance(obj, Instance) and name0 in obj.members:
+            for k, (name, subs) in enumerate(e.parts):
+                if not isinstance(obj, Instance) or name not in obj.members:
+                    raise self.err(f"unknown name '{e.dotted}' ('{name}' is not an element of "
+                                   f"{obj.path or 'the model'})", e, ctx)
+                obj = obj.members[name]
+                if isinstance(obj, FlatVar):
+                    if k != len(e.parts) - 1:
+                        raise self.unsupported(f"attribute access {e.dotted}", e, ctx)
+                    return self.var_value(obj, subs, ctx, pre, e)
+                if subs:
+                    raise self.unsupported("subscripted component", e, ctx)
+            raise self.err(f"'{e.dotted}' is a component, not a variable", e, ctx)
+        # lexical lookup: constants in enclosing classes/packages
+        val = self.lexical_constant(e, ctx)
+        if val is not None:
+            return val
+        close = ""
+        if isinstance(ctx.inst, Instance):
+            import difflib
+            close = ", ".join(difflib.get_close_matches(name0, list(ctx.inst.members), n=3))
+        raise self.err(f"unknown name '{e.dotted}'" + (f" (did you mean {close}?)" if close
+                                                       else ""), e, ctx)
+
+    def lexical_constant(self, e, ctx):
+        scope = ctx.cls
+        name0 = e.parts[0][0]
+        while scope is not None:
+            for comp in scope.components:
+                if comp.name == name0 and len(e.parts) == 1:
+                    if "constant" not in comp.prefixes:
+                        return None
+                    return self.package_constant(comp, scope, e, ctx)
+            cls = self.lib.member_class(scope, name0) if scope.kind != "<file>" else \
+                scope.classes.get(name0)
+            if cls is not None and len(e.parts) > 1:
+                c = cls
+                for part, _ in e.parts[1:-1]:
+                    c = self.lib.member_class(c, part)
+                    if c is None:
+                        return None
+                last = e.parts[-1][0]
+                for comp in c.components:
+                    if comp.name == last and "constant" in comp.prefixes:
+                        return self.package_constant(comp, c, e, ctx)
+                return None
+            scope = scope.parent
+        return None
+
+    def package_constant(self, comp, cls, e, ctx):
+        if comp.mod is None or comp.mod.value is None:
+            raise self.err(f"constant {comp.name} has no value", e, ctx)
+        if e.parts[-1][1]:
+            raise self.unsupported("subscripted package constant", e, ctx)
+        return self.value(comp.mod.value, Ctx(None, cls))
+
+    def var_value(self, v: FlatVar, subs, ctx, pre, node):
+        if self.mode == "func":
+            raise self.err(f"function body refers to the model variable {v.name}", node, ctx)
+        arr = v.symbols
+        if pre:
+            arr = elementwise(self.fm.pre, arr) if v.dims else self.fm.pre(arr.item())
+            storage = Storage(PRE_BASE, v.vr, v.dims)
+        else:
+            storage = Storage(R_BASE, v.vr, v.dims)
+        if subs:
+            out = self.subscript(arr if v.dims else np.array(arr), subs, ctx, storage, v)
+        else:
+            out = arr if v.dims else (arr.item() if is_arr(arr) else arr)
+        self.track_read(out)
+        return out
+
+    def track_read(self, val):
+        if self.reads is None:
+            return
+        for x in (val.reshape(-1) if is_arr(val) else [val]):
+            x = sp.sympify(x)
+            for s in x.free_symbols:
+                if s in self.fm.sym_info:
+                    self.reads.add(s)
+            for ind in x.atoms(sp.Indexed):
+                self.reads.add(("indexed", str(ind.base.label)))
+
+    def subscript(self, arr, subs, ctx, storage, var=None):
+        if not is_arr(arr) or arr.ndim == 0:
+            raise self.err("subscript of a scalar", subs[0], ctx)
+        if len(subs) > arr.ndim:
+            raise self.err(f"{len(subs)} subscripts for an array with {arr.ndim} dimensions",
+                           subs[0], ctx)
+        idx, runtime = [], False
+        for k, s in enumerate(subs):
+            if isinstance(s, A.Colon):
+                idx.append(list(range(arr.shape[k])))
+                continue
+            val = self.value(s, ctx.with_env(__end__=arr.shape[k]))
+            if is_arr(val):
+                ints = []
+                for x in val.reshape(-1):
+                    if not (sp.sympify(x).is_Integer):
+                        raise self.unsupported("slice with bounds known only at run time", s, ctx)
+                    ints.append(int(x) - 1)
+                idx.append(ints)
+            elif sp.sympify(val).is_Integer:
+                i = int(val) - 1
+                if not 0 <= i < arr.shape[k]:
+                    raise self.err(f"subscript {i + 1} out of range 1..{arr.shape[k]}", s, ctx)
+                idx.append(i)
+            elif sp.sympify(val).is_number:
+                raise self.err(f"subscript {val} is not an integer", s, ctx)
+            else:
+                idx.append(("rt", val))
+                runtime = True
+        while len(idx) < arr.ndim:
+            idx.append(list(range(arr.shape[len(idx)])))
+        if not runtime:
+            sel = arr[np.ix_(*[i if isinstance(i, list) else [i] for i in idx])]
+            keep = tuple(k for k, i in enumerate(idx) if isinstance(i, list))
+            out = sel.reshape([sel.shape[k] for k in keep]) if keep else sel.reshape(())
+            return out if keep else out.item()
+        if storage is None:
+            raise self.unsupported("run-time subscript of an array expression", subs[0], ctx)
+        strides = [int(np.prod(storage.dims[k + 1:])) for k in range(len(storage.dims))]
+        axes = [i if isinstance(i, list) else [i] for i in idx]
+        out_shape = [len(i) for i in idx if isinstance(i, list)]
+        elems = []
+        for combo in itertools.product(*axes):
+            off = sp.Integer(storage.offset)
+            for k, c in enumerate(combo):
+                if isinstance(c, tuple):
+                    off += (c[1] - 1) * strides[k]
+                else:
+                    off += c * strides[k]
+            elems.append(sp.Indexed(storage.base, off))
+        out = np.empty(len(elems), dtype=object)
+        for k, x in enumerate(elems):
+            out[k] = x
+        if self.reads is not None and var is not None:
+            for s in var.symbols.reshape(-1):
+                self.reads.add(s)
+        return out.reshape(out_shape) if out_shape else out[0]
+
+    # ------------------------------------------------------------- calls
+    def _v_Call(self, e, ctx):
+        name = e.func.dotted
+        args = e.args
+        if name == "der":
+            if len(args) != 1:
+                raise self.err("der() takes one argument", e, ctx)
+            return elementwise(self.time_derivative, self.value(args[0], ctx))
+        if name == "pre":
+            if len(args) != 1 or not isinstance(args[0], A.Ref):
+                raise self.err("pre() takes a variable", e, ctx)
+            return self.reference(args[0], ctx, pre=True)
+        if name == "initial":
+            return INITIAL
+        if name == "noEvent":
+            old = self.no_event
+            self.no_event = True
+            try:
+                return self.value(args[0], ctx)
+            finally:
+                self.no_event = old
+        if name == "smooth":
+            return self.value(args[1], ctx)
+        if name == "sample":
+            raise self.unsupported("sample() outside a when-condition", e, ctx)
+        if name in ("edge", "change", "delay", "spatialDistribution", "homotopy", "cardinality",
+                    "inStream", "actualStream", "semiLinear", "reinit", "terminate", "assert",
+                    "String", "ndims", "matrix", "vector", "scalar", "cat", "outerProduct",
+                    "symmetric", "skew", "cross", "product", "diagonal", "linspace"):
+            if name == "homotopy":
+                return self.value(e.kwargs.get("actual", args[0] if args else None), ctx)
+            if name == "diagonal":
+                v = self.value(args[0], ctx)
+                n = v.shape[0]
+                out = np.full((n, n), sp.Integer(0), dtype=object)
+                for k in range(n):
+                    out[k, k] = v[k]
+                return out
+            if name == "cross":
+                a, b = self.value(args[0], ctx), self.value(args[1], ctx)
+                return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                                 a[0] * b[1] - a[1] * b[0]], dtype=object)
+            if name == "product":
+                v = self.value(args[0], ctx)
+                return sp.Mul(*v.reshape(-1)) if is_arr(v) else v
+            if name == "cat":
+                k = int(self.const_number(self.scalar(args[0], ctx), e, ctx))
+                parts = [self.value(a, ctx) for a in args[1:]]
+                return np.concatenate(parts, axis=k - 1)
+            raise self.unsupported(f"built-in {name}()", e, ctx)
+        if name in _ELEMENTWISE:
+            if len(args) != 1:
+                raise self.err(f"{name}() takes one argument", e, ctx)
+            f = _ELEMENTWISE[name]
+            return elementwise(f, self.value(args[0], ctx))
+        if name == "atan2":
+            return elementwise(sp.atan2, self.value(args[0], ctx), self.value(args[1], ctx))
+        if name in ("min", "max"):
+            f = sp.Min if name == "min" else sp.Max
+            if len(args) == 1:
+                v = self.value(args[0], ctx)
+                return f(*v.reshape(-1))
+            return elementwise(f, self.value(args[0], ctx), self.value(args[1], ctx))
+        if name == "mod":
+            return elementwise(lambda x, y: x - sp.floor(x / y) * y,
+                               self.value(args[0], ctx), self.value(args[1], ctx))
+        if name == "rem":
+            return elementwise(lambda x, y: x - y * sp.sign(x / y) * sp.floor(sp.Abs(x / y)),
+                               self.value(args[0], ctx), self.value(args[1], ctx))
+        if name == "div":
+            return elementwise(lambda x, y: sp.sign(x / y) * sp.floor(sp.Abs(x / y)),
+                               self.value(args[0], ctx), self.value(args[1], ctx))
+        if name == "transpose":
+            v = self.value(args[0], ctx)
+            if not is_arr(v) or v.ndim != 2:
+                raise self.err("transpose() of something that is not a matrix", e, ctx)
+            return v.T.copy()
+        if name in ("zeros", "ones", "fill"):
+            if name == "fill":
+                val, dim_args = self.value(args[0], ctx), args[1:]
+            else:
+                val, dim_args = sp.Integer(0 if name == "zeros" else 1), args
+            dims = tuple(int(self.const_number(self.scalar(d, ctx), e, ctx)) for d in dim_args)
+            out = np.empty(dims + shape(val), dtype=object)
+            for idx in np.ndindex(*dims):
+                out[idx] = val
+            return out
+        if name == "identity":
+            n = int(self.const_number(self.scalar(args[0], ctx), e, ctx))
+            out = np.full((n, n), sp.Integer(0), dtype=object)
+            for k in range(n):
+                out[k, k] = sp.Integer(1)
+            return out
+        if name == "sum":
+            v = self.value(args[0], ctx)
+            return sp.Add(*v.reshape(-1)) if is_arr(v) else v
+        if name == "size":
+            v = self.value(args[0], ctx)
+            if len(args) == 2:
+                k = int(self.const_number(self.scalar(args[1], ctx), e, ctx))
+                return sp.Integer(shape(v)[k - 1])
+            return np.array([sp.Integer(d) for d in shape(v)], dtype=object)
+        # a user function
+        fcls = self.lib.lookup(e.func, ctx.cls, e.line, ctx.cls.file if ctx.cls else "")
+        if isinstance(fcls, str) or fcls.kind != "function":
+            raise self.err(f"'{name}' is not a function", e, ctx)
+        outs = self.call_function(fcls, e, ctx)
+        if not outs:
+            raise self.err(f"function {name} has no output", e, ctx)
+        return outs[0]
+
+    def time_derivative(self, x):
+        x = sp.sympify(x)
+        if self.mode != "eq" and not self.quiet:
+            if x in self.fm.sym_info:
+                return self.fm.der(x)
+            raise UnsupportedConstruct("der() of an expression inside an algorithm",
+                                       self.fm.file, 0, "use der() of a variable")
+        out = sp.diff(x, TIME)
+        for s in x.free_symbols:
+            if s in self.fm.sym_info:
+                v, _ = self.fm.sym_info[s]
+                if v.variability in ("parameter", "constant", "discrete") or v.type != "Real":
+                    continue
+                out += sp.diff(x, s) * self.fm.der(s)
+        return out
+
+    # -------------------------------------------------------- user functions
+    def function_def(self, fcls, arg_shapes, node, ctx):
+        key = (fcls.full_name, tuple(arg_shapes))
+        if key in self.fm.functions:
+            return self.fm.functions[key]
+        ins, outs, locs = [], [], []
+        fctx = Ctx(None, fcls, {})
+        # resolve inheritance of functions (rare): only direct components
+        if fcls.extends:
+            raise self.unsupported("function with extends", node, ctx)
+        for comp in fcls.components:
+            base, _, tpref, tdims = self.fl.resolve_type(comp.type_name, fcls, comp.line)
+            if not isinstance(base, str) or base not in ("Real", "Integer", "Boolean"):
+                raise self.unsupported(f"function variable of type {comp.type_name.dotted}",
+                                       comp, fctx)
+            prefixes = comp.prefixes | tpref
+            role = "in" if "input" in prefixes else "out" if "output" in prefixes else "local"
+            dims_ast = tdims + comp.dims
+            entry = [comp.name, dims_ast, comp]
+            (ins if role == "in" else outs if role == "out" else locs).append(entry)
+        if len(arg_shapes) > len(ins):
+            raise self.err(f"too many arguments for {fcls.full_name}", node, ctx)
+        env = {}
+        c_name = "f_" + fcls.full_name.replace(".", "_") + f"_{len(self.fm.functions)}"
+        fd = FunctionDef(fcls, fcls.full_name, c_name, [], [], [])
+        # sizes: input sizes come from the call; others may use size(input, k)
+        for k, (name, dims_ast, comp) in enumerate(ins):
+            dims = arg_shapes[k] if k < len(arg_shapes) else ()
+            env[name] = self._local(name, dims)
+            fd.inputs.append((name, dims))
+        for group, lst in ((outs, fd.outputs), (locs, fd.locals)):
+            for name, dims_ast, comp in group:
+                old = self.mode
+                self.mode = "func"
+                try:
+                    dims = tuple(int(self.const_number(self.scalar(d, Ctx(None, fcls, env)),
+                                                       comp, fctx)) for d in dims_ast)
+                finally:
+                    self.mode = old
+                env[name] = self._local(name, dims)
+                lst.append((name, dims))
+        fd.env = env
+        # inline single-assignment functions (keeps der() and solving symbolic)
+        if (len(fcls.algorithms) == 1 and len(fcls.algorithms[0]) == 1 and len(outs) == 1
+                and not locs and isinstance(fcls.algorithms[0][0], A.Assign)
+                and isinstance(fcls.algorithms[0][0].target, A.Ref)
+                and fcls.algorithms[0][0].target.simple
+                and fcls.algorithms[0][0].target.dotted == outs[0][0]
+                and (outs[0][2].mod is None or outs[0][2].mod.value is None)):
+            fd.inline_expr = fcls.algorithms[0][0].value
+        else:
+            self.compile_function(fd, fcls, ins, outs, locs, env)
+        self.fm.functions[key] = fd
+        return fd
+
+    def _local(self, name, dims):
+        base = sp.IndexedBase(f"L_{name}")
+        n = int(np.prod(dims)) if dims else 1
+        elems = np.empty(dims or (), dtype=object)
+        if dims:
+            flat = elems.reshape(-1)
+            for k in range(n):
+                flat[k] = sp.Indexed(base, k)
+        else:
+            elems = np.array(sp.Indexed(base, 0), dtype=object)
+        return LocalVar(name, dims, elems, Storage(base, 0, dims))
+
+    def compile_function(self, fd, fcls, ins, outs, locs, env):
+        saved = (self.mode, self.code, self.indent, self.reads, self.writes, self.no_event)
+        self.mode, self.code, self.indent, self.reads, self.writes = "func", [], 1, None, None
+        ctx = Ctx(None, fcls, dict(env))
+        try:
+            for name, dims in fd.locals:
+                n = int(np.prod(dims)) if dims else 1
+                self.code.append(f"    double L_{name}[{n}] = {{0}};")
+            for group in (outs, locs):
+                for name, dims_ast, comp in group:
+                    if comp.mod is not None and comp.mod.value is not None:
+                        self.assign_values(env[name].elements, self.value(comp.mod.value, ctx),
+                                           comp, ctx)
+            if len(fcls.algorithms) != 1:
+                raise self.unsupported("function without exactly one algorithm section",
+                                       fcls, ctx)
+            for st in fcls.algorithms[0]:
+                self.statement(st, ctx)
+            fd.code = self.code
+        finally:
+            (self.mode, self.code, self.indent, self.reads, self.writes,
+             self.no_event) = saved
+
+    def call_function(self, fcls, e, ctx):
+        """Evaluate a call; returns the list of output values."""
+        # positional then named arguments, in declaration order
+        inputs = [c for c in fcls.components
+                  if "input" in (c.prefixes | self.fl.resolve_type(c.type_name, fcls,
+                                                                    c.line)[2])]
+        args = [self.value(a, ctx) for a in e.args]
+        for kname, kexpr in e.kwargs.items():
+            pos = next((k for k, c in enumerate(inputs) if c.name == kname), None)
+            if pos is None:
+                raise self.err(f"function {fcls.full_name} has no input '{kname}'", e, ctx)
+            while len(args) <= pos:
+                args.append(None)
+            args[pos] = self.value(kexpr, ctx)
+        for k, c in enumerate(inputs):
+            if k >= len(args) or args[k] is None:
+                if c.mod is not None and c.mod.value is not None:
+                    val = self.value(c.mod.value, Ctx(None, fcls, {}))
+                    if k >= len(args):
+                        args.append(val)
+                    else:
+                        args[k] = val
+                else:
+                    raise self.err(f"missing argument '{c.name}' for {fcls.full_name}", e, ctx)
+        declared = []
+        for c in inputs:
+            _, _, _, tdims = self.fl.resolve_type(c.type_name, fcls, c.line)
+            declared.append(len(tdims + c.dims))
+        # vectorised call of a scalar function over array arguments
+        if any(is_arr(a) for a, nd in zip(args, declared) if nd == 0):
+            arr_args = [a for a, nd in zip(args, declared) if nd == 0 and is_arr(a)]
+            shp = arr_args[0].shape
+            outs = None
+            out = np.empty(shp, dtype=object)
+            for idx in np.ndindex(*shp):
+                sub = [a[idx] if (is_arr(a) and nd == 0) else a for a, nd in zip(args, declared)]
+                r = self.call_scalarised(fcls, sub, e, ctx)
+                out[idx] = r[0]
+            return [out]
+        return self.call_scalarised(fcls, args, e, ctx)
+
+    def call_scalarised(self, fcls, args, e, ctx):
+        fd = self.function_def(fcls, [shape(a) for a in args], e, ctx)
+        if fd.inline_expr is not None:
+            env = {name: a for (name, _), a in zip(fd.inputs, args)}
+            saved_mode = self.mode
+            try:
+                val = self.value(fd.inline_expr, Ctx(None, fcls, env))
+            finally:
+                self.mode = saved_mode
+            return [val]
+        return self.hoist_call(fd, args, e, ctx)
+
+    def hoist_call(self, fd, args, e, ctx):
+        """A call that cannot be inlined: run it as a C function before its use."""
+        if self.quiet:
+            raise self.err(f"function {fd.name} cannot be evaluated when exporting", e, ctx)
+        if self.mode == "eq":
+            outs = []
+            for name, dims in fd.outputs:
+                self.tmp_counter += 1
+                v = FlatVar(f"_call{len(self.fm.blocks)}_{self.tmp_counter}.{name}", "Real",
+                            dims, "continuous", "local", hidden=True, file=ctx.cls.file,
+                            line=e.line)
+                self.fm.add_var(v)
+                outs.append(v.symbols if dims else v.symbols.item())
+            reads = set()
+            for a in args:
+                for x in (a.reshape(-1) if is_arr(a) else [a]):
+                    reads |= {s for s in sp.sympify(x).free_symbols if s in self.fm.sym_info}
+            writes = []
+            for o in outs:
+                writes.extend(o.reshape(-1) if is_arr(o) else [o])
+            self.fm.blocks.append(Block("call", reads, writes, call=(fd, args, outs),
+                                        file=ctx.cls.file, line=e.line))
+            return outs
+        # algorithm / function / when: emit the call into temporaries
+        pad = "    " * self.indent
+        names_in, names_out = [], []
+        for (name, dims), a in zip(fd.inputs, args):
+            self.tmp_counter += 1
+            t = f"_t{self.tmp_counter}"
+            vals = a.reshape(-1) if is_arr(a) else [a]
+            self.code.append(f"{pad}double {t}[{max(len(vals), 1)}];")
+            for k, x in enumerate(vals):
+                self.code.append(f"{pad}{t}[{k}] = {self.printer.c(x)};")
+            names_in.append(t)
+        outs = []
+        for name, dims in fd.outputs:
+            self.tmp_counter += 1
+            t = f"_t{self.tmp_counter}"
+            n = int(np.prod(dims)) if dims else 1
+            self.code.append(f"{pad}double {t}[{n}];")
+            names_out.append(t)
+            base = sp.IndexedBase(t)
+            if dims:
+                arr = np.empty(dims, dtype=object)
+                flat = arr.reshape(-1)
+                for k in range(n):
+                    flat[k] = sp.Indexed(base, k)
+                outs.append(arr)
+            else:
+                outs.append(sp.Indexed(base, 0))
+        fail = "return 1;" if self.mode == "func" else f'return rt_fail(m, "function {fd.name} failed");'
+        self.code.append(f"{pad}if ({fd.c_name}({', '.join(names_in + names_out)})) {fail}")
+        return outs
+
+    # ============================================================== equations
+    def equation(self, eq, ctx, initial, sink=None):
+        target = sink if sink is not None else (
+            self.fm.initial_equations if initial else self.fm.equations)
+        f = ctx.cls.file
+        if isinstance(eq, A.EqSimple):
+            if isinstance(eq.lhs, A.Tuple):
+                self.tuple_equation(eq, ctx, target)
+                return
+            lhs = self.value(eq.lhs, ctx)
+            rhs = self.value(eq.rhs, ctx)
+            self.add_array_equation(lhs, rhs, f, eq.line, ctx, initial,
+                                    explicit=isinstance(eq.lhs, A.Ref), sink=target)
+        elif isinstance(eq, A.EqFor):
+            self.for_equation(eq, ctx, initial, target, 0)
+        elif isinstance(eq, A.EqIf):
+            self.if_equation(eq, ctx, initial, target)
+        elif isinstance(eq, A.EqWhen):
+            if initial:
+                raise self.unsupported("when in an initial equation", eq, ctx)
+            if sink is not None and sink is not self.fm.equations:
+                raise self.unsupported("when inside an if- or for-equation", eq, ctx)
+            self.when_equation(eq, ctx)
+        elif isinstance(eq, A.EqCall):
+            name = eq.call.func.dotted
+            if name == "assert":
+                return  # checks are not translated; the exporter warns nowhere on purpose
+            raise self.unsupported(f"{name}() as an equation", eq, ctx)
+        elif isinstance(eq, A.EqConnect):
+            raise self.unsupported("connect inside an if-equation", eq, ctx)
+        else:
+            raise self.unsupported(type(eq).__name__, eq, ctx)
+
+    def tuple_equation(self, eq, ctx, target):
+        if not isinstance(eq.rhs, A.Call):
+            raise self.err("a parenthesised list needs a function call on the right", eq, ctx)
+        fcls = self.lib.lookup(eq.rhs.func, ctx.cls, eq.line, ctx.cls.file)
+        outs = self.call_function(fcls, eq.rhs, ctx)
+        for el, val in zip(eq.lhs.elements, outs):
+            if el is None:
+                continue
+            self.add_array_equation(self.value(el, ctx), val, ctx.cls.file, eq.line, ctx,
+                                    False, explicit=True, sink=target)
+
+    def add_array_equation(self, lhs, rhs, file, line, ctx, initial, explicit=False,
+                           sink=None):
+        target = sink if sink is not None else (
+            self.fm.initial_equations if initial else self.fm.equations)
+        if shape(lhs) != shape(rhs):
+            raise ModelError(f"equation sides differ in size: {shape(lhs)} and {shape(rhs)}",
+                             file, line)
+        ls = lhs.reshape(-1) if is_arr(lhs) else [lhs]
+        rs = rhs.reshape(-1) if is_arr(rhs) else [rhs]
+        for l, r in zip(ls, rs):
+            l, r = sp.sympify(l), sp.sympify(r)
+            ex = l if (explicit and l in self.fm.sym_info) else None
+            target.append(Equation(l, r, file, line, explicit=ex))
+
+    def for_equation(self, eq, ctx, initial, target, k):
+        name, rng = eq.iterators[k]
+        vals = self.value(rng, ctx)
+        if not is_arr(vals):
+            raise self.err("for-equation range must be a vector", eq, ctx)
+        for v in vals.reshape(-1):
+            c2 = ctx.with_env(**{name: v})
+            if k + 1 < len(eq.iterators):
+                self.for_equation(eq, c2, initial, target, k + 1)
+            else:
+                for sub in eq.body:
+                    self.equation(sub, c2, initial, sink=target)
+
+    def if_equation(self, eq, ctx, initial, target):
+        conds = [self.condition(c, ctx) for c, _ in eq.branches]
+        # conditions known at export time select a branch
+        if all(c in (sp.true, sp.false) for c in conds):
+            for c, (_, body) in zip(conds, eq.branches):
+                if c == sp.true:
+                    for sub in body:
+                        self.equation(sub, ctx, initial, sink=target)
+                    return
+            for sub in eq.else_:
+                self.equation(sub, ctx, initial, sink=target)
+            return
+        bodies = []
+        for _, body in eq.branches:
+            sink = []
+            for sub in body:
+                self.equation(sub, ctx, initial, sink=sink)
+            bodies.append(sink)
+        sink = []
+        for sub in eq.else_:
+            self.equation(sub, ctx, initial, sink=sink)
+        bodies.append(sink)
+        counts = {len(b) for b in bodies}
+        if len(counts) != 1:
+            # branches of different size: the condition must be a parameter, fixed at export
+            vals = []
+            for c in conds:
+                try:
+                    vals.append(bool(self.fl.param_value(c, ctx.cls.file, eq.line)))
+                except (ModelError, TypeError):
+                    raise self.err("if-equation branches have different numbers of equations "
+                                   "and the condition changes during simulation", eq, ctx)
+            for val, body in zip(vals, bodies):
+                if val:
+                    target.extend(body)
+                    return
+            target.extend(bodies[-1])
+            return
+        for k in range(counts.pop()):
+            pieces = [(b[k].residual, c) for b, c in zip(bodies[:-1], conds)]
+            pieces.append((bodies[-1][k].residual, True))
+            lhs_same = all(b[k].explicit is not None and b[k].explicit == bodies[0][k].explicit
+                           for b in bodies)
+            if lhs_same:
+                x = bodies[0][k].explicit
+                rhs = sp.Piecewise(*[(b[k].rhs, c) for b, c in zip(bodies[:-1], conds)],
+                                   (bodies[-1][k].rhs, True))
+                target.append(Equation(x, rhs, ctx.cls.file, eq.line, explicit=x))
+            else:
+                target.append(Equation(sp.Piecewise(*pieces), sp.Integer(0), ctx.cls.file,
+                                       eq.line))
+
+    # ---------------------------------------------------------------- when
+    def when_condition(self, cond, ctx, node):
+        """Returns (kind, sample index or None, sympy condition)."""
+        if isinstance(cond, A.Call) and cond.func.dotted == "sample":
+            if len(cond.args) != 2:
+                raise self.err("sample(start, interval) takes two arguments", node, ctx)
+            start = self.scalar(cond.args[0], ctx)
+            interval = self.scalar(cond.args[1], ctx)
+            self.fm.samples.append((start, interval))
+            return "sample", len(self.fm.samples) - 1, None
+        if isinstance(cond, A.Call) and cond.func.dotted == "initial":
+            return "initial", None, None
+        if isinstance(cond, A.ArrayCons):
+            raise self.unsupported("when with a vector of conditions", node, ctx,
+                                   "use 'or' of the conditions")
+        c = self.condition(cond, ctx)
+        return "bool", None, c
+
+    def _when_flag(self, ctx, line):
+        v = FlatVar(f"_when{len(self.fm.whens)}", "Boolean", (), "discrete", "local",
+                    hidden=True, file=ctx.cls.file, line=line)
+        self.fm.add_var(v)
+        return v
+
+    def when_equation(self, eq, ctx):
+        if len(eq.branches) > 1:
+            raise self.unsupported("elsewhen", eq, ctx, "use separate when-equations")
+        cond, body = eq.branches[0]
+        kind, smp, c = self.when_condition(cond, ctx, eq)
+        wc = WhenClause(kind, smp, c, [], [], [], set(), file=ctx.cls.file, line=eq.line)
+        wc.flag = self._when_flag(ctx, eq.line) if kind == "bool" else None
+        saved = self.mode
+        self.mode = "when"
+        try:
+            for sub in body:
+                if isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Ref):
+                    lhs = self.value(sub.lhs, ctx)
+                    rhs = self.value(sub.rhs, ctx)
+                    if shape(lhs) != shape(rhs):
+                        raise self.err("when-equation sides differ in size", sub, ctx)
+                    for l, r in zip(lhs.reshape(-1) if is_arr(lhs) else [lhs],
+                                    rhs.reshape(-1) if is_arr(rhs) else [rhs]):
+                        if l not in self.fm.sym_info:
+                            raise self.err("left side of a when-equation must be a variable",
+                                           sub, ctx)
+                        wc.assigns.append((l, sp.sympify(r)))
+                        wc.writes.add(l)
+                elif isinstance(sub, A.EqCall) and sub.call.func.dotted == "reinit":
+                    x = self.value(sub.call.args[0], ctx)
+                    val = self.value(sub.call.args[1], ctx)
+                    for l, r in zip(x.reshape(-1) if is_arr(x) else [x],
+                                    val.reshape(-1) if is_arr(val) else [val]):
+                        wc.reinits.append((l, sp.sympify(r)))
+                elif isinstance(sub, A.EqCall) and sub.call.func.dotted == "terminate":
+                    wc.terminate = True
+                elif isinstance(sub, A.EqCall) and sub.call.func.dotted == "assert":
+                    pass
+                else:
+                    raise self.unsupported("this equation inside a when-clause", sub, ctx,
+                                           "use 'variable = expression'")
+        finally:
+            self.mode = saved
+        self.fm.whens.append(wc)
+
+    # ============================================================ algorithms
+    def model_algorithm(self, stmts, ctx):
+        whens = [s for s in stmts if isinstance(s, A.WhenStmt)]
+        if whens and len(whens) != len(stmts):
+            raise self.unsupported("algorithm mixing when-statements with other statements",
+                                   whens[0], ctx, "put the when-statements in an algorithm "
+                                   "section of their own")
+        if whens:
+            for w in whens:
+                self.when_statement(w, ctx)
+            return
+        saved = (self.mode, self.code, self.indent, self.reads, self.writes)
+        self.mode, self.code, self.indent, self.reads, self.writes = "alg", [], 1, set(), set()
+        try:
+            for st in stmts:
+                self.statement(st, ctx)
+            reads = {s for s in self.reads if not isinstance(s, tuple)} - self.writes
+            blk = Block("algorithm", reads, sorted(self.writes, key=self.fm.vr_of),
+                        code=self.code, file=ctx.cls.file, line=stmts[0].line if stmts else 0)
+            self.fm.blocks.append(blk)
+        finally:
+            self.mode, self.code, self.indent, self.reads, self.writes = saved
+
+    def when_statement(self, w, ctx):
+        if len(w.branches) > 1:
+            raise self.unsupported("elsewhen", w, ctx, "use separate when-statements")
+        cond, body = w.branches[0]
+        kind, smp, c = self.when_condition(cond, ctx, w)
+        wc = WhenClause(kind, smp, c, [], [], [], set(), file=ctx.cls.file, line=w.line)
+        wc.flag = self._when_flag(ctx, w.line) if kind == "bool" else None
+        saved = (self.mode, self.code, self.indent, self.reads, self.writes)
+        self.mode, self.code, self.indent, self.reads, self.writes = "when", [], 2, set(), set()
+        try:
+            for st in body:
+                self.statement(st, ctx)
+            wc.code = self.code
+            wc.writes = set(self.writes)
+        finally:
+            self.mode, self.code, self.indent, self.reads, self.writes = saved
+        self.fm.whens.append(wc)
+
+    def emit(self, line):
+        self.code.append("    " * self.indent + line)
+
+    def lvalue(self, target, ctx):
+        if not isinstance(target, A.Ref):
+            raise self.err("assignment target must be a variable", target, ctx)
+        saved = self.reads
+        self.reads = None
+        try:
+            val = self.reference(target, ctx, lvalue=True)
+        finally:
+            self.reads = saved
+        if self.writes is not None:
+            for x in (val.reshape(-1) if is_arr(val) else [val]):
+                x = sp.sympify(x)
+                if x in self.fm.sym_info:
+                    self.writes.add(x)
+                elif isinstance(x, sp.Indexed) and str(x.base.label) == "r":
+                    # run-time subscript: the whole variable is written
+                    v = self._var_of_target(target, ctx)
+                    self.writes.update(v.symbols.reshape(-1))
+        return val
+
+    def _var_of_target(self, target, ctx):
+        obj = ctx.inst
+        for name, _ in target.parts:
+            obj = obj.members[name]
+        return obj
+
+    def assign_values(self, targets, values, node, ctx):
+        ts = targets.reshape(-1) if is_arr(targets) else [targets]
+        vs = values.reshape(-1) if is_arr(values) else [values]
+        if shape(targets) != shape(values):
+            if is_arr(values) and values.size == len(ts) and len(ts) > 0:
+                pass
+            elif not is_arr(values) and len(ts) == 1:
+                pass
+            else:
+                raise self.err(f"assignment of size {shape(values)} to size {shape(targets)}",
+                               node, ctx)
+        for t in ts:
+            t = sp.sympify(t)
+            if not (t in self.fm.sym_info or isinstance(t, sp.Indexed)):
+                raise self.err("cannot assign to an expression", node, ctx)
+        if len(ts) == 1:
+            self.emit(f"{self.printer.c(ts[0])} = {self.printer.c(vs[0])};")
+            return
+        # through temporaries: the right side may read the target (x := A*x)
+        self.tmp_counter += 1
+        t = f"_a{self.tmp_counter}"
+        self.emit(f"{{ double {t}[{len(ts)}];")
+        for k, v in enumerate(vs):
+            self.emit(f"  {t}[{k}] = {self.printer.c(v)};")
+        for k, x in enumerate(ts):
+            self.emit(f"  {self.printer.c(x)} = {t}[{k}];")
+        self.emit("}")
+
+    def statement(self, st, ctx):
+        if isinstance(st, A.Assign):
+            if isinstance(st.target, A.Tuple):
+                if not isinstance(st.value, A.Call):
+                    raise self.err("a parenthesised list needs a function call on the right",
+                                   st, ctx)
+                fcls = self.lib.lookup(st.value.func, ctx.cls, st.line, ctx.cls.file)
+                outs = self.call_function(fcls, st.value, ctx)
+                for el, val in zip(st.target.elements, outs):
+                    if el is not None:
+                        self.assign_values(self.lvalue(el, ctx), val, st, ctx)
+                return
+            val = self.value(st.value, ctx)
+            self.track_read(val)
+            self.assign_values(self.lvalue(st.target, ctx), val, st, ctx)
+        elif isinstance(st, A.ForStmt):
+            self.for_statement(st, ctx, 0)
+        elif isinstance(st, A.IfStmt):
+            for k, (c, body) in enumerate(st.branches):
+                cond = self.condition(c, ctx)
+                self.track_read(cond)
+                kw = "if" if k == 0 else "} else if"
+                self.emit(f"{kw} ({self.printer.c(cond)}) {{")
+                self.indent += 1
+                for s in body:
+                    self.statement(s, ctx)
+                self.indent -= 1
+            if st.else_:
+                self.emit("} else {")
+                self.indent += 1
+                for s in st.else_:
+                    self.statement(s, ctx)
+                self.indent -= 1
+            self.emit("}")
+        elif isinstance(st, A.WhileStmt):
+            cond = self.condition(st.cond, ctx)
+            self.track_read(cond)
+            self.emit(f"while ({self.printer.c(cond)}) {{")
+            self.indent += 1
+            for s in st.body:
+                self.statement(s, ctx)
+            self.indent -= 1
+            self.emit("}")
+        elif isinstance(st, A.Break):
+            self.emit("break;")
+        elif isinstance(st, A.Return):
+            if self.mode != "func":
+                raise self.unsupported("return outside a function", st, ctx)
+            self.emit("return 0;")
+        elif isinstance(st, A.CallStmt):
+            name = st.call.func.dotted
+            if name == "assert":
+                return
+            if name == "terminate" and self.mode == "when":
+                self.emit("*terminate = 1;")
+                return
+            if name == "reinit" and self.mode == "when":
+                x = self.value(st.call.args[0], ctx)
+                v = self.value(st.call.args[1], ctx)
+                self.emit(f"{self.printer.c(x)} = {self.printer.c(v)};")
+                return
+            raise self.unsupported(f"call statement {name}()", st, ctx)
+        elif isinstance(st, A.WhenStmt):
+            raise self.unsupported("nested when-statement", st, ctx)
+        else:
+            raise self.unsupported(type(st).__name__, st, ctx)
+
+    def for_statement(self, st, ctx, k):
+        name, rng = st.iterators[k]
+        if not isinstance(rng, A.Range):
+            vals = self.value(rng, ctx)
+            raise self.unsupported("for-loop over an array (use a range a:b)", st, ctx)
+        start = self.scalar(rng.start, ctx)
+        step = self.scalar(rng.step, ctx) if rng.step is not None else sp.Integer(1)
+        stop = self.scalar(rng.stop, ctx)
+        self.tmp_counter += 1
+        iv = sp.Symbol(f"i_{name}_{self.tmp_counter}", integer=True)
+        try:
+            stepv = int(self.const_number(step, st, ctx))
+        except ModelError:
+            raise self.unsupported("for-loop step that changes at run time", st, ctx)
+        cmp = "<=" if stepv > 0 else ">="
+        self.emit(f"for (int {iv.name} = (int)({self.printer.c(start)}); {iv.name} {cmp} "
+                  f"(int)({self.printer.c(stop)}); {iv.name} += {stepv}) {{")
+        self.indent += 1
+        c2 = ctx.with_env(**{name: iv})
+        if k + 1 < len(st.iterators):
+            self.for_statement(st, c2, k + 1)
+        else:
+            for s in st.body:
+                self.statement(s, c2)
+        self.indent -= 1
+        self.emit("}")

@@ -1,0 +1,597 @@
+"""Instantiation and flattening: from a class to a flat system of scalar equations.
+
+The result (:class:`FlatModel`) holds every variable of the instance tree with
+its attributes, the continuous equations as sympy expressions over one symbol
+per scalar element, algorithm sections and function calls as causal blocks
+of generated C, when-clauses, relations (event indicators) and sample clocks.
+Array sizes must be known when the model is flattened.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+import numpy as np
+import sympy as sp
+
+from . import ast as A
+from .errors import ModelError, UnsupportedConstruct
+from .library import BUILTIN_TYPES, Library
+
+__all__ = ["flatten", "FlatModel", "FlatVar", "Equation", "Block", "WhenClause", "TIME"]
+
+TIME = sp.Symbol("time", real=True)
+INITIAL = sp.Symbol("INITIAL")            # C: m->initializing
+R_BASE = sp.IndexedBase("r")
+PRE_BASE = sp.IndexedBase("pre")
+
+_ATTRS = {"start", "fixed", "unit", "min", "max", "nominal", "displayUnit", "quantity",
+          "stateSelect"}
+
+
+# ================================================================== data
+@dataclass(eq=False)
+class FlatVar:
+    name: str
+    type: str                    # Real, Integer, Boolean
+    dims: tuple
+    variability: str             # constant, parameter, discrete, continuous
+    causality: str               # input, output, local
+    flow: bool = False
+    attrs: dict = field(default_factory=dict)       # name -> (expr AST, ctx)
+    binding: Any = None                             # (expr AST, ctx)
+    description: str = ""
+    file: str = ""
+    line: int = 0
+    vr: int = -1                 # value reference of the first element
+    protected: bool = False
+    top_level: bool = False
+    symbols: Any = None          # numpy object array of sympy Symbols (one per element)
+    hidden: bool = False         # internal helper variable, not in modelDescription
+
+    @property
+    def size(self):
+        return int(np.prod(self.dims)) if self.dims else 1
+
+    def element_names(self):
+        if not self.dims:
+            return [self.name]
+        return [f"{self.name}[{','.join(str(i + 1) for i in idx)}]"
+                for idx in itertools.product(*(range(d) for d in self.dims))]
+
+
+@dataclass(eq=False)
+class Equation:
+    lhs: Any
+    rhs: Any
+    file: str
+    line: int
+    explicit: Any = None          # symbol if the equation reads ``symbol = rhs``
+    label: str = ""
+
+    @property
+    def residual(self):
+        return self.lhs - self.rhs
+
+
+@dataclass(eq=False)
+class Block:
+    """A causal piece of code: reads some symbols, writes others."""
+    kind: str                     # 'algorithm' or 'call'
+    reads: set
+    writes: list                  # symbols written (unknowns it solves for)
+    code: list = field(default_factory=list)   # C lines (algorithm)
+    call: Any = None              # (function, [arg arrays], [out arrays]) for 'call'
+    file: str = ""
+    line: int = 0
+
+
+@dataclass(eq=False)
+class WhenClause:
+    cond_kind: str                # 'sample', 'bool', 'initial'
+    sample: Optional[int]         # clock index
+    cond: Any                     # sympy Boolean (for 'bool')
+    assigns: list                 # [(symbol, expr)]
+    reinits: list                 # [(symbol, expr)]
+    code: list                    # C lines (when-statements of algorithms)
+    writes: set
+    terminate: bool = False
+    flag: Any = None              # FlatVar holding the condition's previous value
+    file: str = ""
+    line: int = 0
+
+
+@dataclass
+class Relation:
+    op: str
+    lhs: Any
+    rhs: Any
+    time_event: bool = False
+
+
+@dataclass
+class FunctionDef:
+    cls: Any
+    name: str
+    c_name: str
+    inputs: list                  # [(name, dims)]
+    outputs: list
+    locals: list
+    code: list = field(default_factory=list)
+    inline_expr: Any = None
+
+
+class FlatModel:
+    def __init__(self, name):
+        self.name = name
+        self.vars: list[FlatVar] = []
+        self.var_by_name: dict[str, FlatVar] = {}
+        self.sym_info: dict = {}            # symbol -> (FlatVar, flat element index)
+        self.equations: list[Equation] = []
+        self.initial_equations: list[Equation] = []
+        self.blocks: list[Block] = []
+        self.whens: list[WhenClause] = []
+        self.relations: list[Relation] = []
+        self._rel_index: dict = {}
+        self.samples: list = []             # [(start expr, interval expr)]
+        self.functions: dict[str, FunctionDef] = {}
+        self.der_syms: dict = {}            # symbol -> der symbol
+        self.der_of: dict = {}              # der symbol -> symbol
+        self.pre_syms: dict = {}            # symbol -> pre symbol
+        self.experiment: dict = {}
+        self.description = ""
+        self.n_slots = 0
+        self.file = ""
+        self.structural_params: set = set()
+
+    # ------------------------------------------------------------ variables
+    def add_var(self, v: FlatVar):
+        if v.name in self.var_by_name:
+            raise ModelError(f"duplicate variable {v.name}", v.file, v.line)
+        v.vr = self.n_slots
+        self.n_slots += v.size
+        real = v.type == "Real"
+        syms = [sp.Symbol(n, real=True) if real else sp.Symbol(n) for n in v.element_names()]
+        v.symbols = np.empty(v.dims or (), dtype=object)
+        flat = v.symbols.reshape(-1) if v.dims else None
+        for k, s in enumerate(syms):
+            if v.dims:
+                flat[k] = s
+            else:
+                v.symbols = np.array(s, dtype=object)
+            self.sym_info[s] = (v, k)
+        self.vars.append(v)
+        self.var_by_name[v.name] = v
+        return v
+
+    def vr_of(self, sym):
+        v, k = self.sym_info[sym]
+        return v.vr + k
+
+    def der(self, sym):
+        """The symbol of der(sym), created on first use."""
+        if sym in self.der_syms:
+            return self.der_syms[sym]
+        d = sp.Symbol(f"der({sym.name})", real=True)
+        self.der_syms[sym] = d
+        self.der_of[d] = sym
+        return d
+
+    def pre(self, sym):
+        if sym not in self.pre_syms:
+            self.pre_syms[sym] = sp.Symbol(f"pre({sym.name})", real=True)
+        return self.pre_syms[sym]
+
+    def relation(self, op, lhs, rhs):
+        key = (op, lhs, rhs)
+        if key not in self._rel_index:
+            time_event = ((lhs == TIME and not (rhs.free_symbols & self._moving_syms()))
+                          or (rhs == TIME and not (lhs.free_symbols & self._moving_syms())))
+            self._rel_index[key] = len(self.relations)
+            self.relations.append(Relation(op, lhs, rhs, time_event))
+        return sp.Symbol(f"REL{self._rel_index[key]}")
+
+    def _moving_syms(self):
+        # anything that is not a parameter or constant can move in time
+        return {s for s, (v, _) in self.sym_info.items()
+                if v.variability not in ("parameter", "constant")} | {TIME} | set(self.der_of)
+
+
+# ================================================================= modifiers
+@dataclass
+class Mod:
+    """A merged modification: binding value and nested element modifications."""
+    value: Any = None            # (expr AST, ctx)
+    subs: dict = field(default_factory=dict)
+    each: bool = False
+    final: bool = False
+    line: int = 0
+
+
+def merge(outer: Optional[Mod], inner: Optional[Mod]) -> Optional[Mod]:
+    """Outer modifications override inner ones (Modelica 7.2.4)."""
+    if outer is None:
+        return inner
+    if inner is None:
+        return outer
+    if inner.final and outer.value is not None:
+        raise ModelError("final element modified", line=outer.line)
+    out = Mod(outer.value if outer.value is not None else inner.value, dict(inner.subs),
+              outer.each or inner.each, outer.final or inner.final, outer.line or inner.line)
+    for k, m in outer.subs.items():
+        out.subs[k] = merge(m, inner.subs.get(k))
+    return out
+
+
+def to_mod(m: Optional[A.Modification], ctx) -> Optional[Mod]:
+    if m is None:
+        return None
+    out = Mod(value=(m.value, ctx) if m.value is not None else None, line=m.line)
+    for arg in m.args:
+        sub = to_mod(arg.mod, ctx) if arg.mod is not None else Mod(line=arg.line)
+        sub.each = arg.each
+        sub.final = arg.final
+        # a.b.c = v is a nested modification
+        for name in reversed(arg.name[1:]):
+            sub = Mod(subs={name: sub}, line=arg.line)
+        key = arg.name[0]
+        out.subs[key] = merge(sub, out.subs.get(key))
+    return out
+
+
+# ============================================================== instances
+class Instance:
+    def __init__(self, name, cls, parent, path):
+        self.name, self.cls, self.parent, self.path = name, cls, parent, path
+        self.members: dict = {}          # name -> Instance | FlatVar
+        self.is_connector = cls is not None and cls.kind == "connector"
+
+
+@dataclass
+class Ctx:
+    """Where an expression is evaluated: instance, lexical class, loop variables."""
+    inst: Any
+    cls: Any
+    env: dict = field(default_factory=dict)
+
+    def with_env(self, **kw):
+        env = dict(self.env)
+        env.update(kw)
+        return Ctx(self.inst, self.cls, env)
+
+
+# ================================================================= flattener
+class Flattener:
+    def __init__(self, lib: Library, model_name: str):
+        self.lib = lib
+        self.cls = lib.find(model_name)
+        if self.cls.kind not in ("model", "block", "class"):
+            raise ModelError(f"{model_name} is a {self.cls.kind}, not a model or block",
+                             self.cls.file, self.cls.line)
+        if "partial" in self.cls.prefixes:
+            raise ModelError(f"{model_name} is partial and cannot be simulated",
+                             self.cls.file, self.cls.line)
+        self.fm = FlatModel(model_name)
+        self.fm.file = self.cls.file
+        self.fm.description = self.cls.description
+        self.eq_sources = []        # (eq AST, ctx, initial?)
+        self.alg_sources = []       # (statements, ctx, initial?)
+        self.connects = []          # (a Ref, b Ref, ctx)
+
+    # ------------------------------------------------------------ instantiate
+    def run(self) -> FlatModel:
+        top = Instance("", self.cls, None, "")
+        self.top = top
+        self.instantiate_into(top, self.cls, None, is_top=True)
+        self.fm.experiment = self.experiment_annotation(self.cls)
+        self.bind_parameters()
+        ev = Evaluator(self)
+        self.evaluator = ev
+        self.process_connections(ev)
+        for eq, ctx, initial in self.eq_sources:
+            ev.equation(eq, ctx, initial)
+        for stmts, ctx, initial in self.alg_sources:
+            if initial:
+                raise UnsupportedConstruct("initial algorithm", ctx.cls.file, stmts[0].line
+                                           if stmts else 0, "use initial equation")
+            ev.model_algorithm(stmts, ctx)
+        self.binding_equations(ev)
+        return self.fm
+
+    def experiment_annotation(self, cls):
+        out = {}
+        ann = cls.annotation
+        if ann is None:
+            return out
+        for arg in ann.args:
+            if arg.name == ["experiment"] and arg.mod is not None:
+                for sub in arg.mod.args:
+                    if sub.mod is not None and sub.mod.value is not None:
+                        try:
+                            out[sub.name[0]] = float(const_value(sub.mod.value))
+                        except Exception:
+                            raise ModelError(f"experiment annotation {sub.name[0]} must be a "
+                                             "number", cls.file, sub.line)
+        return out
+
+    def resolve_type(self, type_ref, scope_cls, line):
+        """Follow short class definitions; return (base, mod, prefixes, dims, cls-or-None)."""
+        t = self.lib.lookup(type_ref, scope_cls, line, scope_cls.file if scope_cls else "")
+        mods, prefixes, dims = None, set(), []
+        chain = 0
+        while not isinstance(t, str) and t.short_base is not None:
+            ctx = Ctx(None, t)
+            mods = merge(mods, to_mod(t.short_mod, ctx))
+            prefixes |= t.short_prefixes
+            dims = list(t.short_dims) + dims
+            kind = t.kind
+            t = self.lib.lookup(t.short_base, t.parent, t.line, t.file)
+            chain += 1
+            if chain > 50:
+                raise ModelError("cyclic short class definition", line=line)
+            if not isinstance(t, str) and t.short_base is None and kind == "connector":
+                pass
+        return t, mods, prefixes, dims
+
+    def instantiate_into(self, inst: Instance, cls, mods: Optional[Mod], is_top=False,
+                         _depth=0):
+        if _depth > 30:
+            raise ModelError("extends nesting too deep (cycle?)", cls.file, cls.line)
+        if cls.short_base is not None:
+            base, smod, _, sdims = self.resolve_type(A.Ref([(cls.name, [])]), cls.parent,
+                                                     cls.line)
+            if isinstance(base, str):
+                raise ModelError(f"{cls.name} is a type, not a model", cls.file, cls.line)
+            return self.instantiate_into(inst, base, merge(mods, smod), is_top, _depth + 1)
+        for ext in cls.extends:
+            base = self.lib.lookup(ext.name, cls, ext.line, cls.file)
+            if isinstance(base, str):
+                raise UnsupportedConstruct(f"extends {base}", cls.file, ext.line)
+            emod = to_mod(ext.mod, Ctx(inst, cls))
+            self.instantiate_into(inst, base, merge(mods, emod), is_top, _depth + 1)
+        ctx = Ctx(inst, cls)
+        for comp in cls.components:
+            cmods = merge(mods.subs.get(comp.name) if mods else None, to_mod(comp.mod, ctx))
+            self.component(inst, cls, comp, cmods, is_top)
+        for eq in cls.equations:
+            self.collect_equation(eq, ctx, False)
+        for eq in cls.initial_equations:
+            self.collect_equation(eq, ctx, True)
+        for stmts in cls.algorithms:
+            self.alg_sources.append((stmts, ctx, False))
+        for stmts in cls.initial_algorithms:
+            self.alg_sources.append((stmts, ctx, True))
+        if mods:
+            for k in mods.subs:
+                if k not in inst.members and k not in _ATTRS and cls is inst.cls:
+                    close = _close(k, inst.members)
+                    raise ModelError(f"modifier for unknown element '{k}' of {cls.full_name}"
+                                     + (f" (did you mean {close}?)" if close else ""),
+                                     cls.file, mods.subs[k].line or cls.line)
+
+    def collect_equation(self, eq, ctx, initial):
+        if isinstance(eq, A.EqConnect):
+            if initial:
+                raise ModelError("connect in an initial equation", ctx.cls.file, eq.line)
+            self.connects.append((eq, ctx))
+        elif isinstance(eq, A.EqFor) and any(isinstance(e, A.EqConnect) for e in eq.body):
+            raise UnsupportedConstruct("connect inside a for-equation", ctx.cls.file, eq.line)
+        else:
+            self.eq_sources.append((eq, ctx, initial))
+
+    def component(self, inst, cls, comp, cmods, is_top):
+        if comp.name in inst.members:
+            raise ModelError(f"duplicate element '{comp.name}'", cls.file, comp.line)
+        path = f"{inst.path}.{comp.name}" if inst.path else comp.name
+        base, tmods, tprefixes, tdims = self.resolve_type(comp.type_name, cls, comp.line)
+        prefixes = comp.prefixes | tprefixes
+        dims_ast = tdims + comp.dims
+        ctx = Ctx(inst, cls)
+        dims = tuple(self.eval_int(d, ctx, cls.file, comp.line) for d in dims_ast)
+        if isinstance(base, str):
+            if base == "String":
+                raise UnsupportedConstruct("String variable", cls.file, comp.line)
+            mods = merge(cmods, tmods)
+            variability = ("constant" if "constant" in prefixes else
+                           "parameter" if "parameter" in prefixes else
+                           "discrete" if "discrete" in prefixes or base != "Real" else
+                           "continuous")
+            causality = ("input" if "input" in prefixes else
+                         "output" if "output" in prefixes else "local")
+            v = FlatVar(path, base, dims, variability, causality, "flow" in prefixes,
+                        description=comp.description, file=cls.file, line=comp.line,
+                        protected=comp.name in cls.protected_names, top_level=is_top)
+            if mods is not None:
+                if mods.value is not None:
+                    v.binding = mods.value
+                for k, m in mods.subs.items():
+                    if k not in _ATTRS:
+                        raise ModelError(f"'{k}' is not an attribute of {base} "
+                                         f"(variable {path})", cls.file, m.line or comp.line)
+                    if m.value is not None:
+                        v.attrs[k] = m.value
+            self.fm.add_var(v)
+            inst.members[comp.name] = v
+            return
+        if dims:
+            raise UnsupportedConstruct(f"array of components ({comp.name})", cls.file,
+                                       comp.line, "declare the components one by one")
+        child = Instance(comp.name, base, inst, path)
+        inst.members[comp.name] = child
+        self.instantiate_into(child, base, cmods)
+        # inputs/outputs of a top-level connector component act like top-level vars
+        if is_top and base.kind == "connector":
+            for m in _walk_vars(child):
+                m.top_level = True
+
+    def eval_int(self, expr, ctx, file, line):
+        val = Evaluator(self, quiet=True).scalar(expr, ctx)
+        val = self.param_value(val, file, line)
+        if val != int(val):
+            raise ModelError(f"array size must be an integer, got {val}", file, line)
+        return int(val)
+
+    def param_value(self, expr, file, line):
+        """Value of an expression of parameters, using their bindings (for sizes)."""
+        expr = sp.sympify(expr)
+        for _ in range(50):
+            syms = [s for s in expr.free_symbols if s in self.fm.sym_info]
+            if not syms:
+                break
+            subs = {}
+            for s in syms:
+                v, k = self.fm.sym_info[s]
+                if v.variability not in ("parameter", "constant"):
+                    raise ModelError(f"array size depends on the variable {v.name}", file, line)
+                self.fm.structural_params.add(v.name)
+                subs[s] = self.binding_value(v, k)
+            expr = expr.subs(subs)
+        try:
+            return float(expr)
+        except TypeError:
+            raise ModelError(f"cannot evaluate '{expr}' when flattening", file, line)
+
+    def binding_value(self, v, k):
+        src = v.binding or v.attrs.get("start")
+        if src is None:
+            return 0
+        val = Evaluator(self, quiet=True).value(*src)
+        arr = np.asarray(val, dtype=object)
+        return arr.reshape(-1)[k] if arr.ndim else arr.item()
+
+    # ----------------------------------------------------------- parameters
+    def bind_parameters(self):
+        pass  # parameter bindings become equations/assignments in binding_equations
+
+    def binding_equations(self, ev):
+        """Declaration equations ``Real x = e`` of non-parameters become equations."""
+        for v in list(self.fm.vars):
+            if v.binding is None or v.variability in ("parameter", "constant"):
+                continue
+            expr, ctx = v.binding
+            rhs = ev.value(expr, ctx)
+            ev.add_array_equation(v.symbols, rhs, v.file, v.line, ctx, initial=False,
+                                  explicit=True)
+
+    # ---------------------------------------------------------- connections
+    def process_connections(self, ev):
+        parent = {}
+
+        def find(x):
+            while parent.get(x, x) is not x:
+                x = parent[x]
+            return x
+
+        def union(a, b):
+            ra, rb = find(a), find(b)
+            if ra is not rb:
+                parent[ra] = rb
+
+        sign = {}           # (symbol) -> +1 inside, -1 outside, for flow
+        flows = set()
+        connected = set()
+        for eq, ctx in self.connects:
+            pa = self.connector_leaves(eq.a, ctx)
+            pb = self.connector_leaves(eq.b, ctx)
+            if len(pa) != len(pb) or [n for n, *_ in pa] != [n for n, *_ in pb]:
+                raise ModelError(f"connect({eq.a.dotted}, {eq.b.dotted}): the connectors do not "
+                                 "match", ctx.cls.file, eq.line)
+            for (na, sa, fa, oa), (nb, sb, fb, ob) in zip(pa, pb):
+                if fa != fb:
+                    raise ModelError(f"connect({eq.a.dotted}, {eq.b.dotted}): '{na}' is flow on "
+                                     "one side only", ctx.cls.file, eq.line)
+                for x, y in zip(sa, sb):
+                    union(x, y)
+                    connected.add(x)
+                    connected.add(y)
+                    if fa:
+                        flows.add(x)
+                        flows.add(y)
+                        sign[x] = -1 if oa else 1
+                        sign[y] = -1 if ob else 1
+        groups = {}
+        for s in connected:
+            groups.setdefault(find(s), []).append(s)
+        for root, members in groups.items():
+            members.sort(key=lambda s: self.fm.vr_of(s))
+            v0, _ = self.fm.sym_info[members[0]]
+            if members[0] in flows:
+                total = sum(sign[s] * s for s in members)
+                self.fm.equations.append(Equation(total, sp.Integer(0), v0.file, v0.line,
+                                                  label="connect (flow sum)"))
+            else:
+                for s in members[1:]:
+                    self.fm.equations.append(Equation(members[0], s, v0.file, v0.line,
+                                                      label="connect"))
+        # unconnected flow variables carry no torque/current
+        for v in self.fm.vars:
+            if v.flow:
+                for s in v.symbols.reshape(-1):
+                    if s not in connected:
+                        self.fm.equations.append(Equation(s, sp.Integer(0), v.file, v.line,
+                                                          label="unconnected flow"))
+
+    def connector_leaves(self, ref, ctx):
+        """[(leaf name, [symbols], is_flow, is_outside)] of a connector reference."""
+        obj = ctx.inst
+        outside = len(ref.parts) == 1
+        for k, (name, subs) in enumerate(ref.parts):
+            if not isinstance(obj, Instance) or name not in obj.members:
+                raise ModelError(f"connect: unknown connector '{ref.dotted}'", ctx.cls.file,
+                                 ref.line)
+            obj = obj.members[name]
+            if subs:
+                if not isinstance(obj, FlatVar):
+                    raise UnsupportedConstruct("subscripted connector component", ctx.cls.file,
+                                               ref.line)
+                syms = self.evaluator.subscript(obj.symbols, subs, ctx, obj)
+                return [("", list(np.asarray(syms, dtype=object).reshape(-1)), obj.flow,
+                         outside)]
+        if isinstance(obj, FlatVar):
+            return [("", list(obj.symbols.reshape(-1)), obj.flow, outside)]
+        if not obj.is_connector:
+            raise ModelError(f"connect: '{ref.dotted}' is not a connector", ctx.cls.file, ref.line)
+        out = []
+        for name, m in obj.members.items():
+            if isinstance(m, FlatVar):
+                out.append((name, list(m.symbols.reshape(-1)), m.flow, outside))
+            else:
+                raise UnsupportedConstruct("hierarchical connector", ctx.cls.file, ref.line)
+        return out
+
+
+def _walk_vars(inst):
+    for m in inst.members.values():
+        if isinstance(m, FlatVar):
+            yield m
+        else:
+            yield from _walk_vars(m)
+
+
+def _close(name, options):
+    import difflib
+    return ", ".join(difflib.get_close_matches(name, list(options), n=3))
+
+
+def const_value(e):
+    if isinstance(e, A.Num):
+        return e.value
+    if isinstance(e, A.Bool):
+        return e.value
+    if isinstance(e, A.UnOp) and e.op == "-":
+        return -const_value(e.operand)
+    if isinstance(e, A.Str):
+        return e.value
+    raise ValueError("not a literal")
+
+
+# ============================================================== evaluator
+from .evaluator import Evaluator  # noqa: E402  (circular by design: evaluator needs the data)
+
+
+def flatten(lib: Library, model_name: str) -> FlatModel:
+    """Instantiate ``model_name`` from ``lib`` and return its flat model."""
+    return Flattener(lib, model_name).run()
