@@ -130,6 +130,16 @@ def test_cs_takes_large_steps_on_stiff_motor(fmus, motor_reference):
     assert abs(res["w"][-1] - W_LOADED) < 1e-6
 
 
+def test_debug_logging_switch(fmus):
+    quiet, chatty = LogCollector(), LogCollector()
+    for log, on in ((quiet, False), (chatty, True)):
+        fmpy.simulate_fmu(str(fmus["BouncingBall"]), fmi_type="CoSimulation",
+                          stop_time=0.5, debug_logging=on, logger=log)
+    assert quiet.records == []
+    steps, _ = statistics(chatty)
+    assert steps > 0
+
+
 # ---------------------------------------------------------------- state events
 
 @pytest.mark.parametrize("fmi_type", BOTH)

@@ -337,6 +337,7 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         double hmin = 16.0 * DBL_EPSILON * fmax(fabs(t), 1.0);
         int rejected = 0;
         double h, tnew, err;
+        char reason[640];
         for (;;) {
             if (++steps > RT_MAX_STEPS_PER_CALL) {
                 snprintf(it->msg, sizeof it->msg,
@@ -360,31 +361,42 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
             for (size_t i = 0; i < n; i++) it->W[i * n + i] += 1.0;
             int singular = rt_lu_factor(ni, it->W, it->piv);
 
-            int bad = singular;
-            if (!bad) {
+            /* a failing evaluation inside a trial step is treated like a
+             * too-large step: the model may be undefined past a limit the
+             * step overshot (e.g. sqrt of a negative trial value) */
+            int stage_failed = 0;
+            err = 0.0;
+            if (!singular) {
                 for (size_t i = 0; i < n; i++) it->k1[i] = it->f0[i] + h * d * it->dfdt[i];
                 rt_lu_solve(ni, it->W, it->piv, it->k1);
                 for (size_t i = 0; i < n; i++) it->ytmp[i] = it->y[i] + 0.5 * h * it->k1[i];
-                if (rhs(it, m, t + 0.5 * h, it->ytmp, it->f1)) return 1;
+                stage_failed = rhs(it, m, t + 0.5 * h, it->ytmp, it->f1);
+            }
+            if (!singular && !stage_failed) {
                 for (size_t i = 0; i < n; i++) it->k2[i] = it->f1[i] - it->k1[i];
                 rt_lu_solve(ni, it->W, it->piv, it->k2);
                 for (size_t i = 0; i < n; i++) {
                     it->k2[i] += it->k1[i];
                     it->ynew[i] = it->y[i] + h * it->k2[i];
                 }
-                if (rhs(it, m, tnew, it->ynew, it->f2)) return 1;
+                stage_failed = rhs(it, m, tnew, it->ynew, it->f2);
+            }
+            if (!singular && !stage_failed) {
                 for (size_t i = 0; i < n; i++)
                     it->k3[i] = it->f2[i] - ROS_E32 * (it->k2[i] - it->f1[i])
                               - 2.0 * (it->k1[i] - it->f0[i]) + h * d * it->dfdt[i];
                 rt_lu_solve(ni, it->W, it->piv, it->k3);
-
-                err = 0.0;
                 for (size_t i = 0; i < n; i++) {
                     double sc = it->atol + it->rtol * fmax(fabs(it->y[i]), fabs(it->ynew[i]));
                     double e = fabs(h / 6.0 * (it->k1[i] - 2.0 * it->k2[i] + it->k3[i])) / sc;
                     if (!(e <= err)) err = e;   /* NaN propagates */
                 }
-                bad = !isfinite(err);
+            }
+            int nonfinite = !singular && !stage_failed && !isfinite(err);
+            int bad = singular || stage_failed || nonfinite;
+            if (stage_failed) {
+                memcpy(reason, it->msg, sizeof reason - 1);
+                reason[sizeof reason - 1] = '\0';
             }
 
             if (bad || err > 1.0) {
@@ -395,9 +407,10 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
                 it->h = h * fac;
                 if (it->h < hmin) {
                     snprintf(it->msg, sizeof it->msg,
-                             "step size too small (h = %.3g) at t = %.17g%s", it->h, t,
-                             singular ? " (singular iteration matrix)" :
-                             bad ? " (non-finite solution)" : "");
+                             "step size too small (h = %.3g) at t = %.17g: %s", it->h, t,
+                             singular ? "singular iteration matrix" :
+                             stage_failed ? reason :
+                             nonfinite ? "non-finite solution" : "error test failed");
                     return 1;
                 }
                 continue;
