@@ -175,7 +175,14 @@ class FlatModel:
         """The symbol of der(sym), created on first use."""
         if sym in self.der_syms:
             return self.der_syms[sym]
-        d = sp.Symbol(f"der({sym.name})", real=True)
+        v0, _ = self.sym_info[sym]
+        unit = v0.attrs.get("unit")
+        dv = FlatVar(f"der({sym.name})", "Real", (), "continuous", "local", hidden=True,
+                     file=v0.file, line=v0.line,
+                     description=f"time derivative of {sym.name}")
+        dv.der_unit = unit
+        self.add_var(dv)
+        d = dv.symbols.item()
         self.der_syms[sym] = d
         self.der_of[d] = sym
         return d

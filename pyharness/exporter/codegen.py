@@ -1,0 +1,334 @@
+"""C code generation: the model.c that implements runtime/model_interface.h."""
+
+from __future__ import annotations
+
+import numpy as np
+import sympy as sp
+
+from .cprint import ModelPrinter
+from .flatten import TIME, FlatModel
+from .errors import ModelError
+from .structure import Analysis
+
+__all__ = ["generate_c"]
+
+
+def _cstr(s: str) -> str:
+    return '"' + s.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
+
+
+class CodeGen:
+    def __init__(self, fm: FlatModel, an: Analysis, identifier: str, guid: str, values):
+        self.fm, self.an, self.identifier, self.guid = fm, an, identifier, guid
+        self.values = values          # start values per vr (numbers)
+        self.p = ModelPrinter(fm)
+        self.out = []
+        self.helpers = []             # residual functions for Newton blocks
+        self.n_newton = 0
+
+    def c(self, e):
+        return self.p.c(e)
+
+    def w(self, line=""):
+        self.out.append(line)
+
+    # ------------------------------------------------------------------
+    def generate(self, init_code):
+        fm, an = self.fm, self.an
+        self.w("/* Generated from the Modelica model " + fm.name + ". Do not edit. */")
+        self.w("#include <math.h>")
+        self.w("#include <string.h>")
+        self.w("#include <stdio.h>")
+        self.w('#include "model_interface.h"')
+        self.w("")
+        self.w(f"const size_t model_n_vars = {max(fm.n_slots, 1)};")
+        self.w(f"const size_t model_n_states = {len(an.states)};")
+        self.w(f"const size_t model_n_relations = {len(fm.relations)};")
+        self.w(f"const size_t model_n_samples = {len(fm.samples)};")
+        svr = ", ".join(str(fm.vr_of(s)) for s in an.states) or "0"
+        dvr = ", ".join(str(fm.vr_of(d)) for d in an.derivatives) or "0"
+        self.w(f"const unsigned int model_state_vr[] = {{{svr}}};")
+        self.w(f"const unsigned int model_deriv_vr[] = {{{dvr}}};")
+        self.w(f"const char *model_guid = {_cstr(self.guid)};")
+        self.w(f"const char *model_identifier = {_cstr(self.identifier)};")
+        self.w("")
+        self.w("static int rt_fail(ModelData *m, const char *msg) {")
+        self.w("    snprintf(m->error, sizeof m->error, \"t = %.17g: %s\", m->time, msg);")
+        self.w("    return 1;")
+        self.w("}")
+        self.w("")
+        self.w("static int model_rel(ModelData *m, int k, int actual) {")
+        self.w("    if (m->initializing || m->event_mode) m->rel[k] = actual;")
+        self.w("    return m->rel[k];")
+        self.w("}")
+        self.w("")
+        for fd in fm.functions.values():
+            if fd.inline_expr is not None:
+                continue
+            params = [f"const double *L_{n}" for n, _ in fd.inputs] + \
+                     [f"double *L_{n}" for n, _ in fd.outputs]
+            self.w(f"static int {fd.c_name}({', '.join(params)}) {{")
+            self.out.extend(fd.code)
+            self.w("    return 0;")
+            self.w("}")
+            self.w("")
+        body_eval = self.steps(an.continuous.steps, "eval")
+        body_init = self.steps(an.init.steps, "init")
+        self.out.extend(self.helpers)
+        self.start_values()
+        self.w("static void apply_aliases(ModelData *m) {")
+        self.w("    double *r = m->r; (void)r;")
+        for s, expr in an.aliases:
+            self.w(f"    r[{fm.vr_of(s)}] = {self.c(expr)};")
+        self.w("}")
+        self.w("")
+        self.w("int model_eval(ModelData *m) {")
+        self.w("    double *r = m->r; double *pre = m->pre; (void)r; (void)pre;")
+        self.out.extend(body_eval)
+        self.w("    apply_aliases(m);")
+        self.w("    return 0;")
+        self.w("}")
+        self.w("")
+        self.zero_crossings()
+        self.relations_update()
+        self.initialize(init_code, body_init)
+        self.event_update()
+        return "\n".join(self.out) + "\n"
+
+    # ------------------------------------------------------------------
+    def start_values(self):
+        self.w("void model_set_start_values(ModelData *m) {")
+        self.w("    double *r = m->r;")
+        for k, val in enumerate(self.values):
+            if val != 0.0:
+                self.w(f"    r[{k}] = {repr(float(val))};")
+        self.w("}")
+        self.w("")
+
+    def steps(self, steps, tag):
+        lines = []
+        for st in steps:
+            if st.kind == "explicit":
+                v = st.unknowns[0]
+                lines.append(f"    r[{self.fm.vr_of(v)}] = {self.c(st.solution)};")
+                if self.fm.sym_info[v][0].type == "Real":
+                    lines.append(f"    if (!isfinite(r[{self.fm.vr_of(v)}])) return rt_fail(m, "
+                                 f"{_cstr('cannot evaluate ' + v.name + ' (' + _where(st) + ')')});")
+            elif st.kind == "linear":
+                J, b = st.solution
+                n = len(st.unknowns)
+                lines.append("    {")
+                lines.append(f"        double A[{n * n}], b[{n}];")
+                for i in range(n):
+                    for j in range(n):
+                        lines.append(f"        A[{i * n + j}] = {self.c(J[i, j])};")
+                    lines.append(f"        b[{i}] = {self.c(b[i])};")
+                names = ", ".join(v.name for v in st.unknowns)
+                lines.append(f"        if (rt_solve_linear({n}, A, b)) return rt_fail(m, "
+                             f"{_cstr('singular linear system for ' + names + ' (' + _where(st) + ')')});")
+                for i, v in enumerate(st.unknowns):
+                    lines.append(f"        r[{self.fm.vr_of(v)}] = b[{i}];")
+                lines.append("    }")
+            elif st.kind == "newton":
+                k = self.n_newton
+                self.n_newton += 1
+                n = len(st.unknowns)
+                fn = f"residual_{tag}_{k}"
+                h = [f"static int {fn}(void *ctx, const double *x, double *F) {{",
+                     "    ModelData *m = (ModelData *)ctx;",
+                     "    double *r = m->r; double *pre = m->pre; (void)pre;"]
+                for i, v in enumerate(st.unknowns):
+                    h.append(f"    r[{self.fm.vr_of(v)}] = x[{i}];")
+                for i, e in enumerate(st.equations):
+                    h.append(f"    F[{i}] = {self.c(e.residual)};")
+                h += ["    return 0;", "}", ""]
+                self.helpers.extend(h)
+                names = ", ".join(v.name for v in st.unknowns)
+                lines.append("    {")
+                lines.append(f"        double x[{n}];")
+                for i, v in enumerate(st.unknowns):
+                    lines.append(f"        x[{i}] = r[{self.fm.vr_of(v)}];")
+                lines.append(f"        if (rt_solve_nonlinear({n}, x, {fn}, m, 1e-10, 50)) "
+                             f"return rt_fail(m, {_cstr('no solution found for ' + names + ' (' + _where(st) + ')')});")
+                for i, v in enumerate(st.unknowns):
+                    lines.append(f"        r[{self.fm.vr_of(v)}] = x[{i}];")
+                lines.append("    }")
+            elif st.kind == "block":
+                b = st.block
+                if b.kind == "algorithm":
+                    lines.append("    {")
+                    lines.extend("    " + l for l in b.code)
+                    lines.append("    }")
+                else:
+                    fd, args, outs = b.call
+                    lines.append("    {")
+                    names = []
+                    for k, a in enumerate(args):
+                        vals = a.reshape(-1) if isinstance(a, np.ndarray) else [a]
+                        lines.append(f"        double in{k}[{max(len(vals), 1)}];")
+                        for j, x in enumerate(vals):
+                            lines.append(f"        in{k}[{j}] = {self.c(x)};")
+                        names.append(f"in{k}")
+                    outs_flat = []
+                    for k, o in enumerate(outs):
+                        vals = o.reshape(-1) if isinstance(o, np.ndarray) else [o]
+                        lines.append(f"        double out{k}[{len(vals)}];")
+                        names.append(f"out{k}")
+                        outs_flat.append(vals)
+                    lines.append(f"        if ({fd.c_name}({', '.join(names)})) return rt_fail(m, "
+                                 f"{_cstr('function ' + fd.name + ' failed')});")
+                    for k, vals in enumerate(outs_flat):
+                        for j, x in enumerate(vals):
+                            lines.append(f"        r[{self.fm.vr_of(x)}] = out{k}[{j}];")
+                    lines.append("    }")
+        return lines
+
+    def zero_crossings(self):
+        self.w("void model_zero_crossings(ModelData *m, double *z) {")
+        self.w("    double *r = m->r; double *pre = m->pre; (void)r; (void)pre; (void)z;")
+        for k, rel in enumerate(self.fm.relations):
+            if rel.time_event:
+                self.w(f"    z[{k}] = 1.0;  /* time event */")
+                continue
+            a, b = self.c(rel.lhs), self.c(rel.rhs)
+            if rel.op in (">", ">="):
+                self.w(f"    z[{k}] = ({a}) - ({b});")
+            else:
+                self.w(f"    z[{k}] = ({b}) - ({a});")
+        self.w("}")
+        self.w("")
+
+    def relations_update(self):
+        self.w("static int update_relations(ModelData *m) {")
+        self.w("    double *r = m->r; double *pre = m->pre; (void)r; (void)pre;")
+        self.w("    int changed = 0, v;")
+        for k, rel in enumerate(self.fm.relations):
+            op = rel.op
+            if rel.time_event:
+                op = {">": ">=", "<=": "<"}.get(op, op)
+            self.w(f"    v = (({self.c(rel.lhs)}) {op} ({self.c(rel.rhs)}));")
+            self.w(f"    if (v != m->rel[{k}]) {{ m->rel[{k}] = v; changed = 1; }}")
+        self.w("    (void)v;")
+        self.w("    return changed;")
+        self.w("}")
+        self.w("")
+        self.w("static int eval_consistent(ModelData *m) {")
+        self.w("    for (int it = 0; it < 20; it++) {")
+        self.w("        if (model_eval(m)) return 1;")
+        self.w("        if (!update_relations(m)) return 0;")
+        self.w("    }")
+        self.w('    return rt_fail(m, "relations did not settle at an event (chattering)");')
+        self.w("}")
+        self.w("")
+
+    def initialize(self, init_code, body_init):
+        fm = self.fm
+        self.w("int model_initialize(ModelData *m) {")
+        self.w("    double *r = m->r; double *pre = m->pre; (void)r; (void)pre;")
+        self.w("    m->initializing = 1;")
+        self.out.extend("    " + l for l in init_code)
+        # relations start from their actual values, found by evaluating twice
+        self.w("    for (int it = 0; it < 20; it++) {")
+        self.w("        if (it > 0 && !update_relations(m)) break;")
+        self.w("        {")
+        self.out.extend("    " + l for l in body_init)
+        self.w("        }")
+        self.w("    }")
+        self.w("    apply_aliases(m);")
+        for w in fm.whens:
+            if w.cond_kind == "initial":
+                self.when_body(w, "    ")
+        for w in fm.whens:
+            if w.flag is not None:
+                self.w(f"    r[{w.flag.vr}] = ({self.c(w.cond)}) ? 1.0 : 0.0;")
+        for s, (t0, dt) in enumerate(fm.samples):
+            self.w(f"    {{ double t0 = {self.c(t0)}, dt = {self.c(dt)};")
+            self.w(f"      if (!(dt > 0)) return rt_fail(m, \"sample interval must be positive\");")
+            self.w(f"      m->sample_next[{s}] = t0 >= m->time ? t0 : "
+                   f"t0 + ceil((m->time - t0) / dt - 1e-9) * dt; }}")
+        self.w("    if (model_eval(m)) return 1;")
+        self.w(f"    memcpy(pre, r, {max(fm.n_slots, 1)} * sizeof(double));")
+        self.w("    m->initializing = 0;")
+        self.w("    return 0;")
+        self.w("}")
+        self.w("")
+
+    def when_body(self, w, pad):
+        if w.code:
+            self.w(pad + "{")
+            self.out.extend(pad + l for l in w.code)
+            self.w(pad + "}")
+        if w.assigns:
+            self.w(pad + "{")
+            self.w(pad + f"    double tmp[{len(w.assigns)}];")
+            for k, (s, e) in enumerate(w.assigns):
+                self.w(pad + f"    tmp[{k}] = {self.c(e)};")
+            for k, (s, e) in enumerate(w.assigns):
+                self.w(pad + f"    r[{self.fm.vr_of(s)}] = tmp[{k}];")
+            self.w(pad + "}")
+        for s, e in w.reinits:
+            self.w(pad + f"r[{self.fm.vr_of(s)}] = {self.c(e)};")
+        if w.terminate:
+            self.w(pad + "*terminate = 1;")
+
+    def event_update(self):
+        fm = self.fm
+        n = max(fm.n_slots, 1)
+        self.w("int model_event_update(ModelData *m, int *again, int *terminate, double *next_time) {")
+        self.w("    double *r = m->r; double *pre = m->pre; (void)r; (void)pre;")
+        self.w(f"    memcpy(pre, r, {n} * sizeof(double));")
+        self.w("    *again = 0; *terminate = 0;")
+        self.w("    m->event_mode = 1;")
+        self.w("    if (eval_consistent(m)) { m->event_mode = 0; return 1; }")
+        ns = len(fm.samples)
+        if ns:
+            self.w(f"    int tick[{ns}];")
+            self.w(f"    for (int s = 0; s < {ns}; s++) tick[s] = m->time >= m->sample_next[s] - "
+                   "1e-10 * (1.0 + fabs(m->time));")
+        for w in fm.whens:
+            if w.cond_kind == "sample":
+                self.w(f"    if (tick[{w.sample}]) {{")
+                self.when_body(w, "        ")
+                self.w("    }")
+            elif w.cond_kind == "bool":
+                self.w("    {")
+                self.w(f"        int c = ({self.c(w.cond)}) ? 1 : 0;")
+                self.w(f"        int fire = c && !(pre[{w.flag.vr}] > 0.5);")
+                self.w(f"        r[{w.flag.vr}] = c;")
+                self.w("        if (fire) {")
+                self.when_body(w, "            ")
+                self.w("        }")
+                self.w("    }")
+        for s, (t0, dt) in enumerate(fm.samples):
+            self.w(f"    if (tick[{s}]) {{ double t0 = {self.c(t0)}, dt = {self.c(dt)};")
+            self.w(f"        double k = floor((m->sample_next[{s}] - t0) / dt + 0.5);")
+            self.w(f"        m->sample_next[{s}] = t0 + (k + 1.0) * dt; }}")
+        self.w("    if (eval_consistent(m)) { m->event_mode = 0; return 1; }")
+        disc = sorted({fm.vr_of(s) for s in self.an.discrete})
+        for v in fm.vars:
+            pass
+        if disc:
+            self.w(f"    static const int disc_vr[{len(disc)}] = {{{', '.join(map(str, disc))}}};")
+            self.w(f"    for (int k = 0; k < {len(disc)}; k++) if (r[disc_vr[k]] != pre[disc_vr[k]]) *again = 1;")
+        self.w("    m->event_mode = 0;")
+        self.w("    double nt = 1e300;")
+        if ns:
+            self.w(f"    for (int s = 0; s < {ns}; s++) if (m->sample_next[s] < nt) nt = m->sample_next[s];")
+        for k, rel in enumerate(fm.relations):
+            if rel.time_event:
+                other = rel.rhs if rel.lhs == TIME else rel.lhs
+                self.w(f"    {{ double te = {self.c(other)}; if (te > m->time + 1e-12 * (1.0 + fabs(m->time)) && te < nt) nt = te; }}")
+        self.w("    *next_time = nt;")
+        self.w("    return 0;")
+        self.w("}")
+
+
+def _where(st):
+    if st.equations:
+        e = st.equations[0]
+        return f"{e.file.rsplit('/', 1)[-1]}:{e.line}"
+    return ""
+
+
+def generate_c(fm, an, identifier, guid, values, init_code):
+    return CodeGen(fm, an, identifier, guid, values).generate(init_code)

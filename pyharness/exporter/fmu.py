@@ -1,0 +1,383 @@
+"""From a flat, analysed model to a validated FMI 2.0 FMU (ME + CS in one)."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+import uuid
+import zipfile
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+import sympy as sp
+
+from . import ast as A
+from .codegen import generate_c
+from .errors import CompilerFailure, ModelError, ValidationFailure
+from .evaluator import Evaluator
+from .flatten import FlatModel, flatten
+from .library import Library
+from .structure import analyse
+
+__all__ = ["build_fmu", "sanitize_identifier", "RUNTIME_DIR", "fmi_headers_dir", "TOOL_NAME"]
+
+RUNTIME_DIR = Path(__file__).with_name("runtime")
+RUNTIME_SOURCES = ["fmi2_runtime.c", "integrator.c", "linalg.c"]
+TOOL_NAME = "pyharness builtin exporter"
+
+
+def fmi_headers_dir() -> Path:
+    import fmpy
+    return Path(fmpy.__file__).with_name("c-code")
+
+
+def sanitize_identifier(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_]", "_", name)
+
+
+class _Var:
+    def __init__(self, name, vr, type_, causality, variability, initial=None, start=None,
+                 description="", unit=None, derivative_of=None, min_=None, max_=None,
+                 nominal=None):
+        self.__dict__.update(locals())
+        del self.__dict__["self"]
+
+
+def _literal(ev, src):
+    """Numeric value of an attribute/binding if it is a literal (no symbols), else None."""
+    expr, ctx = src
+    try:
+        val = ev.value(expr, ctx)
+    except ModelError:
+        raise
+    vals = val.reshape(-1) if isinstance(val, np.ndarray) else [val]
+    out = []
+    for x in vals:
+        x = sp.sympify(x)
+        if x in (sp.true, sp.false):
+            out.append(1.0 if x == sp.true else 0.0)
+        elif x.free_symbols:
+            return None, val
+        else:
+            out.append(float(x))
+    return out, val
+
+
+def _attr_text(v, name):
+    src = v.attrs.get(name)
+    if src is None:
+        return None
+    e = src[0]
+    if isinstance(e, A.Str):
+        return e.value
+    return None
+
+
+def prepare(fm: FlatModel, fl):
+    """Start values, variable table and initialization code."""
+    ev = Evaluator(fl)
+    values = [0.0] * max(fm.n_slots, 1)
+    init_code = []
+    calc = {}       # vr -> (var, expr array) for calculated parameters / start expressions
+    table = []
+    an_states = set()
+    return ev, values, init_code, calc, table
+
+
+def build_model(lib: Library, model: str, out_dir, identifier=None, keep_sources=None,
+                validate=True, log=None):
+    """Flatten, analyse, generate, compile, package and validate one model."""
+    fl_obj = __import__("pyharness.exporter.flatten", fromlist=["Flattener"]).Flattener(lib, model)
+    fm = fl_obj.run()
+    an = analyse(fm)
+    identifier = identifier or sanitize_identifier(model)
+    ev = Evaluator(fl_obj)
+    values = [0.0] * max(fm.n_slots, 1)
+    init_lines = []
+    state_set = set(an.states)
+    deriv_index = {d: s for s, d in zip(an.states, an.derivatives)}
+    pinfo = {}          # vr -> (causality, variability, initial, start)
+
+    # parameters: literal bindings are tunable, others are calculated in order
+    params = [v for v in fm.vars if v.variability in ("parameter", "constant")]
+    pending = []
+    for v in params:
+        src = v.binding or v.attrs.get("start")
+        if src is None:
+            lit, val = [0.0] * v.size, None
+        else:
+            lit, val = _literal(ev, src)
+        if lit is not None:
+            for k, x in enumerate(lit):
+                values[v.vr + k] = x
+            caus = "parameter" if v.variability == "parameter" else "local"
+            var_ = "fixed" if v.variability == "parameter" else "constant"
+            if v.variability == "parameter" and not v.top_level and v.binding is not None and False:
+                caus = "parameter"
+            for k in range(v.size):
+                pinfo[v.vr + k] = (caus, var_, "exact", lit[k])
+        else:
+            arr = val.reshape(-1) if isinstance(val, np.ndarray) else [val]
+            pending.append((v, [sp.sympify(x) for x in arr]))
+            if v.attrs.get("start") is not None and v.binding is not None:
+                lit2, _ = _literal(ev, v.attrs["start"])
+                if lit2:
+                    for k, x in enumerate(lit2):
+                        values[v.vr + k] = x
+            for k in range(v.size):
+                pinfo[v.vr + k] = ("calculatedParameter" if v.variability == "parameter"
+                                   else "local", "fixed" if v.variability == "parameter"
+                                   else "constant", "calculated", None)
+    # order calculated parameters by dependency
+    done = {s for v in params for s in v.symbols.reshape(-1)} - \
+           {s for v, _ in pending for s in v.symbols.reshape(-1)}
+    order = []
+    remaining = list(pending)
+    while remaining:
+        progress = False
+        for item in list(remaining):
+            v, exprs = item
+            deps = set().union(*[e.free_symbols for e in exprs]) if exprs else set()
+            deps = {d for d in deps if d in fm.sym_info}
+            if deps <= done:
+                order.append(item)
+                done |= set(v.symbols.reshape(-1))
+                remaining.remove(item)
+                progress = True
+        if not progress:
+            bad = remaining[0][0]
+            raise ModelError(f"parameter {bad.name} depends on itself or on a variable that "
+                             "is not a parameter", bad.file, bad.line)
+    for v, exprs in order:
+        for k, e in enumerate(exprs):
+            init_lines.append(f"r[{v.vr + k}] = {ev.printer.c(e)};")
+    # start values of the other variables
+    for v in fm.vars:
+        if v.variability in ("parameter", "constant"):
+            continue
+        src = v.attrs.get("start")
+        if src is None:
+            continue
+        lit, val = _literal(ev, src)
+        if lit is not None:
+            for k, x in enumerate(lit):
+                values[v.vr + k] = x
+        else:
+            arr = val.reshape(-1) if isinstance(val, np.ndarray) else [val]
+            for k, e in enumerate(arr):
+                init_lines.append(f"r[{v.vr + k}] = {ev.printer.c(sp.sympify(e))};")
+            v.calc_start = True
+    guid_src = f"{model}|{fm.n_slots}|{len(an.states)}|{[v.name for v in fm.vars]}"
+    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, guid_src + str(values))) + "}"
+    c_text = generate_c(fm, an, identifier, guid, values, init_lines)
+    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, c_text)) + "}"
+    c_text = c_text.replace(_guid_line_marker(c_text), f'const char *model_guid = "{guid}";')
+    xml = model_description(fm, an, identifier, guid, values, pinfo, deriv_index, state_set)
+    return fm, an, identifier, guid, c_text, xml
+
+
+def _guid_line_marker(c_text):
+    for line in c_text.splitlines():
+        if line.startswith("const char *model_guid"):
+            return line
+    raise AssertionError("generated code lacks a GUID line")
+
+
+def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, state_set):
+    rows = []
+    index = {}
+    units = set()
+    disc = an.discrete
+    alias_set = {s for s, _ in an.aliases}
+    for v in fm.vars:
+        if v.hidden and not any(s in deriv_index for s in v.symbols.reshape(-1)):
+            continue
+        if v.type == "String":
+            continue
+        unit = _attr_text(v, "unit") if not v.name.startswith("der(") else None
+        if v.name.startswith("der(") and getattr(v, "der_unit", None) is not None:
+            base = v.der_unit[0].value if isinstance(v.der_unit[0], A.Str) else None
+            unit = f"{base}/s" if base and base != "1" else ("1/s" if base else None)
+        for k, (name, s) in enumerate(zip(v.element_names(), v.symbols.reshape(-1))):
+            vr = v.vr + k
+            start = None
+            deriv_of = None
+            if vr in pinfo:
+                caus, var_, initial, start = pinfo[vr]
+            elif v.causality == "input" and v.top_level:
+                caus, var_, initial = "input", ("continuous" if v.type == "Real" and
+                                                s not in disc else "discrete"), None
+                start = values[vr]
+            else:
+                caus = "output" if (v.causality == "output" and v.top_level) else "local"
+                var_ = "discrete" if (s in disc or v.type != "Real") else "continuous"
+                if s in state_set:
+                    initial = "calculated" if getattr(v, "calc_start", False) else "exact"
+                    start = None if initial == "calculated" else values[vr]
+                elif s in disc:
+                    initial = "calculated" if getattr(v, "calc_start", False) else "exact"
+                    start = None if initial == "calculated" else values[vr]
+                else:
+                    initial = "calculated"
+                if s in deriv_index:
+                    deriv_of = deriv_index[s]
+            index[s] = len(rows) + 1
+            rows.append(_Var(name, vr, v.type, caus, var_, initial, start, v.description, unit,
+                             deriv_of, _attr_text(v, "min"), _attr_text(v, "max")))
+            if unit:
+                units.add(unit)
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             f'<fmiModelDescription fmiVersion="2.0" modelName={quoteattr(fm.name)} '
+             f'guid={quoteattr(guid)} description={quoteattr(fm.description)} '
+             f'generationTool={quoteattr(TOOL_NAME)} variableNamingConvention="structured" '
+             f'numberOfEventIndicators="{len(fm.relations)}">',
+             f'  <ModelExchange modelIdentifier="{identifier}" '
+             'canNotUseMemoryManagementFunctions="false" canGetAndSetFMUstate="false" '
+             'canSerializeFMUstate="false" providesDirectionalDerivative="false">',
+             '    <SourceFiles>',
+             *[f'      <File name="{n}"/>' for n in ["model.c"] + RUNTIME_SOURCES],
+             '    </SourceFiles>',
+             '  </ModelExchange>',
+             f'  <CoSimulation modelIdentifier="{identifier}" '
+             'canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" '
+             'maxOutputDerivativeOrder="0" canRunAsynchronuously="false" '
+             'canNotUseMemoryManagementFunctions="false" canGetAndSetFMUstate="false" '
+             'canSerializeFMUstate="false" providesDirectionalDerivative="false">',
+             '    <SourceFiles>',
+             *[f'      <File name="{n}"/>' for n in ["model.c"] + RUNTIME_SOURCES],
+             '    </SourceFiles>',
+             '  </CoSimulation>']
+    if units:
+        lines.append("  <UnitDefinitions>")
+        lines += [f"    <Unit name={quoteattr(u)}/>" for u in sorted(units)]
+        lines.append("  </UnitDefinitions>")
+    exp = fm.experiment
+    attrs = f'startTime="{exp.get("StartTime", 0.0)!r}" stopTime="{exp.get("StopTime", 1.0)!r}"'
+    attrs += f' tolerance="{exp.get("Tolerance", 1e-6)!r}"'
+    if "Interval" in exp:
+        attrs += f' stepSize="{exp["Interval"]!r}"'
+    lines.append(f"  <DefaultExperiment {attrs}/>")
+    lines.append("  <ModelVariables>")
+    for row in rows:
+        a = (f'name={quoteattr(row.name)} valueReference="{row.vr}" '
+             f'description={quoteattr(row.description)} '
+             f'causality="{row.causality}" variability="{row.variability}"')
+        if row.initial is not None and row.causality not in ("input",):
+            a += f' initial="{row.initial}"'
+        t = ""
+        if row.start is not None:
+            if row.type_ == "Boolean":
+                t += f' start="{"true" if row.start else "false"}"'
+            elif row.type_ == "Integer":
+                t += f' start="{int(row.start)}"'
+            else:
+                t += f' start="{float(row.start)!r}"'
+        if row.unit and row.type_ == "Real":
+            t += f" unit={quoteattr(row.unit)}"
+        if row.derivative_of is not None:
+            t += f' derivative="{index[row.derivative_of]}"'
+        lines.append(f"    <ScalarVariable {a}><{row.type_}{t}/></ScalarVariable>")
+    lines.append("  </ModelVariables>")
+    outputs = [r for r in rows if r.causality == "output"]
+    derivs = [r for r in rows if r.derivative_of is not None]
+    init_unknowns = set()
+    for r in rows:
+        if r.causality == "output" or r.causality == "calculatedParameter":
+            init_unknowns.add(index_of(rows, r))
+        if r.derivative_of is not None:
+            init_unknowns.add(index_of(rows, r))
+            st = rows[index[r.derivative_of] - 1]
+            if st.initial in ("approx", "calculated"):
+                init_unknowns.add(index[r.derivative_of])
+    lines.append("  <ModelStructure>")
+    lines.append("    <Outputs>")
+    lines += [f'      <Unknown index="{index_of(rows, r)}"/>' for r in outputs]
+    lines.append("    </Outputs>")
+    lines.append("    <Derivatives>")
+    lines += [f'      <Unknown index="{index_of(rows, r)}"/>' for r in derivs]
+    lines.append("    </Derivatives>")
+    lines.append("    <InitialUnknowns>")
+    lines += [f'      <Unknown index="{i}"/>' for i in sorted(init_unknowns)]
+    lines.append("    </InitialUnknowns>")
+    lines.append("  </ModelStructure>")
+    lines.append("</fmiModelDescription>")
+    return "\n".join(lines) + "\n"
+
+
+def index_of(rows, r):
+    return rows.index(r) + 1
+
+
+def compile_shared(c_path: Path, out_so: Path, cc=None):
+    cc = cc or os.environ.get("CC", "gcc")
+    cmd = [cc, "-shared", "-fPIC", "-O2", "-Wall", "-Werror", "-Wno-unused-but-set-variable",
+           "-Wno-unused-variable", "-Wno-unused-function",
+           f"-I{fmi_headers_dir()}", f"-I{RUNTIME_DIR}", str(c_path),
+           *[str(RUNTIME_DIR / s) for s in RUNTIME_SOURCES], "-lm", "-o", str(out_so)]
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+    except FileNotFoundError:
+        raise CompilerFailure(c_path, f"C compiler '{cc}' not found")
+    if proc.returncode != 0:
+        raise CompilerFailure(c_path, proc.stderr.strip() or proc.stdout.strip())
+
+
+def build_fmu(mo_file, model, out_dir, identifier=None, validate=True, work_dir=None,
+              extra_paths=()):
+    """Export ``model`` defined in (or reachable from) ``mo_file`` as ``out_dir/<id>.fmu``.
+
+    Parameters
+    ----------
+    mo_file : path
+        A ``.mo`` file; when it lies inside a package directory the whole package is loaded.
+    model : str
+        Full class name, e.g. ``ArmTracking.Scenarios.MotorStep``.
+    out_dir : path
+        Directory for the FMU.
+    identifier : str, optional
+        FMI model identifier; defaults to the class name with dots as underscores.
+    validate : bool
+        Run fmpy's validator on the result and raise :class:`ValidationFailure` on problems.
+
+    Returns
+    -------
+    pathlib.Path
+        The FMU written.
+    """
+    lib = Library()
+    lib.load(mo_file)
+    for p in extra_paths:
+        lib.load(p)
+    fm, an, ident, guid, c_text, xml = build_model(lib, model, out_dir, identifier)
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    work = Path(work_dir) if work_dir else out_dir / ".build" / ident
+    if work.exists():
+        shutil.rmtree(work)
+    (work / "sources").mkdir(parents=True)
+    (work / "binaries" / "linux64").mkdir(parents=True)
+    c_path = work / "sources" / "model.c"
+    c_path.write_text(c_text)
+    for s in RUNTIME_SOURCES + ["model_interface.h", "integrator.h"]:
+        shutil.copy(RUNTIME_DIR / s, work / "sources" / s)
+    (work / "modelDescription.xml").write_text(xml)
+    compile_shared(c_path, work / "binaries" / "linux64" / f"{ident}.so")
+    fmu_path = out_dir / f"{ident}.fmu"
+    tmp = fmu_path.with_suffix(".fmu.tmp")
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+        for p in sorted(work.rglob("*")):
+            if p.is_file():
+                z.write(p, p.relative_to(work).as_posix())
+    if validate:
+        from fmpy.validation import validate_fmu
+        problems = validate_fmu(str(tmp))
+        if problems:
+            tmp.unlink()
+            raise ValidationFailure(fmu_path, problems)
+    os.replace(tmp, fmu_path)
+    return fmu_path

@@ -1,0 +1,565 @@
+"""Structural analysis: aliases, index reduction, matching and sorting.
+
+From the flat equations this module decides which variables are states,
+reduces the index where constraints tie states together (Pantelides'
+algorithm, then Mattsson–Söderlind dummy derivatives), matches every
+equation to the unknown it determines and sorts the system into strongly
+connected blocks (Tarjan), each solved explicitly, as a linear system, or by
+Newton's method at run time.
+"""
+
+from __future__ import annotations
+
+import random
+import sys
+from dataclasses import dataclass, field
+
+import numpy as np
+import sympy as sp
+
+from .errors import ModelError, UnsupportedConstruct
+from .flatten import TIME, Block, Equation, FlatModel, FlatVar
+
+__all__ = ["analyse", "System", "SolveStep"]
+
+
+@dataclass
+class SolveStep:
+    kind: str                 # explicit | linear | newton | block
+    unknowns: list
+    equations: list = field(default_factory=list)
+    solution: object = None   # explicit: expression
+    block: object = None
+
+
+@dataclass
+class System:
+    steps: list
+    unknowns: list
+    states: list
+    derivatives: list
+
+
+@dataclass
+class Analysis:
+    continuous: System
+    init: System
+    aliases: list             # (eliminated symbol, sign, kept symbol)
+    states: list
+    derivatives: list
+    discrete: set
+    n_differentiated: int = 0
+    dummies: list = field(default_factory=list)
+
+
+def _moving(fm, s):
+    if s in fm.der_of:
+        return False
+    if s in fm.sym_info:
+        v, _ = fm.sym_info[s]
+        return v.variability == "continuous" and not (v.causality == "input" and v.top_level)
+    return False
+
+
+def classify(fm: FlatModel):
+    """Variables assigned in when-clauses are discrete."""
+    discrete = set()
+    for w in fm.whens:
+        for s in w.writes:
+            discrete.add(s)
+    for s in list(discrete):
+        v, _ = fm.sym_info[s]
+        if v.variability == "continuous":
+            v.variability = "discrete"
+    for v in fm.vars:
+        if v.variability == "discrete":
+            discrete.update(v.symbols.reshape(-1))
+    return discrete
+
+
+# ================================================================ aliases
+def eliminate_aliases(fm, eqs, protected):
+    """Remove ``a = b`` and ``a = -b`` between continuous unknowns."""
+    subs, aliases, kept_eqs = {}, [], []
+
+    def rep(s):
+        sign = 1
+        while s in subs:
+            sg, s = subs[s]
+            sign *= sg
+        return sign, s
+
+    def score(s):
+        v, _ = fm.sym_info[s]
+        # keep top-level variables and states under their own name
+        return (v.top_level, s in fm.der_syms, s in protected, -v.vr)
+
+    for eq in eqs:
+        r = sp.expand(eq.residual) if isinstance(eq.residual, sp.Add) else eq.residual
+        pair = None
+        if isinstance(r, sp.Add) and len(r.args) == 2:
+            a, b = r.args
+            ca, sa = a.as_coeff_Mul()
+            cb, sb = b.as_coeff_Mul()
+            if (sa in fm.sym_info and sb in fm.sym_info and abs(ca) == 1 and abs(cb) == 1
+                    and _moving(fm, sa) and _moving(fm, sb)
+                    and fm.sym_info[sa][0].type == "Real" and fm.sym_info[sb][0].type == "Real"):
+                pair = (sa, sb, -int(ca) * int(cb))
+        if pair is None:
+            kept_eqs.append(eq)
+            continue
+        sa, sb, sign = pair      # sa = sign * sb
+        ga, ra = rep(sa)
+        gb, rb = rep(sb)
+        if ra == rb:
+            if ga == sign * gb:
+                continue          # redundant alias already known
+            kept_eqs.append(eq)
+            continue
+        # ra = ga*sa ... sa = sign*sb  =>  ra = ga*sign*gb*rb
+        s_total = ga * sign * gb
+        if ra in protected and rb in protected:
+            kept_eqs.append(eq)
+            continue
+        elim, keep = (ra, rb) if score(ra) < score(rb) or rb in protected else (rb, ra)
+        if elim in protected:
+            elim, keep = keep, elim
+        if elim in fm.der_syms and keep not in fm.der_syms and keep in protected:
+            kept_eqs.append(eq)
+            continue
+        subs[elim] = (s_total, keep)
+    mapping = {}
+    for s in subs:
+        g, k = rep(s)
+        mapping[s] = g * k
+        aliases.append((s, g * k))
+    # der(a) of an eliminated a is the derivative of what it is an alias of
+    for s, expr in list(aliases):
+        if s in fm.der_syms:
+            g, k = rep(s)
+            mapping[fm.der_syms[s]] = g * fm.der(k)
+            aliases.append((fm.der_syms[s], g * fm.der(k)))
+    out = []
+    for eq in kept_eqs:
+        e = Equation(eq.lhs.xreplace(mapping), eq.rhs.xreplace(mapping), eq.file, eq.line,
+                     explicit=eq.explicit if eq.explicit not in mapping else None,
+                     label=eq.label)
+        out.append(e)
+    return out, aliases, mapping
+
+
+# ============================================================== matching
+def _augment(i, adj, match_v, colored_e, colored_v, active):
+    colored_e.add(i)
+    for v in adj(i):
+        if active(v) and v not in match_v:
+            match_v[v] = i
+            return True
+    for v in adj(i):
+        if active(v) and v not in colored_v:
+            colored_v.add(v)
+            if _augment(match_v[v], adj, match_v, colored_e, colored_v, active):
+                match_v[v] = i
+                return True
+    return False
+
+
+def max_matching(n_eq, adj, active=lambda v: True):
+    match_v = {}
+    sys.setrecursionlimit(max(10000, sys.getrecursionlimit()))
+    for i in range(n_eq):
+        _augment(i, adj, match_v, set(), set(), active)
+    return match_v
+
+
+def tarjan(nodes, succ):
+    index, low, stack, on, out = {}, {}, [], set(), []
+    counter = [0]
+
+    def strong(v):
+        index[v] = low[v] = counter[0]
+        counter[0] += 1
+        stack.append(v)
+        on.add(v)
+        for w in succ(v):
+            if w not in index:
+                strong(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            out.append(comp)
+
+    for v in nodes:
+        if v not in index:
+            strong(v)
+    return out          # dependencies first
+
+
+# ====================================================== the analysed system
+class Analyser:
+    def __init__(self, fm: FlatModel):
+        self.fm = fm
+        self.discrete = classify(fm)
+
+    def rel_deps(self, expr):
+        """Symbols hidden behind relation symbols used by expr."""
+        out = set()
+        for s in expr.free_symbols:
+            if s.name.startswith("REL") and s.name[3:].isdigit():
+                rel = self.fm.relations[int(s.name[3:])]
+                out |= sp.sympify(rel.lhs).free_symbols | sp.sympify(rel.rhs).free_symbols
+        return out
+
+    def run(self) -> Analysis:
+        fm = self.fm
+        protected = set()
+        for b in fm.blocks:
+            protected |= set(b.reads) | set(b.writes)
+        for w in fm.whens:
+            for _, e in w.assigns:
+                protected |= e.free_symbols
+            protected |= {s for s in fm.sym_info}  if w.code else set()
+            if w.cond is not None:
+                protected |= w.cond.free_symbols
+        for rel in fm.relations:
+            protected |= sp.sympify(rel.lhs).free_symbols | sp.sympify(rel.rhs).free_symbols
+        for eq in fm.initial_equations:
+            protected |= eq.residual.free_symbols
+        eqs, aliases, mapping = eliminate_aliases(fm, fm.equations, protected)
+        self.aliases = aliases
+        alias_set = set(mapping)
+        # unknowns: continuous variables that are not aliases, inputs or states-to-be
+        cont = [s for v in fm.vars if v.variability == "continuous"
+                and not (v.causality == "input" and v.top_level)
+                for s in v.symbols.reshape(-1) if s not in alias_set]
+        cont_set = set(cont)
+        # Pantelides over equations + block slots
+        self.eqs = list(eqs)
+        self.slots = []          # (block, k)
+        for b in fm.blocks:
+            for k, w in enumerate(b.writes):
+                self.slots.append((b, k))
+        n_orig = len(self.eqs)
+        self.parent = {}          # eq index -> index of the equation it derives from
+        self.deriv_eq = {}
+        self.var_deriv = {}       # symbol -> derivative symbol present in the system
+        for s in cont:
+            if s in fm.der_syms and fm.der_syms[s] in cont_set:
+                self.var_deriv[s] = fm.der_syms[s]
+        self.vars = set(cont)
+        self.inc = [self.incidence(e.residual) for e in self.eqs]
+        nodes = list(range(n_orig)) + [("slot", k) for k in range(len(self.slots))]
+        n_nodes = len(nodes)
+        unknown_count = sum(1 for s in self.vars if s not in self.var_deriv)
+        if unknown_count != n_nodes:
+            self.report_count(n_nodes, unknown_count)
+        match_v = {}
+        for i in nodes:
+            depth = 0
+            while True:
+                ce, cv = set(), set()
+                if _augment(i, self.adj, match_v, ce, cv, self.active):
+                    break
+                depth += 1
+                if depth > 6:
+                    self.singular(i, ce, cv)
+                for v in cv:
+                    if v not in self.var_deriv:
+                        d = fm.der(v)
+                        self.var_deriv[v] = d
+                        self.vars.add(d)
+                        fm.sym_info[d][0].variability = "continuous"
+                for e in ce:
+                    if isinstance(e, tuple):
+                        raise UnsupportedConstruct(
+                            "index reduction through an algorithm section or function call",
+                            fm.file, 0)
+                    self.differentiate(e)
+                for v in cv:
+                    match_v[self.var_deriv[v]] = self.deriv_eq[match_v[v]]
+                i = self.deriv_eq[i]
+        states, dummies = self.dummy_derivatives()
+        self.dummies = dummies
+        unknowns = [s for s in self.vars if s not in states]
+        state_list = sorted(states, key=fm.vr_of)
+        deriv_list = [self.var_deriv[s] for s in state_list]
+        for d in deriv_list:
+            v, _ = fm.sym_info[d]
+            v.hidden = False
+        steps = self.sort_and_solve(list(range(len(self.eqs))), unknowns, known=set(states))
+        continuous = System(steps, unknowns, state_list, deriv_list)
+        init = self.initial_system(unknowns, state_list)
+        return Analysis(continuous, init, aliases, state_list, deriv_list, self.discrete,
+                        len(self.parent), dummies)
+
+    # ------------------------------------------------------------ helpers
+    def incidence(self, expr):
+        return {s for s in expr.free_symbols if s in self.vars}
+
+    def node_vars(self, i):
+        if not isinstance(i, tuple):
+            return self.inc[i]
+        b, _ = self.slots[i[1]]
+        return set(b.writes)
+
+    def adj(self, i):
+        if not isinstance(i, tuple):
+            return sorted(self.inc[i], key=lambda s: s.name)
+        b, _ = self.slots[i[1]]
+        return list(b.writes)
+
+    def active(self, v):
+        return v not in self.var_deriv
+
+    def differentiate(self, e):
+        eq = self.eqs[e]
+        r = eq.residual
+        d = sp.diff(r, TIME)
+        for s in r.free_symbols:
+            if s in self.vars:
+                if s not in self.var_deriv:
+                    dv = self.fm.der(s)
+                    self.var_deriv[s] = dv
+                    self.vars.add(dv)
+                d += sp.diff(r, s) * self.var_deriv[s]
+        new = Equation(d, sp.Integer(0), eq.file, eq.line, label=f"d/dt of {eq.label or 'eq'}")
+        self.eqs.append(new)
+        self.inc.append(self.incidence(d))
+        idx = len(self.eqs) - 1
+        self.parent[idx] = e
+        self.deriv_eq[e] = idx
+        # the matching treats nodes >= len(eqs) as block slots: keep slots after equations
+        return idx
+
+    def report_count(self, n_eq, n_unknown):
+        raise ModelError(f"the model has {n_eq} equations for {n_unknown} unknowns "
+                         f"({'too many equations' if n_eq > n_unknown else 'missing equations'}"
+                         "); check unconnected inputs and over-specified connections",
+                         self.fm.file, 0)
+
+    def singular(self, i, ce, cv):
+        names = sorted({s.name for e in ce for s in self.node_vars(e)})[:12]
+        raise ModelError("structurally singular system: equations "
+                         + ", ".join(f"{self.eqs[e].file.rsplit('/', 1)[-1]}:{self.eqs[e].line}"
+                                     for e in ce if not isinstance(e, tuple))
+                         + f" cannot all be solved (they involve {', '.join(names)})",
+                         self.fm.file, 0)
+
+    # ---------------------------------------------------------- dummy derivatives
+    def dummy_derivatives(self):
+        fm = self.fm
+        dummies = set()
+        highest = [e for e in range(len(self.eqs)) if e in self.parent and e not in self.deriv_eq]
+        H = highest
+        cand = None
+        while H:
+            rows = [self.eqs[e].residual for e in H]
+            if cand is None:
+                zs = sorted({s for e in H for s in self.inc[e]
+                             if s in fm.der_of and s not in self.var_deriv},
+                            key=self.priority)
+            else:
+                zs = sorted(cand, key=self.priority)
+            chosen = self.select_columns(rows, zs, len(H))
+            dummies |= set(chosen)
+            cand = [fm.der_of[z] for z in chosen if z in fm.der_of and fm.der_of[z] in self.vars]
+            H = [self.parent[e] for e in H if self.parent[e] in self.parent]
+        states = set()
+        for s, d in self.var_deriv.items():
+            if d not in dummies:
+                states.add(s)
+        return states, dummies
+
+    def priority(self, z):
+        """Order in which derivative columns are demoted to dummies."""
+        base = self.fm.der_of.get(z, z)
+        while base in self.fm.der_of:
+            base = self.fm.der_of[base]
+        v, _ = self.fm.sym_info[base]
+        ss = v.attrs.get("stateSelect")
+        pref = 1
+        if ss is not None:
+            text = getattr(ss[0], "dotted", "")
+            pref = {"never": -1, "avoid": 0, "default": 1, "prefer": 2, "always": 3}.get(
+                text.rsplit(".", 1)[-1], 1)
+        return (pref, -v.vr)
+
+    def select_columns(self, rows, zs, n):
+        if len(zs) < n:
+            raise ModelError("index reduction failed: not enough derivatives to select "
+                             "dummy derivatives", self.fm.file, 0)
+        J = sp.Matrix([[sp.diff(r, z) for z in zs] for r in rows])
+        rng = random.Random(1)
+        syms = sorted(J.free_symbols, key=lambda s: s.name)
+        vals = {s: rng.uniform(0.3, 1.7) for s in syms}
+        Jn = np.array(J.xreplace(vals).evalf(), dtype=float) if syms else np.array(J, dtype=float)
+        chosen, cols = [], []
+        for k, z in enumerate(zs):
+            trial = cols + [k]
+            if np.linalg.matrix_rank(Jn[:, trial], tol=1e-9) == len(trial):
+                cols.append(k)
+                chosen.append(z)
+                if len(cols) == n:
+                    break
+        if len(cols) < n:
+            raise ModelError("index reduction failed: constraint equations are singular",
+                             self.fm.file, 0)
+        return chosen
+
+    # ---------------------------------------------------------- sorting
+    def sort_and_solve(self, eq_ids, unknowns, known, extra_eqs=()):
+        fm = self.fm
+        eqs = [self.eqs[i] for i in eq_ids] + list(extra_eqs)
+        unk = set(unknowns)
+        inc = [{s for s in e.residual.free_symbols if s in unk} for e in eqs]
+        slots = [(b, k) for b in fm.blocks for k in range(len(b.writes))]
+        n = len(eqs) + len(slots)
+
+        def adj(i):
+            if i < len(eqs):
+                return sorted(inc[i], key=lambda s: s.name)
+            return list(slots[i - len(eqs)][0].writes)
+
+        if n != len(unk):
+            raise ModelError(f"the model has {n} equations for {len(unk)} unknowns "
+                             f"({'too many equations' if n > len(unk) else 'missing equations'})",
+                             fm.file, 0)
+        match_v = max_matching(n, adj)
+        if len(match_v) != n:
+            matched = set(match_v.values())
+            bad = [eqs[i] for i in range(len(eqs)) if i not in matched][:5]
+            free = [s.name for s in unk if s not in match_v][:8]
+            raise ModelError("the system is structurally singular: "
+                             + ", ".join(f"{e.file.rsplit('/', 1)[-1]}:{e.line}" for e in bad)
+                             + f" cannot be matched; undetermined: {', '.join(free)}",
+                             fm.file, 0)
+        eq_var = {i: v for v, i in match_v.items()}
+        # nodes: equations; each block is one node
+        node_of = {}
+        nodes = []
+        for i in range(len(eqs)):
+            node_of[i] = ("eq", i)
+            nodes.append(("eq", i))
+        for b in fm.blocks:
+            nodes.append(("blk", id(b)))
+        blk_by_id = {id(b): b for b in fm.blocks}
+        producer = {}
+        for v, i in match_v.items():
+            producer[v] = ("eq", i) if i < len(eqs) else ("blk", id(slots[i - len(eqs)][0]))
+
+        def deps(node):
+            kind, key = node
+            if kind == "eq":
+                e = eqs[key]
+                syms = e.residual.free_symbols | self.rel_deps(e.residual)
+            else:
+                b = blk_by_id[key]
+                syms = set(b.reads) | self.rel_deps_block(b)
+            out = []
+            for s in syms:
+                p = producer.get(s)
+                if p is not None and p != node:
+                    out.append(p)
+            return out
+
+        comps = tarjan(nodes, deps)
+        steps = []
+        for comp in comps:
+            if any(k == "blk" for k, _ in comp):
+                if len(comp) > 1:
+                    b = blk_by_id[[key for k, key in comp if k == "blk"][0]]
+                    raise UnsupportedConstruct("algebraic loop through an algorithm section or "
+                                               "function call", b.file, b.line)
+                b = blk_by_id[comp[0][1]]
+                steps.append(SolveStep("block", list(b.writes), block=b))
+                continue
+            ids = [key for _, key in comp]
+            vs = [eq_var[i] for i in ids]
+            steps.append(self.solve_step([eqs[i] for i in ids], vs))
+        return steps
+
+    def rel_deps_block(self, b):
+        out = set()
+        for line in b.code:
+            pass
+        return out
+
+    def solve_step(self, eqs, vs):
+        fm = self.fm
+        if len(eqs) == 1:
+            e, v = eqs[0], vs[0]
+            var, _ = fm.sym_info[v]
+            if e.explicit == v and v not in e.rhs.free_symbols:
+                return SolveStep("explicit", [v], [e], solution=e.rhs)
+            if var.type != "Real":
+                raise ModelError(f"{var.type} variable {var.name} must be given by an equation "
+                                 f"'{var.name} = ...'", e.file, e.line)
+            r = e.residual
+            d = sp.diff(r, v)
+            if v not in d.free_symbols and d != 0:
+                sol = -r.xreplace({v: sp.Integer(0)}) / d
+                return SolveStep("explicit", [v], [e], solution=sol)
+            return SolveStep("newton", [v], [e])
+        F = [e.residual for e in eqs]
+        J = sp.Matrix([[sp.diff(f, v) for v in vs] for f in F])
+        if not (J.free_symbols & set(vs)):
+            zero = {v: sp.Integer(0) for v in vs}
+            b = [-f.xreplace(zero) for f in F]
+            return SolveStep("linear", vs, eqs, solution=(J, b))
+        return SolveStep("newton", vs, eqs)
+
+    # ---------------------------------------------------------- initialization
+    def initial_system(self, unknowns, states):
+        fm = self.fm
+        init_eqs = []
+        mapping = dict(self.aliases)
+        for e in fm.initial_equations:
+            init_eqs.append(Equation(e.lhs.xreplace(mapping), e.rhs.xreplace(mapping), e.file,
+                                     e.line, explicit=e.explicit))
+        if not init_eqs:
+            steps = self.sort_and_solve(list(range(len(self.eqs))), unknowns, set(states))
+            return System(steps, unknowns, states, [])
+        # free the states the initial equations determine, keep the others at start
+        cand = [s for s in states if not self.fixed(s)]
+        all_unk = list(unknowns) + cand
+        unk = set(all_unk)
+        eqs = self.eqs + init_eqs
+        inc = [{s for s in e.residual.free_symbols if s in unk} for e in eqs]
+        slots = [(b, k) for b in fm.blocks for k in range(len(b.writes))]
+        n = len(eqs) + len(slots)
+
+        def adj(i):
+            if i < len(eqs):
+                return sorted(inc[i], key=lambda s: (s in set(cand), s.name))
+            return list(slots[i - len(eqs)][0].writes)
+
+        match_v = max_matching(n, adj)
+        if len(match_v) != n:
+            raise ModelError("initial equations cannot be solved: they are more than the "
+                             "free states can satisfy, or they contradict the model",
+                             fm.file, fm.initial_equations[0].line)
+        freed = [s for s in cand if s in match_v]
+        fixed = [s for s in states if s not in freed]
+        steps = self.sort_and_solve(list(range(len(self.eqs))), list(unknowns) + freed,
+                                    set(fixed), extra_eqs=init_eqs)
+        return System(steps, list(unknowns) + freed, fixed, [])
+
+    def fixed(self, s):
+        v, _ = self.fm.sym_info[s]
+        f = v.attrs.get("fixed")
+        if f is None:
+            return False
+        from .ast import Bool
+        return isinstance(f[0], Bool) and f[0].value
+
+
+def analyse(fm: FlatModel) -> Analysis:
+    return Analyser(fm).run()
