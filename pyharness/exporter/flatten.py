@@ -177,7 +177,11 @@ class FlatModel:
             return self.der_syms[sym]
         v0, _ = self.sym_info[sym]
         unit = v0.attrs.get("unit")
-        dv = FlatVar(f"der({sym.name})", "Real", (), "continuous", "local", hidden=True,
+        import re as _re
+        mo = _re.fullmatch(r"der\((.*?)(?:,(\d+))?\)", sym.name)
+        dname = (f"der({mo.group(1)},{int(mo.group(2) or 1) + 1})" if mo
+                 else f"der({sym.name})")
+        dv = FlatVar(dname, "Real", (), "continuous", "local", hidden=True,
                      file=v0.file, line=v0.line,
                      description=f"time derivative of {sym.name}")
         dv.der_unit = unit

@@ -195,7 +195,8 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
     disc = an.discrete
     alias_set = {s for s, _ in an.aliases}
     for v in fm.vars:
-        if v.hidden and not any(s in deriv_index for s in v.symbols.reshape(-1)):
+        if v.hidden and not any(s in deriv_index or s in state_set
+                                for s in v.symbols.reshape(-1)):
             continue
         if v.type == "String":
             continue
@@ -287,23 +288,23 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
     derivs = [r for r in rows if r.derivative_of is not None]
     init_unknowns = set()
     for r in rows:
-        if r.causality == "output" or r.causality == "calculatedParameter":
+        if (r.causality == "output" and r.initial in ("approx", "calculated")) or \
+                r.causality == "calculatedParameter":
             init_unknowns.add(index_of(rows, r))
         if r.derivative_of is not None:
-            init_unknowns.add(index_of(rows, r))
+            if r.initial in ("approx", "calculated", None):
+                init_unknowns.add(index_of(rows, r))
             st = rows[index[r.derivative_of] - 1]
             if st.initial in ("approx", "calculated"):
                 init_unknowns.add(index[r.derivative_of])
     lines.append("  <ModelStructure>")
-    lines.append("    <Outputs>")
-    lines += [f'      <Unknown index="{index_of(rows, r)}"/>' for r in outputs]
-    lines.append("    </Outputs>")
-    lines.append("    <Derivatives>")
-    lines += [f'      <Unknown index="{index_of(rows, r)}"/>' for r in derivs]
-    lines.append("    </Derivatives>")
-    lines.append("    <InitialUnknowns>")
-    lines += [f'      <Unknown index="{i}"/>' for i in sorted(init_unknowns)]
-    lines.append("    </InitialUnknowns>")
+    for tag, idxs in (("Outputs", [index_of(rows, r) for r in outputs]),
+                      ("Derivatives", [index_of(rows, r) for r in derivs]),
+                      ("InitialUnknowns", sorted(init_unknowns))):
+        if idxs:   # the schema forbids empty lists
+            lines.append(f"    <{tag}>")
+            lines += [f'      <Unknown index="{i}"/>' for i in idxs]
+            lines.append(f"    </{tag}>")
     lines.append("  </ModelStructure>")
     lines.append("</fmiModelDescription>")
     return "\n".join(lines) + "\n"
