@@ -1,0 +1,38 @@
+# make simulate  -> set up, build the FMUs, run every scenario, write results/ and plots
+# make test      -> set up, build the FMUs, run the test suite
+# EXPORTER=auto|builtin|omc selects the Modelica exporter (auto: omc when on PATH).
+
+PYTHON  ?= python3
+VENV    := .venv
+PY      := $(VENV)/bin/python
+EXPORTER ?= auto
+
+.PHONY: all setup fmus simulate test check-modelica bench clean
+
+all: simulate
+
+$(VENV)/.installed: requirements.txt
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r requirements.txt
+	touch $@
+
+setup: $(VENV)/.installed
+
+fmus: setup
+	$(PY) -m pyharness fmus --exporter $(EXPORTER)
+
+simulate: fmus
+	$(PY) -m pyharness simulate-all --out results
+
+check-modelica: setup
+	$(PY) tools/check_modelica.py modelica
+
+test: fmus
+	$(PY) -m pytest -q
+
+bench: fmus
+	$(PY) benchmarks/bench_exporter.py
+
+clean:
+	rm -rf fmus/*.fmu fmus/.stamps fmus/.build results
