@@ -145,8 +145,11 @@ def _cmd_list(args):
             print(f"  {stem}: not built (run `make fmus`)")
             continue
         info = read_fmu(path)
-        print(f"  {stem}  (exporter: {info.generation_tool or '?'})")
-        for p in tunable_parameters(info):
+        params = tunable_parameters(info)
+        top = [p for p in params if "." not in p["name"]]
+        print(f"  {stem}  (exporter: {info.generation_tool or '?'}; {len(top)} top-level "
+              f"parameters, {len(params) - len(top)} component parameters not shown)")
+        for p in top:
             unit = f" [{p['unit']}]" if p["unit"] else ""
             print(f"      {p['name']:20s} = {p['start']}{unit}  {p['description']}")
     return 0
