@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-__all__ = ["main", "SUBCOMMANDS", "subcommand"]
+__all__ = ["main", "SUBCOMMANDS", "subcommand", "command"]
 
 SUBCOMMANDS = {}
 """Subcommand name -> ``add(subparsers)`` that defines it and sets ``func``."""
@@ -34,10 +34,66 @@ def subcommand(name):
     return deco
 
 
+def command(name, help_text):
+    """Register a class with ``setup(parser)`` and ``run(args) -> int`` as a subcommand.
+
+    The class form suits commands defined in their own modules (e.g. ``table41``).
+    """
+    def deco(cls):
+        def add(sub):
+            p = sub.add_parser(name, help=help_text, description=help_text)
+            cls.setup(p)
+            p.set_defaults(func=cls.run)
+        SUBCOMMANDS[name] = add
+        return cls
+    return deco
+
+
 # =====================================================================
-# Exporter subcommands (`build`, `fmus`): owned by the exporter; placeholder
-# until they are registered here with @subcommand("build") / ("fmus").
+# Exporter subcommands: build, fmus
 # =====================================================================
+
+@command("build", "export one Modelica class as an FMI 2.0 FMU with the built-in exporter")
+class BuildCommand:
+    @staticmethod
+    def setup(p):
+        p.add_argument("file", help="the .mo file (the whole package is loaded when the "
+                                    "file belongs to one)")
+        p.add_argument("--model", required=True,
+                       help="full class name, e.g. ArmTracking.Scenarios.MotorStep")
+        p.add_argument("--out", default="fmus", help="output directory (default: fmus)")
+        p.add_argument("--identifier", help="FMI model identifier (default: the class name "
+                                            "with dots replaced by underscores)")
+        p.add_argument("--no-validate", action="store_true",
+                       help="skip fmpy's validator (not recommended)")
+
+    @staticmethod
+    def run(args):
+        from .exporter import build_fmu
+        print(build_fmu(args.file, args.model, args.out, identifier=args.identifier,
+                        validate=not args.no_validate))
+        return 0
+
+
+@command("fmus", "build every FMU of modelica/fmus.toml that is out of date (make fmus)")
+class FmusCommand:
+    @staticmethod
+    def setup(p):
+        p.add_argument("--exporter", default="auto", choices=["auto", "builtin", "omc"],
+                       help="auto: omc when OpenModelica is on PATH, else builtin")
+        p.add_argument("--list", default=None, help="model list (default modelica/fmus.toml)")
+        p.add_argument("--out", default=None, help="output directory (default fmus/)")
+        p.add_argument("--jobs", type=int, default=None,
+                       help="parallel builds (default: number of cores)")
+        p.add_argument("--force", action="store_true", help="rebuild even if up to date")
+        p.add_argument("models", nargs="*", help="only these classes or identifiers")
+
+    @staticmethod
+    def run(args):
+        from .exporter.pipeline import DEFAULT_LIST, REPO, build_all
+        build_all(args.list or DEFAULT_LIST, args.out or REPO / "fmus", args.exporter,
+                  jobs=args.jobs, force=args.force, only=args.models or None)
+        return 0
 
 
 # =====================================================================
@@ -190,7 +246,8 @@ def _cmd_simulate_all(args):
 def _expected():
     from .runner import SimulationError
     from .scenarios import ScenarioError
-    return (ScenarioError, SimulationError, OSError, KeyError, ValueError)
+    from .exporter.errors import ExportError
+    return (ScenarioError, SimulationError, ExportError, OSError, KeyError, ValueError)
 
 
 _EXPECTED = _expected()
