@@ -1,0 +1,79 @@
+"""The run / list / simulate-all subcommands (on the fixture FMU)."""
+import json
+
+import pytest
+
+from pyharness.cli import main
+
+from harness_helpers import MOTOR_SCENARIO, write_scenario
+
+
+@pytest.fixture
+def two_scenarios(scenario_dir):
+    write_scenario(scenario_dir, "good", MOTOR_SCENARIO)
+    write_scenario(scenario_dir, "fails", MOTOR_SCENARIO + "[parameters]\ni_max = 0.3\n"
+                                                           "load_tau = 2.0\n")
+    return scenario_dir
+
+
+def args(scenario_dir, fmu_dir, *rest):
+    return [*rest, "--scenario-dir", str(scenario_dir), "--fmu-dir", str(fmu_dir)]
+
+
+def test_run_writes_results_and_applies_set(two_scenarios, fixture_fmu_dir, tmp_path, capsys):
+    out = tmp_path / "res"
+    rc = main(args(two_scenarios, fixture_fmu_dir, "run", "good", "--set", "step_v=2",
+                   "--set", "plant_R=3.5", "--params", "nominal", "--out", str(out)))
+    assert rc == 0
+    meta = json.loads((out / "good.json").read_text())
+    assert meta["overrides"] == {"step_v": 2, "plant_R": 3.5}
+    assert meta["parameters"]["step_v"] == 2.0
+    assert meta["parameter_sets"] == ["nominal", "nominal"]
+    assert "good:" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("extra, match", [
+    (["--set", "plant_Jm=-1"], "error: scenario 'good': parameter 'plant_Jm' = -1 kg.m2 "
+                               "refused: inertia must be > 0"),
+    (["--set", "plant_Rr=1"], "error: scenario 'good': unknown parameter 'plant_Rr' "
+                              "(close matches: "),
+    (["--set", "plant_R"], "error: --set expects PARAM=VALUE"),
+    (["--params", "nominl"], "did you mean 'nominal'"),
+])
+def test_run_errors_are_one_line_without_traceback(two_scenarios, fixture_fmu_dir, tmp_path,
+                                                   capsys, extra, match):
+    rc = main(args(two_scenarios, fixture_fmu_dir, "run", "good", "--out", str(tmp_path),
+                   *extra))
+    err = capsys.readouterr().err
+    assert rc == 1
+    assert match in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_run_unknown_scenario(two_scenarios, fixture_fmu_dir, capsys):
+    assert main(args(two_scenarios, fixture_fmu_dir, "run", "god")) == 1
+    assert "did you mean 'good'" in capsys.readouterr().err
+
+
+def test_simulate_all_keeps_going_and_counts_failures(two_scenarios, fixture_fmu_dir, tmp_path,
+                                                      capsys):
+    out = tmp_path / "res"
+    rc = main(args(two_scenarios, fixture_fmu_dir, "simulate-all", "--out", str(out)))
+    text = capsys.readouterr().out
+    assert rc == 1
+    assert (out / "good.csv").is_file() and not (out / "fails.csv").exists()
+    assert "1 of 2 scenarios ok, 1 failed" in text
+    assert "fails" in text and "FAILED" in text and "exceeds i_max" in text
+
+
+def test_list_shows_scenarios_sets_and_parameters(two_scenarios, fixture_fmu_dir, capsys):
+    assert main(args(two_scenarios, fixture_fmu_dir, "list")) == 0
+    out = capsys.readouterr().out
+    assert "good" in out and "fails" in out
+    assert "table31_accurate_plant" in out and "plant_R=4" in out
+    assert "plant_Jm" in out and "[kg.m2]" in out and "Plant: rotor inertia" in out
+
+
+def test_no_command_prints_help(capsys):
+    assert main([]) == 2
+    assert "run" in capsys.readouterr().out
