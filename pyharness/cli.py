@@ -258,6 +258,20 @@ def _one_line(exc):
     return " ".join(text.split())
 
 
+# Commands defined in their own modules register themselves when imported.
+_COMMAND_MODULES = ("table41", "thesis_table")
+
+
+def _load_command_modules():
+    import importlib
+    for mod in _COMMAND_MODULES:
+        try:
+            importlib.import_module(f"pyharness.{mod}")
+        except ModuleNotFoundError as exc:
+            if exc.name != f"pyharness.{mod}":
+                raise
+
+
 def main(argv=None):
     """Run the command line.
 
@@ -275,6 +289,7 @@ def main(argv=None):
                                      description="Modelica/FMU harness of the ArmTracking "
                                                  "models")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    _load_command_modules()
     for add in SUBCOMMANDS.values():
         add(sub)
     args = parser.parse_args(argv)

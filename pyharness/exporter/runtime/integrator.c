@@ -1,13 +1,17 @@
 /*
- * Co-Simulation solver: Rosenbrock 2(3) "ode23s" pair (Shampine & Reichelt,
- * SIAM J. Sci. Comput. 18(1), 1997).  Second-order, L-stable, one LU of
- * W = I - h*d*J per step, a third-order companion for the error estimate
- * and a free continuous extension used to locate state events.
+ * Co-Simulation solver: a fourth-order Rosenbrock method with an embedded
+ * third-order error estimate (Kaps-Rentrop form with Shampine's parameters,
+ * as in Press et al., Numerical Recipes, "stiff").  One LU of
+ * (1/(gamma h)) I - J per step, three right-hand-side evaluations and a
+ * finite-difference Jacobian; A-stable, so the motor's electrical pole
+ * (about -2.5e3 1/s) does not limit the step size.  The fourth order keeps
+ * the number of steps small at the tolerances used here (1e-6 .. 1e-8);
+ * a cubic Hermite interpolant between step ends locates state events.
  *
- * Error control: per state e_i = h/6 |k1 - 2 k2 + k3|_i, weighted by
+ * Error control: per state e_i = |sum E_k g_k|_i weighted by
  * sc_i = atol + rtol * max(|y_i|, |ynew_i|) with atol = rtol * nominal and
  * nominal = 1 (the interface has no nominals).  A step is accepted when
- * max_i e_i / sc_i <= 1; the next step is h * min(5, max(0.1, 0.8 err^-1/3)).
+ * max_i e_i / sc_i <= 1; the next step is h * min(4, max(0.2, 0.9 err^-1/4)).
  */
 #include <math.h>
 #include <float.h>
@@ -19,8 +23,31 @@
 #define RT_LOCATE_ITER_MAX 200
 #define RT_MAX_STEPS_PER_CALL 50000000L
 
-static const double ROS_D = 0.29289321881345247560;  /* 1 / (2 + sqrt(2)) */
-static const double ROS_E32 = 7.41421356237309504880; /* 6 + sqrt(2)      */
+/* Shampine's parameters of the Kaps-Rentrop scheme */
+#define GAM (1.0 / 2.0)
+#define A21 2.0
+#define A31 (48.0 / 25.0)
+#define A32 (6.0 / 25.0)
+#define C21 (-8.0)
+#define C31 (372.0 / 25.0)
+#define C32 (12.0 / 5.0)
+#define C41 (-112.0 / 125.0)
+#define C42 (-54.0 / 125.0)
+#define C43 (-2.0 / 5.0)
+#define B1 (19.0 / 9.0)
+#define B2 (1.0 / 2.0)
+#define B3 (25.0 / 108.0)
+#define B4 (125.0 / 108.0)
+#define E1 (17.0 / 54.0)
+#define E2 (7.0 / 36.0)
+#define E3 0.0
+#define E4 (125.0 / 108.0)
+#define C1X (1.0 / 2.0)
+#define C2X (-3.0 / 2.0)
+#define C3X (121.0 / 50.0)
+#define C4X (29.0 / 250.0)
+#define A2X 1.0
+#define A3X (3.0 / 5.0)
 
 int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
                        rt_alloc_fn alloc)
@@ -39,7 +66,7 @@ int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
     double *p = it->block;
     it->y = p;    p += n;  it->ynew = p; p += n;
     it->f0 = p;   p += n;  it->f1 = p;   p += n;  it->f2 = p;  p += n;
-    it->k1 = p;   p += n;  it->k2 = p;   p += n;  it->k3 = p;  p += n;
+    it->k1 = p;   p += n;  it->k2 = p;   p += n;  it->k3 = p;  p += n;  it->k4 = p; p += n;
     it->dfdt = p; p += n;  it->ytmp = p; p += n;  it->ftmp = p; p += n;
     it->yhi = p;  p += n;  it->ymid = p; p += n;
     it->J = p;    p += n * n;
@@ -60,7 +87,7 @@ void rt_integrator_free(RtIntegrator *it, rt_free_fn dealloc)
 void rt_integrator_set_tolerance(RtIntegrator *it, double rtol)
 {
     if (!(rtol > 0.0) || !isfinite(rtol)) rtol = 1e-6;
-    if (rtol < 1e-12) rtol = 1e-12;   /* a 2nd-order method below this only burns steps */
+    if (rtol < 1e-12) rtol = 1e-12;   /* below this the finite-difference Jacobian limits accuracy */
     it->rtol = rtol;
     it->atol = rtol * 1.0;            /* rtol * max(1, |nominal|), nominal = 1 */
 }
@@ -170,7 +197,7 @@ static int jacobian(RtIntegrator *it, ModelData *m, double t, const double *y,
     return 0;
 }
 
-/* Starting step as in ode23s: h ~ 0.8 rtol^(1/3) / |f/y|. */
+/* Starting step: h ~ 0.8 rtol^(1/3) / |f/y| (cautious; the controller grows it). */
 static double initial_step(const RtIntegrator *it, const double *y,
                            const double *f, double span)
 {
@@ -185,15 +212,17 @@ static double initial_step(const RtIntegrator *it, const double *y,
     return h;
 }
 
-/* Continuous extension of the step [t, t+h] (ode23s, ntrp23s). */
+/* Cubic Hermite interpolant of the step [t, t+h] from the states and
+ * derivatives at both ends (f0 at t, f2 at t+h). */
 static void interpolate(const RtIntegrator *it, double t, double h, double tau,
                         double *yout)
 {
-    double s = (tau - t) / h;
-    double c1 = s * (1.0 - s) / (1.0 - 2.0 * ROS_D);
-    double c2 = s * (s - 2.0 * ROS_D) / (1.0 - 2.0 * ROS_D);
+    double s = (tau - t) / h, s2 = s * s, s3 = s2 * s;
+    double h00 = 2.0 * s3 - 3.0 * s2 + 1.0, h10 = s3 - 2.0 * s2 + s;
+    double h01 = -2.0 * s3 + 3.0 * s2, h11 = s3 - s2;
     for (size_t i = 0; i < it->n; i++)
-        yout[i] = it->y[i] + h * (c1 * it->k1[i] + c2 * it->k2[i]);
+        yout[i] = h00 * it->y[i] + h10 * h * it->f0[i] + h01 * it->ynew[i]
+                + h11 * h * it->f2[i];
 }
 
 /* Locate the first zero crossing in (t, tnew] by Illinois-modified regula
@@ -294,7 +323,6 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
     size_t n = it->n, nz = it->nz;
     int ni = (int)n;
     double t = m->time;
-    const double d = ROS_D;
     it->terminated = 0;
     it->msg[0] = '\0';
 
@@ -356,9 +384,9 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
                 need_jac = 0;
             }
 
-            /* W = I - h d J */
-            for (size_t i = 0; i < n * n; i++) it->W[i] = -h * d * it->J[i];
-            for (size_t i = 0; i < n; i++) it->W[i * n + i] += 1.0;
+            /* W = (1/(gamma h)) I - J */
+            for (size_t i = 0; i < n * n; i++) it->W[i] = -it->J[i];
+            for (size_t i = 0; i < n; i++) it->W[i * n + i] += 1.0 / (GAM * h);
             int singular = rt_lu_factor(ni, it->W, it->piv);
 
             /* a failing evaluation inside a trial step is treated like a
@@ -366,31 +394,38 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
              * step overshot (e.g. sqrt of a negative trial value) */
             int stage_failed = 0;
             err = 0.0;
+            double *g1 = it->k1, *g2 = it->k2, *g3 = it->k3, *g4 = it->k4;
             if (!singular) {
-                for (size_t i = 0; i < n; i++) it->k1[i] = it->f0[i] + h * d * it->dfdt[i];
-                rt_lu_solve(ni, it->W, it->piv, it->k1);
-                for (size_t i = 0; i < n; i++) it->ytmp[i] = it->y[i] + 0.5 * h * it->k1[i];
-                stage_failed = rhs(it, m, t + 0.5 * h, it->ytmp, it->f1);
-            }
-            if (!singular && !stage_failed) {
-                for (size_t i = 0; i < n; i++) it->k2[i] = it->f1[i] - it->k1[i];
-                rt_lu_solve(ni, it->W, it->piv, it->k2);
-                for (size_t i = 0; i < n; i++) {
-                    it->k2[i] += it->k1[i];
-                    it->ynew[i] = it->y[i] + h * it->k2[i];
-                }
-                stage_failed = rhs(it, m, tnew, it->ynew, it->f2);
+                for (size_t i = 0; i < n; i++) g1[i] = it->f0[i] + h * C1X * it->dfdt[i];
+                rt_lu_solve(ni, it->W, it->piv, g1);
+                for (size_t i = 0; i < n; i++) it->ytmp[i] = it->y[i] + A21 * g1[i];
+                stage_failed = rhs(it, m, t + A2X * h, it->ytmp, it->f1);
             }
             if (!singular && !stage_failed) {
                 for (size_t i = 0; i < n; i++)
-                    it->k3[i] = it->f2[i] - ROS_E32 * (it->k2[i] - it->f1[i])
-                              - 2.0 * (it->k1[i] - it->f0[i]) + h * d * it->dfdt[i];
-                rt_lu_solve(ni, it->W, it->piv, it->k3);
+                    g2[i] = it->f1[i] + h * C2X * it->dfdt[i] + C21 * g1[i] / h;
+                rt_lu_solve(ni, it->W, it->piv, g2);
+                for (size_t i = 0; i < n; i++)
+                    it->ytmp[i] = it->y[i] + A31 * g1[i] + A32 * g2[i];
+                stage_failed = rhs(it, m, t + A3X * h, it->ytmp, it->f1);
+            }
+            if (!singular && !stage_failed) {
+                for (size_t i = 0; i < n; i++)
+                    g3[i] = it->f1[i] + h * C3X * it->dfdt[i] + (C31 * g1[i] + C32 * g2[i]) / h;
+                rt_lu_solve(ni, it->W, it->piv, g3);
+                for (size_t i = 0; i < n; i++)
+                    g4[i] = it->f1[i] + h * C4X * it->dfdt[i]
+                          + (C41 * g1[i] + C42 * g2[i] + C43 * g3[i]) / h;
+                rt_lu_solve(ni, it->W, it->piv, g4);
                 for (size_t i = 0; i < n; i++) {
+                    it->ynew[i] = it->y[i] + B1 * g1[i] + B2 * g2[i] + B3 * g3[i] + B4 * g4[i];
                     double sc = it->atol + it->rtol * fmax(fabs(it->y[i]), fabs(it->ynew[i]));
-                    double e = fabs(h / 6.0 * (it->k1[i] - 2.0 * it->k2[i] + it->k3[i])) / sc;
+                    double e = fabs(E1 * g1[i] + E2 * g2[i] + E3 * g3[i] + E4 * g4[i]) / sc;
                     if (!(e <= err)) err = e;   /* NaN propagates */
                 }
+                /* the end point's derivative: next step's f0, interpolant, indicators */
+                if (isfinite(err) && err <= 1.0)
+                    stage_failed = rhs(it, m, tnew, it->ynew, it->f2);
             }
             int nonfinite = !singular && !stage_failed && !isfinite(err);
             int bad = singular || stage_failed || nonfinite;
@@ -401,7 +436,7 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
 
             if (bad || err > 1.0) {
                 it->n_rejected++;
-                double fac = bad ? 0.25 : fmax(0.1, 0.8 * pow(err, -1.0 / 3.0));
+                double fac = bad ? 0.25 : fmax(0.2, 0.9 * pow(err, -1.0 / 3.0));
                 if (rejected) fac = fmin(fac, 0.5);
                 rejected = 1;
                 it->h = h * fac;
@@ -418,7 +453,7 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
 
             /* accepted */
             it->n_steps++;
-            double fac = err > 0.0 ? fmin(5.0, fmax(0.1, 0.8 * pow(err, -1.0 / 3.0))) : 5.0;
+            double fac = err > 0.0 ? fmin(4.0, fmax(0.2, 0.9 * pow(err, -0.25))) : 4.0;
             if (rejected) fac = fmin(fac, 1.0);
             double hnext = h * fac;
             /* a step shortened to hit a target says little about the scale */
