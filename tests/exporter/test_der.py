@@ -1,0 +1,24 @@
+"""der() of non-state expressions (Appendix C style)."""
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from conftest import simulate
+
+
+def test_der_of_nonstate_expression(fmu):
+    p = fmu("DerNonState.mo", "DerNonState.DerOfExpr")
+    r = simulate(p, ["x", "y", "z"], stop=2.0, dt=0.05)
+    t = r["time"]
+    ref = solve_ivp(lambda t, x: 1 + 0.5*np.cos(t), (0, 2), [0.3], t_eval=t, rtol=1e-11, atol=1e-12)
+    np.testing.assert_allclose(r["x"], ref.y[0], atol=1e-6)
+    # z = der(sin(x)) = cos(x)*der(x)
+    np.testing.assert_allclose(r["z"], np.cos(ref.y[0])*(1 + 0.5*np.cos(t)), atol=1e-6)
+
+
+def test_second_derivative(fmu):
+    p = fmu("DerNonState.mo", "DerNonState.SecondDer")
+    r = simulate(p, ["th", "w", "a", "tau"], stop=2.0, dt=0.05)
+    t = r["time"]
+    np.testing.assert_allclose(r["w"], np.cos(2*t), atol=1e-9)
+    np.testing.assert_allclose(r["a"], -2*np.sin(2*t), atol=1e-9)
+    np.testing.assert_allclose(r["tau"], -4*np.sin(2*t), atol=1e-9)

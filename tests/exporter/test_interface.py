@@ -1,0 +1,30 @@
+"""Tunable parameters via start_values; top-level inputs and outputs."""
+import numpy as np
+
+from conftest import BOTH, at, simulate
+
+
+@BOTH
+def test_tunable_parameters(fmu, fmi_type):
+    p = fmu("Interface.mo", "Interface.Tunable")
+    r = simulate(p, ["x"], stop=1.0, dt=0.05, fmi_type=fmi_type)
+    t = r["time"]
+    np.testing.assert_allclose(r["x"], 2*(1 - np.exp(-t/0.5)), atol=1e-6)
+    r = simulate(p, ["x"], stop=1.0, dt=0.05, fmi_type=fmi_type,
+                 start_values={"k": 3.0, "T": 0.2, "x0": 1.0})
+    np.testing.assert_allclose(r["x"], 3 + (1 - 3)*np.exp(-t/0.2), atol=1e-6)
+
+
+@BOTH
+def test_input_drives_output(fmu, fmi_type):
+    p = fmu("Interface.mo", "Interface.InOut")
+    # u = 1 before t = 0.5, 3 after (fmpy treats the repeated time as a step)
+    u = np.array([(0.0, 1.0), (0.5, 1.0), (0.5, 3.0), (1.0, 3.0)],
+                 dtype=[("time", float), ("u", float)])
+    r = simulate(p, ["y", "ydirect", "u"], stop=1.0, dt=0.05, fmi_type=fmi_type, input=u)
+    t = r["time"]
+    keep = ~np.isclose(t, 0.5)
+    y_ref = np.where(t < 0.5, t, 0.5 + 3*(t - 0.5))
+    np.testing.assert_allclose(r["y"][keep], y_ref[keep], atol=1e-6)
+    np.testing.assert_allclose(r["ydirect"][keep], np.where(t < 0.5, 3.0, 9.0)[keep], atol=1e-12)
+    assert np.isclose(at(r, 1.0, "y"), 2.0, atol=1e-6)
