@@ -35,7 +35,7 @@ def bench_case(name, fmu, stop, interval, scipy_fn, repeat):
     unzip = fmpy.extract(fmu)   # extraction is a one-off cost, not simulation
     md = fmpy.read_model_description(fmu)
     rows = {}
-    for label, kind in (("FMU Co-Simulation (Rosenbrock 4(3))", "CoSimulation"),
+    for label, kind in (("FMU Co-Simulation (RODAS4)", "CoSimulation"),
                         ("FMU Model Exchange (fmpy CVODE)", "ModelExchange")):
         rows[label] = best_of(lambda: fmpy.simulate_fmu(
             unzip, model_description=md, fmi_type=kind, stop_time=stop,

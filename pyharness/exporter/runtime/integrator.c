@@ -1,14 +1,12 @@
 /*
- * Co-Simulation solver: a fourth-order Rosenbrock method with an embedded
- * third-order error estimate (Kaps-Rentrop form with Shampine's parameters,
- * as in Press et al., Numerical Recipes, "stiff").  One LU of
- * (1/(gamma h)) I - J per step, three right-hand-side evaluations and a
- * finite-difference Jacobian; A-stable, so the motor's electrical pole
- * (about -2.5e3 1/s) does not limit the step size.  The fourth order keeps
- * the number of steps small at the tolerances used here (1e-6 .. 1e-8);
- * a cubic Hermite interpolant between step ends locates state events.
+ * Co-Simulation solver: RODAS4 (Hairer & Wanner), a six-stage Rosenbrock
+ * method of order 4 with an embedded order-3 solution, L-stable and stiffly
+ * accurate, so the error estimate stays meaningful on stiff components such
+ * as the motor's electrical pole (about -2.5e3 1/s).  One LU of
+ * (1/(gamma h)) I - J per step and a finite-difference Jacobian; a cubic
+ * Hermite interpolant between step ends locates state events.
  *
- * Error control: per state e_i = |sum E_k g_k|_i weighted by
+ * Error control: per state e_i = |k6_i| weighted by
  * sc_i = atol + rtol * max(|y_i|, |ynew_i|) with atol = rtol * nominal and
  * nominal = 1 (the interface has no nominals).  A step is accepted when
  * max_i e_i / sc_i <= 1; the next step is h * min(4, max(0.2, 0.9 err^-1/4)).
@@ -23,31 +21,32 @@
 #define RT_LOCATE_ITER_MAX 200
 #define RT_MAX_STEPS_PER_CALL 50000000L
 
-/* Shampine's parameters of the Kaps-Rentrop scheme */
-#define GAM (1.0 / 2.0)
-#define A21 2.0
-#define A31 (48.0 / 25.0)
-#define A32 (6.0 / 25.0)
-#define C21 (-8.0)
-#define C31 (372.0 / 25.0)
-#define C32 (12.0 / 5.0)
-#define C41 (-112.0 / 125.0)
-#define C42 (-54.0 / 125.0)
-#define C43 (-2.0 / 5.0)
-#define B1 (19.0 / 9.0)
-#define B2 (1.0 / 2.0)
-#define B3 (25.0 / 108.0)
-#define B4 (125.0 / 108.0)
-#define E1 (17.0 / 54.0)
-#define E2 (7.0 / 36.0)
-#define E3 0.0
-#define E4 (125.0 / 108.0)
-#define C1X (1.0 / 2.0)
-#define C2X (-3.0 / 2.0)
-#define C3X (121.0 / 50.0)
-#define C4X (29.0 / 250.0)
-#define A2X 1.0
-#define A3X (3.0 / 5.0)
+/* RODAS4 (Hairer & Wanner, Solving ODEs II, section IV.7): six stages,
+ * order 4 with an embedded order-3 solution, L-stable and stiffly accurate,
+ * in the transformed form
+ *   (1/(gamma h) I - J) k_i = f(t + c_i h, y + sum_j a_ij k_j)
+ *                              + sum_j (C_ij / h) k_j + d_i h df/dt,
+ * y_new = y + sum_j a_6j k_j + k6 ... (the last two stages end at t + h);
+ * the error estimate is k6 itself. */
+#define NSTAGE 6
+static const double RG = 0.25;
+static const double RA[NSTAGE][NSTAGE] = {
+    {0, 0, 0, 0, 0, 0},
+    {1.544000000000000, 0, 0, 0, 0, 0},
+    {0.9466785280815826, 0.2557011698983284, 0, 0, 0, 0},
+    {3.314825187068521, 2.896124015972201, 0.9986419139977817, 0, 0, 0},
+    {1.221224509226641, 6.019134481288629, 12.53708332932087, -0.6878860361058950, 0, 0},
+    {1.221224509226641, 6.019134481288629, 12.53708332932087, -0.6878860361058950, 1, 0}};
+static const double RC[NSTAGE][NSTAGE] = {
+    {0, 0, 0, 0, 0, 0},
+    {-5.668800000000000, 0, 0, 0, 0, 0},
+    {-2.430093356833875, -0.2063599157091915, 0, 0, 0, 0},
+    {-0.1073529058151375, -9.594562251023355, -20.47028614809616, 0, 0, 0},
+    {7.496443313967647, -10.24680431464352, -33.99990352819905, 11.70890893206160, 0, 0},
+    {8.083246795921522, -7.981132988064893, -31.52159432874371, 16.31930543123136,
+     -6.058818238834054, 0}};
+static const double RCT[NSTAGE] = {0, 0.386, 0.21, 0.63, 1, 1};
+static const double RD[NSTAGE] = {0.25, -0.1043, 0.1035, -0.0362, 0, 0};
 
 int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
                        rt_alloc_fn alloc)
@@ -58,7 +57,7 @@ int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
     rt_integrator_set_tolerance(it, rtol);
     it->next_time = 1e300;
 
-    size_t nd = 18 * n + 5 * nz + 2 * n * n + 2;
+    size_t nd = (19 + NSTAGE) * n + 5 * nz + 2 * n * n + 2;
     it->block = (double *)alloc(nd, sizeof(double));
     it->piv = (int *)alloc(n + 1, sizeof(int));
     if (!it->block || !it->piv) return 1;
@@ -67,6 +66,7 @@ int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
     it->y = p;    p += n;  it->ynew = p; p += n;
     it->f0 = p;   p += n;  it->f1 = p;   p += n;  it->f2 = p;  p += n;
     it->k1 = p;   p += n;  it->k2 = p;   p += n;  it->k3 = p;  p += n;  it->k4 = p; p += n;
+    it->kst = p; p += NSTAGE * n;
     it->dfdt = p; p += n;  it->ytmp = p; p += n;  it->ftmp = p; p += n;
     it->yhi = p;  p += n;  it->ymid = p; p += n;
     it->J = p;    p += n * n;
@@ -386,7 +386,7 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
 
             /* W = (1/(gamma h)) I - J */
             for (size_t i = 0; i < n * n; i++) it->W[i] = -it->J[i];
-            for (size_t i = 0; i < n; i++) it->W[i * n + i] += 1.0 / (GAM * h);
+            for (size_t i = 0; i < n; i++) it->W[i * n + i] += 1.0 / (RG * h);
             int singular = rt_lu_factor(ni, it->W, it->piv);
 
             /* a failing evaluation inside a trial step is treated like a
@@ -394,33 +394,34 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
              * step overshot (e.g. sqrt of a negative trial value) */
             int stage_failed = 0;
             err = 0.0;
-            double *g1 = it->k1, *g2 = it->k2, *g3 = it->k3, *g4 = it->k4;
-            if (!singular) {
-                for (size_t i = 0; i < n; i++) g1[i] = it->f0[i] + h * C1X * it->dfdt[i];
-                rt_lu_solve(ni, it->W, it->piv, g1);
-                for (size_t i = 0; i < n; i++) it->ytmp[i] = it->y[i] + A21 * g1[i];
-                stage_failed = rhs(it, m, t + A2X * h, it->ytmp, it->f1);
-            }
-            if (!singular && !stage_failed) {
-                for (size_t i = 0; i < n; i++)
-                    g2[i] = it->f1[i] + h * C2X * it->dfdt[i] + C21 * g1[i] / h;
-                rt_lu_solve(ni, it->W, it->piv, g2);
-                for (size_t i = 0; i < n; i++)
-                    it->ytmp[i] = it->y[i] + A31 * g1[i] + A32 * g2[i];
-                stage_failed = rhs(it, m, t + A3X * h, it->ytmp, it->f1);
-            }
-            if (!singular && !stage_failed) {
-                for (size_t i = 0; i < n; i++)
-                    g3[i] = it->f1[i] + h * C3X * it->dfdt[i] + (C31 * g1[i] + C32 * g2[i]) / h;
-                rt_lu_solve(ni, it->W, it->piv, g3);
-                for (size_t i = 0; i < n; i++)
-                    g4[i] = it->f1[i] + h * C4X * it->dfdt[i]
-                          + (C41 * g1[i] + C42 * g2[i] + C43 * g3[i]) / h;
-                rt_lu_solve(ni, it->W, it->piv, g4);
+            for (int st = 0; st < NSTAGE && !singular && !stage_failed; st++) {
+                double *k = it->kst + (size_t)st * n;
+                const double *fs = it->f0;
+                if (st > 0) {
+                    for (size_t i = 0; i < n; i++) {
+                        double acc = it->y[i];
+                        for (int j = 0; j < st; j++) acc += RA[st][j] * it->kst[(size_t)j * n + i];
+                        it->ytmp[i] = acc;
+                    }
+                    double ts = (RCT[st] == 1.0) ? tnew : t + RCT[st] * h;
+                    stage_failed = rhs(it, m, ts, it->ytmp, it->f1);
+                    if (stage_failed) break;
+                    fs = it->f1;
+                }
                 for (size_t i = 0; i < n; i++) {
-                    it->ynew[i] = it->y[i] + B1 * g1[i] + B2 * g2[i] + B3 * g3[i] + B4 * g4[i];
+                    double acc = fs[i] + RD[st] * h * it->dfdt[i];
+                    for (int j = 0; j < st; j++) acc += RC[st][j] / h * it->kst[(size_t)j * n + i];
+                    k[i] = acc;
+                }
+                rt_lu_solve(ni, it->W, it->piv, k);
+            }
+            if (!singular && !stage_failed) {
+                const double *k6 = it->kst + (size_t)(NSTAGE - 1) * n;
+                for (size_t i = 0; i < n; i++) {
+                    /* stiffly accurate: the last stage's point plus k6 is the solution */
+                    it->ynew[i] = it->ytmp[i] + k6[i];
                     double sc = it->atol + it->rtol * fmax(fabs(it->y[i]), fabs(it->ynew[i]));
-                    double e = fabs(E1 * g1[i] + E2 * g2[i] + E3 * g3[i] + E4 * g4[i]) / sc;
+                    double e = fabs(k6[i]) / sc;
                     if (!(e <= err)) err = e;   /* NaN propagates */
                 }
                 /* the end point's derivative: next step's f0, interpolant, indicators */

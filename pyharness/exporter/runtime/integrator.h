@@ -1,7 +1,7 @@
 /*
  * Co-Simulation solver of the FMI 2.0 runtime: a variable-step, L-stable
- * fourth-order Rosenbrock method with embedded third-order error estimate
- * (Kaps-Rentrop form, Shampine's parameters) with a finite-difference Jacobian, time-event landing and
+ * RODAS4 Rosenbrock method (order 4(3), L-stable, stiffly accurate) with a
+ * finite-difference Jacobian, time-event landing and
  * state-event location on the step's continuous extension.
  *
  * Runtime-internal: generated model code only needs model_interface.h.
@@ -35,7 +35,7 @@ typedef struct RtIntegrator {
 
     /* work storage (one allocation) */
     double *block;
-    double *y, *ynew, *f0, *f1, *f2, *k1, *k2, *k3, *k4, *dfdt, *ytmp, *ftmp;
+    double *y, *ynew, *f0, *f1, *f2, *k1, *k2, *k3, *k4, *kst, *dfdt, *ytmp, *ftmp;
     double *J, *W;
     double *za, *zb, *zlo, *zhi, *zmid, *yhi, *ymid;
     int    *piv;
