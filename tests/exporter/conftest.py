@@ -1,4 +1,6 @@
 """Shared fixtures: each test model is exported once per session."""
+import re
+from concurrent.futures import ThreadPoolExecutor, wait
 from pathlib import Path
 
 import fmpy
@@ -10,18 +12,48 @@ from pyharness.exporter import build_fmu
 MODELS = Path(__file__).with_name("models")
 
 
+_FMU_CALL = re.compile(r'fmu\("([^"]+\.mo)", "([^"]+)"\)')
+_WANTED = []
+
+
+def pytest_collection_modifyitems(items):
+    # the models the selected tests will ask for, so they can be built in parallel
+    seen = set()
+    for item in items:
+        path = Path(str(item.fspath))
+        if path.parent == Path(__file__).parent and path not in seen:
+            seen.add(path)
+            _WANTED.extend(_FMU_CALL.findall(path.read_text()))
+
+
+class _Builder:
+    """Builds each (file, class) once; gcc dominates, so two threads halve the wait."""
+
+    def __init__(self, out):
+        self.out, self.futures = out, {}
+        self.pool = ThreadPoolExecutor(max_workers=2)
+
+    def submit(self, mo, cls):
+        key = (mo, cls)
+        if key not in self.futures:
+            self.futures[key] = self.pool.submit(build_fmu, MODELS / mo, cls, self.out / cls)
+        return self.futures[key]
+
+    def __call__(self, mo, cls):
+        return str(self.submit(mo, cls).result())
+
+    def wait_all(self):
+        wait(list(self.futures.values()))
+
+
 @pytest.fixture(scope="session")
 def fmu(tmp_path_factory):
     """fmu("File.mo", "Class") -> path of the FMU, built once per session."""
-    out = tmp_path_factory.mktemp("exporter_fmus")
-    cache = {}
-
-    def get(mo, cls):
-        key = (mo, cls)
-        if key not in cache:
-            cache[key] = str(build_fmu(MODELS / mo, cls, out))
-        return cache[key]
-    return get
+    b = _Builder(tmp_path_factory.mktemp("exporter_fmus"))
+    for key in dict.fromkeys(_WANTED):
+        b.submit(*key)
+    yield b
+    b.pool.shutdown(wait=True, cancel_futures=True)
 
 
 def simulate(path, names, stop=1.0, dt=0.01, fmi_type="ModelExchange", **kw):
