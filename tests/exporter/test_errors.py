@@ -79,3 +79,14 @@ def test_build_with_failing_cc_shows_generated_file(tmp_path, monkeypatch, fmu):
     assert os.path.exists(e.source_path) and str(e.source_path).endswith(".c")
     assert str(e.source_path) in str(e) and "badcc: simulated compiler crash" in str(e)
     assert not list((tmp_path / "out").glob("*.fmu"))
+
+
+def test_test_models_are_standard_modelica():
+    # an independent front end accepts every test model, and rejects the syntax error too
+    import rumoca
+    for f in sorted(MODELS.rglob("*.mo")):
+        diags = rumoca.validate(str(f))
+        if f.name == "SyntaxError.mo":
+            assert diags and ":5:" in str(diags[0]), diags
+        else:
+            assert not diags, (f, [str(d) for d in diags])

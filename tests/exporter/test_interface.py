@@ -15,6 +15,14 @@ def test_tunable_parameters(fmu, fmi_type):
     np.testing.assert_allclose(r["x"], 3 + (1 - 3)*np.exp(-t/0.2), atol=1e-6)
 
 
+def test_tuning_propagates_to_calculated_parameters(fmu):
+    p = fmu("Modifiers.mo", "Modifiers.Top")
+    # g(a = m.b.c/10): setting m.b.c = 20 must give g.a = 2 and x = exp(-2t)
+    r = simulate(p, ["g.a", "g.x", "pc"], stop=1.0, dt=0.25, start_values={"m.b.c": 20.0})
+    assert at(r, 0, "g.a") == 2.0 and at(r, 0, "pc") == 20.0
+    np.testing.assert_allclose(r["g.x"], np.exp(-2*r["time"]), rtol=1e-5)
+
+
 @BOTH
 def test_input_drives_output(fmu, fmi_type):
     p = fmu("Interface.mo", "Interface.InOut")

@@ -3,10 +3,12 @@ package DerNonState
     Real x(start = 0.3, fixed = true);
     Real y;
     Real z;
+    Real z2;
   equation
     der(x) = 1 + 0.5*cos(time);
     y = sin(x);
     z = der(y);
+    z2 = der(der(y));
   end DerOfExpr;
   model SecondDer "der(der(th)) of a prescribed angle, as in Appendix C"
     Real th;
