@@ -259,7 +259,7 @@ def _one_line(exc):
 
 
 # Commands defined in their own modules register themselves when imported.
-_COMMAND_MODULES = ("table41", "thesis_table")
+_COMMAND_MODULES = ("table41", "thesis_table", "cosim")
 
 
 def _load_command_modules():
