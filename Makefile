@@ -23,7 +23,7 @@ fmus: setup
 	$(PY) -m pyharness fmus --exporter $(EXPORTER)
 
 simulate: fmus
-	$(PY) -m pyharness simulate-all --out results
+	$(PY) -m pyharness simulate-all --out results --plots
 
 check-modelica: setup
 	$(PY) tools/check_modelica.py modelica

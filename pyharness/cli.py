@@ -216,6 +216,8 @@ def _add_simulate_all(sub):
     p = sub.add_parser("simulate-all",
                        help="run every scenario; exit code = number of failures")
     p.add_argument("--out", default="results", help="result folder (default results/)")
+    p.add_argument("--plots", action="store_true",
+                   help="draw the figures and the arm animation into OUT/plots afterwards")
     _common(p)
     p.set_defaults(func=_cmd_simulate_all)
 
@@ -238,6 +240,11 @@ def _cmd_simulate_all(args):
         print(f"{rows[-1][0]:28s} {rows[-1][1]:6s} {rows[-1][2]}", flush=True)
     print(f"\n{len(names) - failures} of {len(names)} scenarios ok, {failures} failed; "
           f"results in {args.out}/")
+    if getattr(args, "plots", False):
+        from .plots import plot_all
+        ok = [r[0] for r in rows if r[1] == "ok"]
+        paths = plot_all(ok, args.out)
+        print(f"{len(paths)} plots in {Path(args.out) / 'plots'}/")
     return failures
 
 
@@ -259,7 +266,7 @@ def _one_line(exc):
 
 
 # Commands defined in their own modules register themselves when imported.
-_COMMAND_MODULES = ("table41", "thesis_table", "cosim")
+_COMMAND_MODULES = ("table41", "thesis_table", "cosim", "regression", "plots")
 
 
 def _load_command_modules():

@@ -9,7 +9,7 @@ from pyharness import regression as rg
 from pyharness import runner
 from pyharness import scenarios as sc
 
-from conftest import FMU_DIR, require_fmu
+from regression_helpers import FMU_DIR, require_fmu
 
 CONFIG = rg.load_config()
 SCENARIOS = sorted(CONFIG.scenarios)

@@ -1,4 +1,5 @@
-"""Shared helpers of the regression tests."""
+"""Shared helpers of the regression tests (not a conftest: module names must not clash
+with other test folders' helpers)."""
 from pathlib import Path
 
 import pytest

@@ -1,0 +1,508 @@
+"""Figures of the thesis drawn from scenario results (matplotlib, Agg backend).
+
+For an arm scenario (``q1``, ``q2``, ``qm*`` ... in its CSV):
+
+* ``<name>_angles.png`` -- motor angles against their references;
+* ``<name>_errors.png`` -- tracking errors ``qm_ref - qm``;
+* ``<name>_control.png`` -- PD outputs ``u_pd*`` and, where present, the
+  feed-forward voltages ``u_ff*`` and the motor voltages;
+* ``<name>_torques.png`` -- joint torques (and computed torques ``tau_ctc*``);
+* ``<name>_disturbance.png`` -- disturbance torques ``tau_d*`` (when recorded);
+* ``<name>_ee3d.png`` -- end-effector path ``(x_ee, y_ee)`` over time as a 3D
+  curve against the desired path, i.e. the forward kinematics of the motor
+  references divided by the gear ratios (figures 2.17, 3.6, 3.9, 3.15, 3.17,
+  4.14).
+
+For the open-loop scenario (no references) the joint angles replace the
+angle/error figures and the 3D view has no desired path. For a motor
+scenario (``theta_m`` ...) the step-response figures 2.9-2.12 / 3.3 are drawn.
+:func:`animate_arm` writes a GIF of the two links moving with the
+end-effector trace.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+import numpy as np  # noqa: E402
+
+from .cli import command  # noqa: E402
+
+__all__ = [
+    "PlotError",
+    "load_result",
+    "arm_figures",
+    "motor_figures",
+    "figures_for",
+    "plot_scenario",
+    "animate_arm",
+    "plot_all",
+    "desired_path",
+    "DEFAULT_GIF_SCENARIO",
+]
+
+DEFAULT_GIF_SCENARIO = "arm_ctc_ffc_unstructured"
+"""Scenario animated by ``python -m pyharness plot`` unless told otherwise."""
+
+_C1, _C2 = "tab:blue", "tab:orange"
+
+
+class PlotError(ValueError):
+    """A result cannot be plotted (missing file or signals)."""
+
+
+def load_result(name, results_dir="results"):
+    """Read ``NAME.csv`` and ``NAME.json`` of a run.
+
+    Parameters
+    ----------
+    name : str
+    results_dir : path-like
+
+    Returns
+    -------
+    t : numpy.ndarray
+    signals : dict of str to numpy.ndarray
+    meta : dict
+        The run's metadata (empty when the JSON is missing).
+
+    Raises
+    ------
+    PlotError
+        If the CSV does not exist.
+    """
+    from .regression import read_csv
+    d = Path(results_dir)
+    csv = d / f"{name}.csv"
+    if not csv.is_file():
+        raise PlotError(f"no result {csv} (run `python -m pyharness run {name}`)")
+    t, sig = read_csv(csv)
+    js = d / f"{name}.json"
+    meta = json.loads(js.read_text()) if js.is_file() else {}
+    return t, sig, meta
+
+
+def _param(meta, *names, default=None):
+    params = meta.get("parameters") or {}
+    calc = meta.get("calculated_parameters") or {}
+    for n in names:
+        for src in (params, calc):
+            if src.get(n) is not None:
+                return float(src[n])
+    return default
+
+
+def _arm_params(meta):
+    from .reference.params import ARM_NOMINAL, ArmParams
+    a = ARM_NOMINAL
+    return ArmParams(a1=_param(meta, "plant_a1", "arm.a1", default=a.a1),
+                     a2=_param(meta, "plant_a2", "arm.a2", default=a.a2),
+                     m1=_param(meta, "plant_m1", "arm.m1", default=a.m1),
+                     m2=_param(meta, "plant_m2", "arm.m2", default=a.m2),
+                     I1=_param(meta, "plant_I1", "arm.I1", default=a.I1),
+                     I2=_param(meta, "plant_I2", "arm.I2", default=a.I2),
+                     g=_param(meta, "plant_g", "arm.g", default=a.g))
+
+
+def _gears(meta):
+    from .reference.params import GEAR_RATIOS
+    return (_param(meta, "plant_r1", "gear1.r", default=GEAR_RATIOS[0]),
+            _param(meta, "plant_r2", "gear2.r", default=GEAR_RATIOS[1]))
+
+
+def desired_path(sig, meta):
+    """Desired end-effector path from the motor-angle references.
+
+    Parameters
+    ----------
+    sig : mapping
+        Needs ``qm1_ref`` and ``qm2_ref``.
+    meta : dict
+        Run metadata (arm parameters and gear ratios of the run).
+
+    Returns
+    -------
+    x, y : numpy.ndarray
+        Forward kinematics of ``(qm1_ref / r1, qm2_ref / r2)`` [m].
+    """
+    from .reference.arm import forward_kinematics
+    r1, r2 = _gears(meta)
+    q = np.vstack([sig["qm1_ref"] / r1, sig["qm2_ref"] / r2])
+    return forward_kinematics(q, _arm_params(meta))
+
+
+def _has_refs(sig, meta):
+    # the open-loop model outputs placeholders for the references: no controller
+    if "qm1_ref" not in sig or "qm2_ref" not in sig:
+        return False
+    return "pd_Kp" in (meta.get("parameters") or {}) or not np.allclose(sig["qm1_ref"], 0)
+
+
+def _finish(fig, axes, t):
+    for ax in np.atleast_1d(axes):
+        ax.grid(alpha=0.3)
+        ax.set_xlim(float(t[0]), float(t[-1]))
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def _title(meta, name):
+    d = meta.get("description") or ""
+    return f"{name}: {d}" if len(d) < 70 else f"{name}\n{d[:110]}{'...' if len(d) > 110 else ''}"
+
+
+def arm_figures(name, t, sig, meta):
+    """Figures of an arm scenario.
+
+    Parameters
+    ----------
+    name : str
+    t : numpy.ndarray
+    sig : dict of str to numpy.ndarray
+    meta : dict
+
+    Returns
+    -------
+    dict of str to matplotlib.figure.Figure
+        Keyed by the file suffix (``angles``, ``errors``, ``control``,
+        ``torques``, ``disturbance``, ``ee3d``).
+    """
+    figs = {}
+    refs = _has_refs(sig, meta)
+    title = _title(meta, name)
+    if refs:
+        fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        for ax, k, c in ((axes[0], 1, _C1), (axes[1], 2, _C2)):
+            ax.plot(t, sig[f"qm{k}_ref"], color="black", ls="--", lw=1.2,
+                    label=f"qm{k}_ref (reference)")
+            ax.plot(t, sig[f"qm{k}"], color=c, lw=1.3, label=f"qm{k} (motor {k})")
+            ax.set_ylabel(f"motor {k} angle [rad]")
+        axes[0].set_title(title + "\nmotor angles and references", fontsize=10)
+        axes[-1].set_xlabel("time [s]")
+        figs["angles"] = _finish(fig, axes, t)
+
+        fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        for ax, k, c in ((axes[0], 1, _C1), (axes[1], 2, _C2)):
+            e = sig[f"qm{k}_ref"] - sig[f"qm{k}"]
+            ax.plot(t, e, color=c, lw=1.2, label=f"e{k} = qm{k}_ref - qm{k}")
+            ax.axhline(0, color="gray", lw=0.7)
+            ax.set_ylabel(f"error motor {k} [rad]")
+        axes[0].set_title(title + "\ntracking errors (motor side)", fontsize=10)
+        axes[-1].set_xlabel("time [s]")
+        figs["errors"] = _finish(fig, axes, t)
+    else:
+        fig, ax = plt.subplots(figsize=(9, 4.5))
+        ax.plot(t, np.degrees(sig["q1"]), color=_C1, label="q1 (shoulder)")
+        ax.plot(t, np.degrees(sig["q2"]), color=_C2, label="q2 (elbow)")
+        ax.set_ylabel("joint angle [deg]")
+        ax.set_xlabel("time [s]")
+        ax.set_title(title + "\njoint angles (open loop)", fontsize=10)
+        figs["angles"] = _finish(fig, ax, t)
+
+    has_ff = "u_ff1" in sig
+    ctrl = [n for n in ("u_pd1", "u_pd2") if n in sig and refs]
+    if ctrl or has_ff:
+        fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        for ax, k, c in ((axes[0], 1, _C1), (axes[1], 2, _C2)):
+            if f"u_pd{k}" in sig:
+                ax.plot(t, sig[f"u_pd{k}"], color=c, lw=1.2, label=f"u_pd{k} (PD)")
+            if f"u_ff{k}" in sig:
+                ax.plot(t, sig[f"u_ff{k}"], color="tab:green", lw=1.2, ls="--",
+                        label=f"u_ff{k} (feed-forward)")
+            if has_ff and f"v{k}" in sig:
+                ax.plot(t, sig[f"v{k}"], color="gray", lw=0.8, alpha=0.8,
+                        label=f"v{k} = u_pd{k} + u_ff{k}")
+            ax.set_ylabel(f"motor {k} voltage [V]")
+        axes[0].set_title(title + "\ncontroller outputs", fontsize=10)
+        axes[-1].set_xlabel("time [s]")
+        figs["control"] = _finish(fig, axes, t)
+
+    ctc = "tau_ctc1" in sig
+    fig, axes = plt.subplots(2 if ctc else 1, 1, figsize=(9, 6 if ctc else 4.5), sharex=True)
+    axes = np.atleast_1d(axes)
+    axes[0].plot(t, sig["tau1"], color=_C1, lw=1.2, label="tau1 (shoulder)")
+    axes[0].plot(t, sig["tau2"], color=_C2, lw=1.2, label="tau2 (elbow)")
+    axes[0].set_ylabel("joint torque [N m]")
+    axes[0].set_title(title + "\njoint torques M(q) qdd + h(q, qd)", fontsize=10)
+    if ctc:
+        axes[1].plot(t, 1e3 * sig["tau_ctc1"], color=_C1, lw=1.2, label="tau_ctc1 (motor 1)")
+        axes[1].plot(t, 1e3 * sig["tau_ctc2"], color=_C2, lw=1.2, label="tau_ctc2 (motor 2)")
+        axes[1].set_ylabel("computed torque\non the rotor [mN m]")
+    axes[-1].set_xlabel("time [s]")
+    figs["torques"] = _finish(fig, axes, t)
+
+    if "tau_d1" in sig:
+        fig, ax = plt.subplots(figsize=(9, 4))
+        ax.plot(t, sig["tau_d1"], color=_C1, lw=1.5, label="tau_d1 (joint 1)")
+        ax.plot(t, sig["tau_d2"], color=_C2, lw=1.5, ls="--", label="tau_d2 (joint 2)")
+        ax.set_ylabel("disturbance torque [N m]")
+        ax.set_xlabel("time [s]")
+        lo = min(0.0, float(np.min(sig["tau_d1"])), float(np.min(sig["tau_d2"])))
+        hi = max(float(np.max(sig["tau_d1"])), float(np.max(sig["tau_d2"])))
+        pad = 0.1 * (hi - lo) if hi > lo else 0.5
+        ax.set_ylim(lo - pad, hi + pad)  # a flat zero line otherwise autoscales to +-0.05
+        ax.set_title(title + "\ndisturbance torques", fontsize=10)
+        figs["disturbance"] = _finish(fig, ax, t)
+
+    figs["ee3d"] = _ee3d(name, t, sig, meta, refs, title)
+    return figs
+
+
+def _ee3d(name, t, sig, meta, refs, title):
+    fig = plt.figure(figsize=(8, 6.5))
+    ax = fig.add_subplot(projection="3d")
+    if refs:
+        xd, yd = desired_path(sig, meta)
+        ax.plot(xd, yd, t, color="black", ls="--", lw=1.2, label="desired (FK of references)")
+    ax.plot(sig["x_ee"], sig["y_ee"], t, color="tab:red", lw=1.2, label="actual end effector")
+    ax.set_xlabel("x_ee [m]")
+    ax.set_ylabel("y_ee [m]")
+    ax.set_zlabel("time [s]")
+    ax.set_zlim(float(t[0]), float(t[-1]))
+    # a 3.5 mm x range gets seven crowded tick labels otherwise
+    from matplotlib.ticker import MaxNLocator
+    ax.xaxis.set_major_locator(MaxNLocator(4))
+    ax.yaxis.set_major_locator(MaxNLocator(5))
+    sub = "end-effector path over time" + ("" if refs else " (open loop: no desired path)")
+    ax.set_title(title + "\n" + sub, fontsize=10)
+    ax.view_init(elev=22, azim=-60)
+    ax.legend(loc="upper left", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def motor_figures(name, t, sig, meta):
+    """Step-response figures of a motor scenario (figures 2.9-2.12, 3.3).
+
+    Parameters
+    ----------
+    name : str
+    t : numpy.ndarray
+    sig : dict of str to numpy.ndarray
+    meta : dict
+
+    Returns
+    -------
+    dict of str to matplotlib.figure.Figure
+    """
+    title = _title(meta, name)
+    ms = 1e3 * t
+    figs = {}
+    specs = [("angle", "theta_m", "motor angle [rad]", 1.0),
+             ("speed", "w_m", "motor speed [rad/s]", 1.0),
+             ("current", "i_a", "armature current [A]", 1.0),
+             ("torque", "tau_m", "motor torque Km i [mN m]", 1e3)]
+    for key, s, label, scale in specs:
+        if s not in sig:
+            continue
+        fig, ax = plt.subplots(figsize=(8, 4.2))
+        ax.plot(ms, scale * sig[s], color=_C1, lw=1.4, label=s)
+        if key == "angle" and "theta_ref" in sig:
+            ref = sig["theta_ref"]
+            ax.plot(ms, ref, color="black", ls="--", lw=1.0, label="theta_ref")
+            ax.fill_between(ms, 0.98 * ref, 1.02 * ref, color="gray", alpha=0.2,
+                            label="+-2 % band")
+        if "tau_L" in sig and np.any(sig["tau_L"] != 0):
+            t_on = float(t[np.argmax(sig["tau_L"] != 0)])
+            ax.axvline(1e3 * t_on, color="gray", ls=":", lw=1.0,
+                       label=f"load {sig['tau_L'].max():g} N m on at {t_on:g} s")
+        ax.set_xlabel("time [ms]")
+        ax.set_ylabel(label)
+        ax.set_title(title + f"\n{label.split(' [')[0]} {s}", fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.set_xlim(float(ms[0]), float(ms[-1]))
+        ax.legend(loc="best", fontsize=8)
+        fig.tight_layout()
+        figs[key] = fig
+    if "v" in sig and "theta_ref" in sig:
+        fig, ax = plt.subplots(figsize=(8, 4.2))
+        ax.plot(ms, sig["v"], color="tab:green", lw=1.4, label="v (PD output)")
+        ax.set_xlabel("time [ms]")
+        ax.set_ylabel("motor voltage [V]")
+        ax.set_title(title + "\nmotor voltage v", fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.set_xlim(float(ms[0]), float(ms[-1]))
+        ax.legend(loc="best", fontsize=8)
+        fig.tight_layout()
+        figs["voltage"] = fig
+    return figs
+
+
+def figures_for(name, t, sig, meta):
+    """Figures of one result, arm or motor according to its signals.
+
+    Returns
+    -------
+    dict of str to matplotlib.figure.Figure
+
+    Raises
+    ------
+    PlotError
+        If the signals are neither an arm's nor a motor's.
+    """
+    if {"q1", "q2", "x_ee", "y_ee", "tau1", "tau2"} <= set(sig):
+        return arm_figures(name, t, sig, meta)
+    if "theta_m" in sig:
+        return motor_figures(name, t, sig, meta)
+    raise PlotError(f"{name}: neither arm signals (q1, q2, x_ee, ...) nor motor signals "
+                    f"(theta_m, ...) in the result")
+
+
+def plot_scenario(name, results_dir="results", out_dir=None, dpi=100):
+    """Write the PNGs of one scenario.
+
+    Parameters
+    ----------
+    name : str
+    results_dir : path-like
+    out_dir : path-like, optional
+        Default ``<results_dir>/plots``.
+    dpi : int
+
+    Returns
+    -------
+    list of Path
+    """
+    t, sig, meta = load_result(name, results_dir)
+    out = Path(out_dir) if out_dir is not None else Path(results_dir) / "plots"
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for key, fig in figures_for(name, t, sig, meta).items():
+        p = out / f"{name}_{key}.png"
+        fig.savefig(p, dpi=dpi)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+def animate_arm(name, results_dir="results", out_path=None, *, duration=5.0, fps=12,
+                dpi=70):
+    """GIF of the arm moving: both links, the end-effector trace, the desired path.
+
+    Parameters
+    ----------
+    name : str
+        An arm scenario with results in ``results_dir``.
+    results_dir : path-like
+    out_path : path-like, optional
+        Default ``<results_dir>/plots/<name>_arm.gif``.
+    duration : float
+        Length of the animation [s] (the run is time-lapsed to fit).
+    fps : int
+    dpi : int
+
+    Returns
+    -------
+    Path
+
+    Raises
+    ------
+    PlotError
+        If the result has no joint angles.
+    """
+    from matplotlib.animation import FuncAnimation, PillowWriter
+    t, sig, meta = load_result(name, results_dir)
+    if "q1" not in sig or "q2" not in sig:
+        raise PlotError(f"{name}: no joint angles q1, q2 to animate")
+    arm = _arm_params(meta)
+    out = Path(out_path) if out_path else Path(results_dir) / "plots" / f"{name}_arm.gif"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    n = max(2, int(round(duration * fps)))
+    frames = np.linspace(0, len(t) - 1, n).round().astype(int)
+    q1, q2 = sig["q1"], sig["q2"]
+    x1, y1 = arm.a1 * np.cos(q1), arm.a1 * np.sin(q1)
+    x2, y2 = x1 + arm.a2 * np.cos(q1 + q2), y1 + arm.a2 * np.sin(q1 + q2)
+    reach = arm.a1 + arm.a2
+    fig, ax = plt.subplots(figsize=(4.6, 4.6))
+    if _has_refs(sig, meta):
+        xd, yd = desired_path(sig, meta)
+        ax.plot(xd, yd, color="black", ls="--", lw=0.8, label="desired path")
+    ax.set_xlim(-0.15 * reach, 1.1 * reach)
+    # the pick-and-place motion spans a few centimetres in y: a square box would
+    # show it as a line, so the y range is the motion's, padded
+    ys = np.r_[y1, y2, 0.0]
+    pad = max(0.02, 0.15 * float(ys.max() - ys.min()))
+    ax.set_ylim(float(ys.min()) - pad, float(ys.max()) + pad)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.grid(alpha=0.3)
+    ax.plot([0], [0], "ks", ms=6)
+    (links,) = ax.plot([], [], "o-", color="tab:blue", lw=3, ms=5, label="links")
+    (trace,) = ax.plot([], [], color="tab:red", lw=1.0, label="end-effector trace")
+    label = ax.text(0.02, 0.95, "", transform=ax.transAxes, fontsize=9, va="top")
+    ax.set_title(f"{name}: arm motion", fontsize=9)
+    ax.legend(loc="lower right", fontsize=7)
+    fig.tight_layout()
+
+    def update(k):
+        i = frames[k]
+        links.set_data([0, x1[i], x2[i]], [0, y1[i], y2[i]])
+        trace.set_data(x2[:i + 1], y2[:i + 1])
+        label.set_text(f"t = {t[i]:5.2f} s")
+        return links, trace, label
+
+    anim = FuncAnimation(fig, update, frames=len(frames), blit=False)
+    anim.save(str(out), writer=PillowWriter(fps=fps), dpi=dpi)
+    plt.close(fig)
+    return out
+
+
+def plot_all(names=None, results_dir="results", out_dir=None, gif=DEFAULT_GIF_SCENARIO):
+    """Plot several scenarios and animate one.
+
+    Parameters
+    ----------
+    names : sequence of str, optional
+        Default: every ``*.csv`` result in ``results_dir``.
+    results_dir : path-like
+    out_dir : path-like, optional
+        Default ``<results_dir>/plots``.
+    gif : str or None
+        Scenario to animate (skipped when it is not among ``names`` or has no
+        result); None for no animation.
+
+    Returns
+    -------
+    list of Path
+    """
+    rdir = Path(results_dir)
+    if not names:
+        names = sorted(p.stem for p in rdir.glob("*.csv"))
+    out = Path(out_dir) if out_dir is not None else rdir / "plots"
+    paths = []
+    for n in names:
+        paths += plot_scenario(n, rdir, out)
+    if gif and gif in names and (rdir / f"{gif}.csv").is_file():
+        paths.append(animate_arm(gif, rdir, out / f"{gif}_arm.gif"))
+    return paths
+
+
+@command("plot", "draw the thesis figures (PNGs) and an arm animation (GIF) from results")
+class PlotCommand:
+    """``python -m pyharness plot [SCENARIO ...] [--results DIR] [--out DIR] [--gif NAME]``."""
+
+    @staticmethod
+    def setup(p):
+        p.add_argument("scenarios", nargs="*",
+                       help="scenario names (default: every result in --results)")
+        p.add_argument("--results", default="results", help="result folder (default results/)")
+        p.add_argument("--out", default=None, help="plot folder (default RESULTS/plots)")
+        p.add_argument("--gif", default=DEFAULT_GIF_SCENARIO,
+                       help=f"scenario to animate (default {DEFAULT_GIF_SCENARIO}; "
+                            f"'none' for no animation)")
+
+    @staticmethod
+    def run(args):
+        gif = None if str(args.gif).lower() == "none" else args.gif
+        paths = plot_all(args.scenarios or None, args.results, args.out, gif=gif)
+        for p in paths:
+            print(p)
+        print(f"{len(paths)} files written")
+        return 0

@@ -1,0 +1,167 @@
+"""Plots: files produced, their count, and the data of known lines (Line2D, not pixels)."""
+import json
+
+import numpy as np
+import pytest
+from matplotlib.lines import Line2D
+
+from pyharness import plots
+from pyharness.reference.arm import forward_kinematics
+from pyharness.reference.params import ARM_NOMINAL
+from pyharness.regression import write_csv
+
+T = np.linspace(0.0, 10.0, 1001)
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    import matplotlib.pyplot as plt
+    yield
+    plt.close("all")
+
+R1, R2 = 90.0, 220.0
+
+
+def _arm_result(d, name="arm_syn", ffc=True):
+    """A synthetic arm result with known signals (references ramp, motors lag)."""
+    ref = 10 * np.clip(T / 5, 0, 1)
+    sig = {"q1": (ref - 0.05) / R1, "q2": (ref - 0.05) / R2, "qm1": ref - 0.05,
+           "qm2": ref - 0.05, "qm1_ref": ref, "qm2_ref": ref, "v1": 0.4 + 0 * T,
+           "v2": 0.3 + 0 * T, "u_pd1": 0.4 + 0 * T, "u_pd2": 0.3 + 0 * T,
+           "tau1": np.sin(T), "tau2": np.cos(T)}
+    sig["x_ee"], sig["y_ee"] = forward_kinematics(np.vstack([sig["q1"], sig["q2"]]))
+    if ffc:
+        sig.update(tau_ctc1=0.01 * T, tau_ctc2=0.02 * T, u_ff1=0 * T, u_ff2=0 * T,
+                   tau_d1=np.where(T >= 5, 2.5, 0.0), tau_d2=np.where(T >= 5, 2.0, 0.0))
+    write_csv(d / f"{name}.csv", T, sig)
+    params = {"plant_r1": R1, "plant_r2": R2, "pd_Kp": 9.42,
+              **{f"plant_{k}": v for k, v in ARM_NOMINAL.as_dict().items()}}
+    (d / f"{name}.json").write_text(json.dumps({"description": "synthetic",
+                                                "parameters": params}))
+    return sig
+
+
+def _motor_result(d, name="motor_syn"):
+    t = np.linspace(0, 0.1, 1001)
+    sig = {"theta_m": 1 - np.exp(-t / 0.005), "w_m": np.exp(-t / 0.005) / 0.005,
+           "i_a": 0.1 * np.exp(-t / 0.002), "tau_m": 0.0047 * np.exp(-t / 0.002),
+           "v": 9.42 * np.exp(-t / 0.005), "theta_ref": np.ones_like(t)}
+    write_csv(d / f"{name}.csv", t, sig)
+    return t, sig
+
+
+def _line(ax, label):
+    for ln in ax.get_lines():
+        if ln.get_label() == label:
+            return ln
+    raise AssertionError(f"no line {label!r}: {[x.get_label() for x in ax.get_lines()]}")
+
+
+def test_arm_files_count_and_size(tmp_path):
+    _arm_result(tmp_path)
+    paths = plots.plot_scenario("arm_syn", tmp_path)
+    assert sorted(p.name for p in paths) == sorted(
+        f"arm_syn_{k}.png" for k in ("angles", "errors", "control", "torques",
+                                      "disturbance", "ee3d"))
+    for p in paths:
+        assert p.parent == tmp_path / "plots" and p.stat().st_size > 10_000
+
+
+def test_arm_without_ffc_has_no_disturbance_figure(tmp_path):
+    _arm_result(tmp_path, "arm_pd_syn", ffc=False)
+    names = {p.name for p in plots.plot_scenario("arm_pd_syn", tmp_path)}
+    assert "arm_pd_syn_disturbance.png" not in names and len(names) == 5
+
+
+def test_angle_and_error_lines_carry_the_data(tmp_path):
+    sig = _arm_result(tmp_path)
+    t, s, meta = plots.load_result("arm_syn", tmp_path)
+    figs = plots.figures_for("arm_syn", t, s, meta)
+    ax1 = figs["angles"].axes[0]
+    ln = _line(ax1, "qm1 (motor 1)")
+    assert isinstance(ln, Line2D)
+    np.testing.assert_allclose(ln.get_xdata(), T)
+    np.testing.assert_allclose(ln.get_ydata(), sig["qm1"])
+    np.testing.assert_allclose(_line(ax1, "qm1_ref (reference)").get_ydata(), sig["qm1_ref"])
+    assert ax1.get_xlim() == (0.0, 10.0)
+    assert "[rad]" in ax1.get_ylabel()
+    e = _line(figs["errors"].axes[1], "e2 = qm2_ref - qm2")
+    np.testing.assert_allclose(e.get_ydata(), 0.05, atol=1e-9)
+    d = figs["disturbance"].axes[0]
+    assert d.get_ylim()[1] > 2.5 and d.get_ylim()[0] < 0
+
+
+def test_ee3d_desired_path_is_forward_kinematics_of_the_references(tmp_path):
+    sig = _arm_result(tmp_path)
+    t, s, meta = plots.load_result("arm_syn", tmp_path)
+    ax = plots.figures_for("arm_syn", t, s, meta)["ee3d"].axes[0]
+    des = _line(ax, "desired (FK of references)")
+    x, y, z = des.get_data_3d()
+    xd, yd = forward_kinematics(np.vstack([sig["qm1_ref"] / R1, sig["qm2_ref"] / R2]))
+    np.testing.assert_allclose(x, xd)
+    np.testing.assert_allclose(y, yd)
+    np.testing.assert_allclose(z, T)
+    act = _line(ax, "actual end effector")
+    np.testing.assert_allclose(act.get_data_3d()[0], sig["x_ee"], rtol=1e-9)
+    assert ax.get_zlim() == pytest.approx((0.0, 10.0))
+    assert "time" in ax.get_zlabel()
+
+
+def test_motor_step_figures(tmp_path):
+    t, sig = _motor_result(tmp_path)
+    paths = plots.plot_scenario("motor_syn", tmp_path, tmp_path / "p")
+    assert sorted(p.name for p in paths) == sorted(
+        f"motor_syn_{k}.png" for k in ("angle", "speed", "current", "torque", "voltage"))
+    figs = plots.figures_for("motor_syn", t, sig, {})
+    ax = figs["angle"].axes[0]
+    ln = _line(ax, "theta_m")
+    np.testing.assert_allclose(ln.get_xdata(), 1e3 * t)          # milliseconds
+    np.testing.assert_allclose(ln.get_ydata(), sig["theta_m"])
+    assert ax.get_xlim() == pytest.approx((0.0, 100.0))
+    tq = _line(figs["torque"].axes[0], "tau_m")
+    np.testing.assert_allclose(tq.get_ydata(), 1e3 * sig["tau_m"])  # mN m
+
+
+def test_gif_is_small_and_animated(tmp_path):
+    from PIL import Image
+    _arm_result(tmp_path)
+    p = plots.animate_arm("arm_syn", tmp_path, duration=2.0, fps=10)
+    assert p.name == "arm_syn_arm.gif" and 0 < p.stat().st_size < 2_000_000
+    with Image.open(p) as im:
+        assert im.n_frames == 20
+
+
+def test_plot_cli_writes_pngs_and_gif(tmp_path, capsys):
+    from pyharness.cli import main
+    _arm_result(tmp_path)
+    _motor_result(tmp_path)
+    code = main(["plot", "--results", str(tmp_path), "--gif", "arm_syn"])
+    assert code == 0
+    out = sorted(p.name for p in (tmp_path / "plots").iterdir())
+    assert len([n for n in out if n.endswith(".png")]) == 6 + 5
+    assert "arm_syn_arm.gif" in out
+    assert "12 files written" in capsys.readouterr().out
+
+
+def test_unknown_result_is_an_error(tmp_path):
+    with pytest.raises(plots.PlotError, match="no result"):
+        plots.plot_scenario("nothing", tmp_path)
+
+
+def test_real_results_produce_the_full_set(tmp_path):
+    """Every scenario FMU run plotted: 6 figures per CTC+FFC arm scenario etc."""
+    from pyharness import runner, scenarios as sc
+    from pyharness.scenarios import REPO_ROOT
+    fmu = REPO_ROOT / "fmus" / "ArmTracking_Scenarios_ArmCTCFFC.fmu"
+    if not fmu.is_file():
+        pytest.skip("fmus/ not built (run `make fmus`)")
+    runner.run_scenario("arm_ctc_ffc_unstructured", out_dir=tmp_path)
+    runner.run_scenario("arm_open_loop", out_dir=tmp_path)
+    paths = plots.plot_all(None, tmp_path)
+    names = sorted(p.name for p in paths)
+    assert len([n for n in names if n.startswith("arm_ctc_ffc_unstructured_")
+                and n.endswith(".png")]) == 6
+    assert len([n for n in names if n.startswith("arm_open_loop_")]) == 3
+    assert "arm_ctc_ffc_unstructured_arm.gif" in names
+    gif = tmp_path / "plots" / "arm_ctc_ffc_unstructured_arm.gif"
+    assert gif.stat().st_size < 2_000_000
