@@ -191,10 +191,12 @@ class CodeGen:
                 self.w(f"    z[{k}] = 1.0;  /* time event */")
                 continue
             a, b = self.c(rel.lhs), self.c(rel.rhs)
-            if rel.op in (">", ">="):
-                self.w(f"    z[{k}] = ({a}) - ({b});")
-            else:
-                self.w(f"    z[{k}] = ({b}) - ({a});")
+            hi, lo = (a, b) if rel.op in (">", ">=") else (b, a)
+            # hysteresis: the indicator crosses zero a little past the relation's switching
+            # point, so the relation evaluated at the located event has its new value
+            # (an importer's root finder may stop on either side of the exact crossing)
+            self.w(f"    {{ double za = {hi}, zb = {lo}, eps = 1e-10 * (1.0 + fabs(za) + fabs(zb));")
+            self.w(f"      z[{k}] = (za - zb) + (m->rel[{k}] ? eps : -eps); }}")
         self.w("}")
         self.w("")
 

@@ -408,7 +408,7 @@ class Flattener:
             mods = merge(cmods, tmods)
             variability = ("constant" if "constant" in prefixes else
                            "parameter" if "parameter" in prefixes else
-                           "discrete" if "discrete" in prefixes or base != "Real" else
+                           "discrete" if "discrete" in prefixes else
                            "continuous")
             causality = ("input" if "input" in prefixes else
                          "output" if "output" in prefixes else "local")

@@ -48,13 +48,14 @@ class _Var:
         del self.__dict__["self"]
 
 
-def _literal(ev, src):
-    """Numeric value of an attribute/binding if it is a literal (no symbols), else None."""
+def _literal(ev, src, size=1):
+    """Numeric value of an attribute/binding if it is a literal (no symbols), else None.
+
+    A scalar given for an array (``each start = 1``) applies to every element."""
     expr, ctx = src
-    try:
-        val = ev.value(expr, ctx)
-    except ModelError:
-        raise
+    val = ev.value(expr, ctx)
+    if size > 1 and not isinstance(val, np.ndarray):
+        val = np.array([val] * size, dtype=object)
     vals = val.reshape(-1) if isinstance(val, np.ndarray) else [val]
     out = []
     for x in vals:
@@ -94,7 +95,15 @@ def build_model(lib: Library, model: str, out_dir, identifier=None, keep_sources
     """Flatten, analyse, generate, compile, package and validate one model."""
     fl_obj = __import__("pyharness.exporter.flatten", fromlist=["Flattener"]).Flattener(lib, model)
     fm = fl_obj.run()
-    an = analyse(fm)
+    start_ev = Evaluator(fl_obj)
+
+    def start_of(sym):
+        v, k = fm.sym_info[sym]
+        val = start_ev.value(*v.attrs["start"])
+        arr = val.reshape(-1) if isinstance(val, np.ndarray) else [val] * v.size
+        return sp.sympify(arr[k])
+
+    an = analyse(fm, start_of)
     identifier = identifier or sanitize_identifier(model)
     ev = Evaluator(fl_obj)
     values = [0.0] * max(fm.n_slots, 1)
@@ -105,13 +114,20 @@ def build_model(lib: Library, model: str, out_dir, identifier=None, keep_sources
 
     # parameters: literal bindings are tunable, others are calculated in order
     params = [v for v in fm.vars if v.variability in ("parameter", "constant")]
+    freed = set(an.freed)
     pending = []
     for v in params:
         src = v.binding or v.attrs.get("start")
         if src is None:
             lit, val = [0.0] * v.size, None
         else:
-            lit, val = _literal(ev, src)
+            lit, val = _literal(ev, src, v.size)
+        if any(x in freed for x in v.symbols.reshape(-1)):
+            for k, x in enumerate(lit or []):
+                values[v.vr + k] = x     # the initial equations' start guess
+            for k in range(v.size):
+                pinfo[v.vr + k] = ("calculatedParameter", "fixed", "calculated", None)
+            continue
         if lit is not None:
             for k, x in enumerate(lit):
                 values[v.vr + k] = x
@@ -125,7 +141,7 @@ def build_model(lib: Library, model: str, out_dir, identifier=None, keep_sources
             arr = val.reshape(-1) if isinstance(val, np.ndarray) else [val]
             pending.append((v, [sp.sympify(x) for x in arr]))
             if v.attrs.get("start") is not None and v.binding is not None:
-                lit2, _ = _literal(ev, v.attrs["start"])
+                lit2, _ = _literal(ev, v.attrs["start"], v.size)
                 if lit2:
                     for k, x in enumerate(lit2):
                         values[v.vr + k] = x
@@ -163,7 +179,7 @@ def build_model(lib: Library, model: str, out_dir, identifier=None, keep_sources
         src = v.attrs.get("start")
         if src is None:
             continue
-        lit, val = _literal(ev, src)
+        lit, val = _literal(ev, src, v.size)
         if lit is not None:
             for k, x in enumerate(lit):
                 values[v.vr + k] = x
@@ -177,7 +193,8 @@ def build_model(lib: Library, model: str, out_dir, identifier=None, keep_sources
     c_text = generate_c(fm, an, identifier, guid, values, init_lines)
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, c_text)) + "}"
     c_text = c_text.replace(_guid_line_marker(c_text), f'const char *model_guid = "{guid}";')
-    xml = model_description(fm, an, identifier, guid, values, pinfo, deriv_index, state_set)
+    xml = model_description(fm, an, identifier, guid, values, pinfo, deriv_index, state_set,
+                            freed)
     return fm, an, identifier, guid, c_text, xml
 
 
@@ -188,7 +205,18 @@ def _guid_line_marker(c_text):
     raise AssertionError("generated code lacks a GUID line")
 
 
-def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, state_set):
+def _der_unit(base):
+    """Unit of a time derivative: rad -> rad/s, rad/s -> rad/s2, m/s2 -> m/s3."""
+    if not base or base == "1":
+        return "1/s" if base else None
+    for suffix, nxt in (("/s3", "/s4"), ("/s2", "/s3"), ("/s", "/s2")):
+        if base.endswith(suffix):
+            return base[: -len(suffix)] + nxt
+    return f"{base}/s"
+
+
+def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, state_set,
+                      freed=frozenset()):
     rows = []
     index = {}
     units = set()
@@ -203,7 +231,7 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
         unit = _attr_text(v, "unit") if not v.name.startswith("der(") else None
         if v.name.startswith("der(") and getattr(v, "der_unit", None) is not None:
             base = v.der_unit[0].value if isinstance(v.der_unit[0], A.Str) else None
-            unit = f"{base}/s" if base and base != "1" else ("1/s" if base else None)
+            unit = _der_unit(base)
         for k, (name, s) in enumerate(zip(v.element_names(), v.symbols.reshape(-1))):
             vr = v.vr + k
             start = None
@@ -217,7 +245,9 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
             else:
                 caus = "output" if (v.causality == "output" and v.top_level) else "local"
                 var_ = "discrete" if (s in disc or v.type != "Real") else "continuous"
-                if s in state_set:
+                if s in state_set and s in freed:
+                    initial, start = "approx", values[vr]   # set by initial equations
+                elif s in state_set:
                     initial = "calculated" if getattr(v, "calc_start", False) else "exact"
                     start = None if initial == "calculated" else values[vr]
                 elif s in disc:

@@ -50,6 +50,21 @@ class Analysis:
     discrete: set
     n_differentiated: int = 0
     dummies: list = field(default_factory=list)
+    freed: list = field(default_factory=list)   # states/parameters set by initial equations
+
+
+def _fixed_attr(v):
+    """True/False when the variable declares fixed=true/false, None otherwise."""
+    f = v.attrs.get("fixed")
+    if f is None:
+        return None
+    from .ast import Bool
+    return f[0].value if isinstance(f[0], Bool) else None
+
+
+def _start_rank(v):
+    """Variables whose start values matter most rank highest (kept as states/aliases)."""
+    return (_fixed_attr(v) is True and "start" in v.attrs, "start" in v.attrs)
 
 
 def _moving(fm, s):
@@ -91,8 +106,8 @@ def eliminate_aliases(fm, eqs, protected):
 
     def score(s):
         v, _ = fm.sym_info[s]
-        # keep top-level variables and states under their own name
-        return (v.top_level, s in fm.der_syms, s in protected, -v.vr)
+        # keep the variable carrying a (fixed) start value, then top-level names and states
+        return (*_start_rank(v), v.top_level, s in fm.der_syms, s in protected, -v.vr)
 
     for eq in eqs:
         r = sp.expand(eq.residual) if isinstance(eq.residual, sp.Add) else eq.residual
@@ -205,8 +220,10 @@ def tarjan(nodes, succ):
 
 # ====================================================== the analysed system
 class Analyser:
-    def __init__(self, fm: FlatModel):
+    def __init__(self, fm: FlatModel, start_of=None):
         self.fm = fm
+        self.start_of = start_of
+        self.freed = []
         self.discrete = classify(fm)
 
     def rel_deps(self, expr):
@@ -288,6 +305,15 @@ class Analyser:
                 i = self.deriv_eq[i]
         states, dummies = self.dummy_derivatives()
         self.dummies = dummies
+        # a fixed start of a variable demoted by index reduction still holds: it becomes an
+        # initial equation, so the states that remain are solved from it
+        for s, d in self.var_deriv.items():
+            if s in states:
+                continue
+            v, _ = fm.sym_info[s]
+            if _fixed_attr(v) is True and "start" in v.attrs and self.start_of is not None:
+                fm.initial_equations.append(Equation(s, self.start_of(s), v.file, v.line,
+                                                     explicit=s, label=f"start of {s.name}"))
         unknowns = [s for s in self.vars if s not in states]
         state_list = sorted(states, key=fm.vr_of)
         deriv_list = [self.var_deriv[s] for s in state_list]
@@ -298,7 +324,7 @@ class Analyser:
         continuous = System(steps, unknowns, state_list, deriv_list)
         init = self.initial_system(unknowns, state_list)
         return Analysis(continuous, init, aliases, state_list, deriv_list, self.discrete,
-                        len(self.parent), dummies)
+                        len(self.parent), dummies, freed=list(self.freed))
 
     # ------------------------------------------------------------ helpers
     def incidence(self, expr):
@@ -390,7 +416,8 @@ class Analyser:
             text = getattr(ss[0], "dotted", "")
             pref = {"never": -1, "avoid": 0, "default": 1, "prefer": 2, "always": 3}.get(
                 text.rsplit(".", 1)[-1], 1)
-        return (pref, -v.vr)
+        # lower ranks are demoted first: keep states whose start values are fixed
+        return (pref, *_start_rank(v), -v.vr)
 
     def select_columns(self, rows, zs, n):
         if len(zs) < n:
@@ -518,35 +545,52 @@ class Analyser:
 
     # ---------------------------------------------------------- initialization
     def initial_system(self, unknowns, states):
+        try:
+            return self._initial_system(unknowns, states, fm_eqs=self.fm.initial_equations)
+        except ModelError:
+            # fixed starts carried over from states demoted by index reduction are
+            # redundant when the remaining states are fixed too: drop them and retry
+            kept = [e for e in self.fm.initial_equations if not e.label.startswith("start of")]
+            if len(kept) == len(self.fm.initial_equations):
+                raise
+            return self._initial_system(unknowns, states, fm_eqs=kept)
+
+    def _initial_system(self, unknowns, states, fm_eqs):
         fm = self.fm
         init_eqs = []
         mapping = dict(self.aliases)
-        for e in fm.initial_equations:
+        for e in fm_eqs:
             init_eqs.append(Equation(e.lhs.xreplace(mapping), e.rhs.xreplace(mapping), e.file,
                                      e.line, explicit=e.explicit))
         if not init_eqs:
+            self.freed = []
             steps = self.sort_and_solve(list(range(len(self.eqs))), unknowns, set(states))
             return System(steps, unknowns, states, [])
         # free the states the initial equations determine, keep the others at start
         cand = [s for s in states if not self.fixed(s)]
+        # parameters declared fixed=false are computed by the initial equations
+        cand += [s for v in fm.vars if v.variability == "parameter" and _fixed_attr(v) is False
+                 for s in v.symbols.reshape(-1)]
         all_unk = list(unknowns) + cand
         unk = set(all_unk)
         eqs = self.eqs + init_eqs
         inc = [{s for s in e.residual.free_symbols if s in unk} for e in eqs]
         slots = [(b, k) for b in fm.blocks for k in range(len(b.writes))]
         n = len(eqs) + len(slots)
+        cand_set = set(cand)
 
         def adj(i):
             if i < len(eqs):
-                return sorted(inc[i], key=lambda s: (s in set(cand), s.name))
+                return sorted(inc[i], key=lambda s: (s in cand_set, s.name))
             return list(slots[i - len(eqs)][0].writes)
 
         match_v = max_matching(n, adj)
         if len(match_v) != n:
             raise ModelError("initial equations cannot be solved: they are more than the "
                              "free states can satisfy, or they contradict the model",
-                             fm.file, fm.initial_equations[0].line)
+                             fm.file, init_eqs[0].line)
         freed = [s for s in cand if s in match_v]
+        self.freed = freed
         fixed = [s for s in states if s not in freed]
         steps = self.sort_and_solve(list(range(len(self.eqs))), list(unknowns) + freed,
                                     set(fixed), extra_eqs=init_eqs)
@@ -561,5 +605,6 @@ class Analyser:
         return isinstance(f[0], Bool) and f[0].value
 
 
-def analyse(fm: FlatModel) -> Analysis:
-    return Analyser(fm).run()
+def analyse(fm: FlatModel, start_of=None) -> Analysis:
+    """Analyse ``fm``; ``start_of(symbol)`` gives a start value expression when needed."""
+    return Analyser(fm, start_of).run()

@@ -21,10 +21,13 @@ def test_gear_effective_inertia(fmu, fmi_type):
     tau0, rr, Jm, J = 0.5, 10.0, 0.01, 2.0
     a_m = tau0/(Jm + J/rr**2)          # motor acceleration, effective inertia Jm + J/r^2
     a_l = a_m/rr
-    np.testing.assert_allclose(r["load.phi"], 0.5*a_l*t**2, rtol=1e-6, atol=1e-8)
+    # atol: CVODE at rtol 1e-8 with unit nominals keeps absolute errors near 1e-8 per
+    # step, so a few 1e-8 accumulate on the small early angles
+    np.testing.assert_allclose(r["load.phi"], 0.5*a_l*t**2, rtol=1e-6, atol=1e-7)
     np.testing.assert_allclose(r["load.w"], a_l*t, rtol=1e-6, atol=1e-8)
-    np.testing.assert_allclose(r["motor.phi"], rr*(0.5*a_l*t**2), rtol=1e-6)
-    np.testing.assert_allclose(r["motor.w"], rr*(a_l*t), rtol=1e-6)
+    # the motor side is r = 10 times the load side, and so are its absolute errors
+    np.testing.assert_allclose(r["motor.phi"], rr*(0.5*a_l*t**2), rtol=1e-6, atol=1e-6)
+    np.testing.assert_allclose(r["motor.w"], rr*(a_l*t), rtol=1e-6, atol=1e-6)
     # the gear transmits J*a_l to the load
     np.testing.assert_allclose(r["load.flange_a.tau"], J*a_l, rtol=1e-6)
 

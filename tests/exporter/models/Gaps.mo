@@ -1,4 +1,4 @@
-package Gaps "minimal models of known exporter gaps (see test_known_gaps.py)"
+package Gaps "minimal models of exporter bugs, now fixed (see test_exporter_regressions.py)"
   model Decay
     Real x(start = 2, fixed = true);
   equation
