@@ -1,0 +1,27 @@
+within ArmTracking;
+package Neural "Two-layer perceptron 2-3-2 of section 4.4 and Appendix D, trained by steepest-descent backpropagation (eqs 4.12-4.17): thesis mode (PerceptronThesis) and online mode (PerceptronOnline)"
+  annotation(Documentation(info="<html>
+<p>Network (figure 4.8, Appendix D.1): a1 = logsig(W1*x + b1) (3 hidden neurons), y = W2*a1 + b2
+(2 linear output neurons), weights W1[3,2], b1[3], W2[2,3], b2[2].</p>
+<p>Training input: the teaching signal <code>e</code>. Appendix D sets S2 = -2*[PD output] (OTC: PD + FFC
+output), i.e. it treats the controller output as the output error in the sense target - output
+(Hagan's convention, e = t - a, S2 = -2 F2' (t - a)). Equation 4.5 prints e = a - a_d together with
+S2 = -2 F2' e (4.16): read literally, that pair would be gradient ascent; the code's sign is the
+descent one and is used here. With E = e'e and target = y + e, a step moves y towards y + e: the
+network takes over what the PD controller still has to supply, which drives the index to zero.</p>
+<p>Learning modes (scenario parameter <code>nn_learningMode</code> or the choice of block):</p>
+<ul>
+<li><b>1, thesis</b> (<code>PerceptronThesis</code>, continuous-time algorithm): at every evaluation
+the weights are reset to Appendix D's initial values (W1 = 0.5, b1 = -0.3, W2 = 0.2, b2 = -1), then N
+steepest-descent iterations are made on the present teaching signal (39 for OTC, 40 for FEL), and
+the output is computed with the final weights. Appendix D reads the hidden net input n1 from an
+equation in W1, b1 that its own algorithm assigns: an algebraic loop whose only consistent
+reading is the usual backpropagation one, so here the hidden layer is recomputed from the
+current weights at every iteration. The teaching signal does not change during the iterations (it
+is the plant's present PD output, which depends on states only), so the output is a static
+function y = f_N(x, e) of the present signals and nothing is carried over in time.</li>
+<li><b>2, online</b> (<code>PerceptronOnline</code>, when-sampled algorithm): the weights are discrete
+states, one step of the same rule every Ts seconds from t = 0, so what is learnt carries over.</li>
+</ul>
+</html>"));
+end Neural;
