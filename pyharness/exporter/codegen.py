@@ -13,7 +13,10 @@ from .structure import Analysis
 __all__ = ["generate_c"]
 
 
-def _cstr(s: str) -> str:
+def _cstr(s: str, limit: int = 300) -> str:
+    """A C string literal; long messages are shortened to fit the model's error buffer."""
+    if len(s) > limit:
+        s = s[: limit - 3] + "..."
     return '"' + s.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
 
 
@@ -256,18 +259,17 @@ class CodeGen:
         self.w("")
 
     def when_body(self, w, pad):
-        if w.code:
-            self.w(pad + "{")
-            self.out.extend(pad + l for l in w.code)
-            self.w(pad + "}")
+        # one block: temporaries of hoisted calls in w.code are used by the assignments
+        self.w(pad + "{")
+        self.out.extend(pad + l for l in w.code)
         if w.assigns:
-            self.w(pad + "{")
+            # all right-hand sides first: the assignments of one clause are simultaneous
             self.w(pad + f"    double tmp[{len(w.assigns)}];")
             for k, (s, e) in enumerate(w.assigns):
                 self.w(pad + f"    tmp[{k}] = {self.c(e)};")
             for k, (s, e) in enumerate(w.assigns):
                 self.w(pad + f"    r[{self.fm.vr_of(s)}] = tmp[{k}];")
-            self.w(pad + "}")
+        self.w(pad + "}")
         for s, e in w.reinits:
             self.w(pad + f"r[{self.fm.vr_of(s)}] = {self.c(e)};")
         if w.terminate:

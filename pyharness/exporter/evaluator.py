@@ -953,22 +953,31 @@ class Evaluator:
         kind, smp, c = self.when_condition(cond, ctx, eq)
         wc = WhenClause(kind, smp, c, [], [], [], set(), file=ctx.cls.file, line=eq.line)
         wc.flag = self._when_flag(ctx, eq.line) if kind == "bool" else None
-        saved = self.mode
-        self.mode = "when"
+        saved = (self.mode, self.code, self.indent, self.reads, self.writes)
+        # calls that cannot be inlined are emitted as C into the clause's own code
+        self.mode, self.code, self.indent, self.reads, self.writes = "when", [], 2, set(), set()
+
+        def assign(lhs, rhs, sub):
+            if shape(lhs) != shape(rhs):
+                raise self.err("when-equation sides differ in size", sub, ctx)
+            for l, r in zip(lhs.reshape(-1) if is_arr(lhs) else [lhs],
+                            rhs.reshape(-1) if is_arr(rhs) else [rhs]):
+                if l not in self.fm.sym_info:
+                    raise self.err("left side of a when-equation must be a variable", sub, ctx)
+                wc.assigns.append((l, sp.sympify(r)))
+                wc.writes.add(l)
+
         try:
             for sub in body:
                 if isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Ref):
-                    lhs = self.value(sub.lhs, ctx)
-                    rhs = self.value(sub.rhs, ctx)
-                    if shape(lhs) != shape(rhs):
-                        raise self.err("when-equation sides differ in size", sub, ctx)
-                    for l, r in zip(lhs.reshape(-1) if is_arr(lhs) else [lhs],
-                                    rhs.reshape(-1) if is_arr(rhs) else [rhs]):
-                        if l not in self.fm.sym_info:
-                            raise self.err("left side of a when-equation must be a variable",
-                                           sub, ctx)
-                        wc.assigns.append((l, sp.sympify(r)))
-                        wc.writes.add(l)
+                    assign(self.value(sub.lhs, ctx), self.value(sub.rhs, ctx), sub)
+                elif (isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Tuple)
+                      and isinstance(sub.rhs, A.Call)):
+                    fcls = self.lib.lookup(sub.rhs.func, ctx.cls, sub.line, ctx.cls.file)
+                    outs = self.call_function(fcls, sub.rhs, ctx)
+                    for el, val in zip(sub.lhs.elements, outs):
+                        if el is not None:
+                            assign(self.value(el, ctx), val, sub)
                 elif isinstance(sub, A.EqCall) and sub.call.func.dotted == "reinit":
                     x = self.value(sub.call.args[0], ctx)
                     val = self.value(sub.call.args[1], ctx)
@@ -982,8 +991,10 @@ class Evaluator:
                 else:
                     raise self.unsupported("this equation inside a when-clause", sub, ctx,
                                            "use 'variable = expression'")
+            wc.code = self.code
+            wc.reads = {x for x in self.reads if not isinstance(x, tuple)}
         finally:
-            self.mode = saved
+            self.mode, self.code, self.indent, self.reads, self.writes = saved
         self.fm.whens.append(wc)
 
     # ============================================================ algorithms
@@ -1023,6 +1034,7 @@ class Evaluator:
                 self.statement(st, ctx)
             wc.code = self.code
             wc.writes = set(self.writes)
+            wc.reads = {x for x in self.reads if not isinstance(x, tuple)}
         finally:
             self.mode, self.code, self.indent, self.reads, self.writes = saved
         self.fm.whens.append(wc)

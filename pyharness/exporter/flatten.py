@@ -100,6 +100,7 @@ class WhenClause:
     writes: set
     terminate: bool = False
     flag: Any = None              # FlatVar holding the condition's previous value
+    reads: set = field(default_factory=set)   # model symbols its C code reads
     file: str = ""
     line: int = 0
 

@@ -243,7 +243,7 @@ class Analyser:
         for w in fm.whens:
             for _, e in w.assigns:
                 protected |= e.free_symbols
-            protected |= {s for s in fm.sym_info}  if w.code else set()
+            protected |= set(w.reads) | set(w.writes)   # its C code addresses them directly
             if w.cond is not None:
                 protected |= w.cond.free_symbols
         for rel in fm.relations:

@@ -55,3 +55,14 @@ def test_free_parameter_from_initial_equation(fmu):
     r = simulate(fmu("Gaps.mo", "Gaps.FreeParameter"), ["x", "p"], stop=1.0, dt=0.5)
     assert np.isclose(at(r, 0, "p"), 6.0)
     np.testing.assert_allclose(r["x"], 2*np.exp(-6*r["time"]), rtol=1e-5)
+
+
+@pytest.mark.parametrize("cls", ["WhenCalls.TupleInWhenEquation", "WhenCalls.CallInWhenStatement"])
+def test_function_call_inside_when_clause(fmu, cls):
+    # each tick t_k = 0, 0.1, ..., 1.0 subtracts 0.1*x(t_k) = 0.1*exp(-t_k) from W
+    r = simulate(fmu("WhenCalls.mo", cls), ["W[1,1]", "W[2,2]", "bb"], stop=1.0, dt=0.1,
+                 fmi_type="CoSimulation")
+    tk = np.arange(0, 1.0 + 1e-9, 0.1)
+    assert r["W[1,1]"][-1] == pytest.approx(1 - 0.1*np.exp(-tk).sum(), rel=1e-6)
+    assert r["W[2,2]"][-1] == pytest.approx(r["W[1,1]"][-1], rel=1e-12)
+    assert r["bb"][-1] == pytest.approx(np.exp(-1.0), rel=1e-6)
