@@ -1,6 +1,6 @@
 within ArmTracking.CoSimulation;
 model CTCController
-  "Co-simulation computed-torque controller (reference-acceleration variant, see ComputedTorqueRefAccel): inputs measured joint angles and speeds q1, q2, qd1, qd2 and the motor reference accelerations; outputs the rotor torques tau_ctc1, tau_ctc2. The measured-acceleration form of eq 3.9 is not offered across FMUs: its feedthrough loop is unstable under a fixed-step master (gain (d11/r1^2)/Jm = 12)"
+  "Co-simulation computed-torque controller (reference-acceleration variant, see ComputedTorqueRefAccel): inputs measured joint angles and speeds q1, q2, qd1, qd2 and the motor reference accelerations; outputs the rotor torques tau_ctc1, tau_ctc2. The measured-acceleration form of eq 3.9 is not offered across FMUs: its feedthrough loop, fed with last step's accelerations by a fixed-step master, diverges for steps above about 0.5 ms (shoulder reflected inertia d11/r1^2 = 12 Jm)"
   parameter Units.Length ctrl_a1 = 0.25 "Computed-torque controller's copy of a1";
   parameter Units.Length ctrl_a2 = 0.15 "Computed-torque controller's copy of a2";
   parameter Units.Mass ctrl_m1 = 1.95 "Computed-torque controller's copy of m1";

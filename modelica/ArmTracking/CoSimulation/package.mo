@@ -9,8 +9,9 @@ of the same computed-torque variant that the coupled result is compared with (th
 compared with Scenarios.ArmPD).</p>
 <p>Why the computed torque differs from Controllers.ComputedTorque: that block uses the measured joint
 accelerations, which depend algebraically on its own output (the torque acts on the rotor rigidly
-coupled to the arm). Across two FMUs this is a direct-feedthrough loop; a fixed-step master that uses
-last step's accelerations iterates it with gain about (d11/r1^2)/Jm = 12 on the shoulder, so it diverges.
+coupled to the arm). Across two FMUs this is a direct-feedthrough loop; a fixed-step master can only use
+last step's accelerations, a delay that acts like a negative damping of about (d11/r1^2)*h*w^2 on the
+shoulder (d11/r1^2 = 12 Jm), more than the PD loop's damping for steps above about 0.5 ms: it diverges.
 The variant here uses the reference acceleration for the inertia term (a feed-forward computed torque)
 and keeps h(q, qd)/r on the measured state, which has no feedthrough.</p></html>"));
 end CoSimulation;
