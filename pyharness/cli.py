@@ -266,7 +266,7 @@ def _one_line(exc):
 
 
 # Commands defined in their own modules register themselves when imported.
-_COMMAND_MODULES = ("table41", "thesis_table", "cosim", "regression", "plots")
+_COMMAND_MODULES = ("table41", "thesis_table", "cosim", "regression", "plots", "sweep")
 
 
 def _load_command_modules():

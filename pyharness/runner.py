@@ -51,6 +51,7 @@ __all__ = [
     "tunable_parameters",
     "check_run",
     "run_scenario",
+    "LogCollector",
     "write_results",
     "file_sha256",
     "POSITIVE_UNITS",
@@ -363,7 +364,12 @@ class Result:
 
 
 class _LogCollector:
-    """fmi2 logger callback keeping the FMU's messages."""
+    """fmi2 logger callback keeping the FMU's messages.
+
+    Public as :data:`LogCollector` for callers that instantiate an FMU
+    themselves and pass it to :func:`run_scenario` (``fmu_instance=``): the
+    logger is bound at instantiation, so they own the collector.
+    """
 
     _STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
 
@@ -375,6 +381,9 @@ class _LogCollector:
             return b.decode(errors="replace") if isinstance(b, bytes) else str(b)
         self.messages.append(f"{self._STATUS.get(status, status)} {txt(category)}: "
                              f"{txt(message)}")
+
+
+LogCollector = _LogCollector
 
 
 def _versions():
@@ -409,7 +418,8 @@ def _coerce(var, value):
 
 
 def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_dir=None,
-                 scenario_dir=None, write=True):
+                 scenario_dir=None, write=True, parameter_sets=None, fmu_info=None,
+                 fmu_instance=None, unzipdir=None, fmu_log=None):
     """Run one scenario and (by default) write its CSV and JSON.
 
     Parameters
@@ -428,6 +438,19 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
         Folder of the scenario files; default ``scenarios/``.
     write : bool
         Write ``NAME.csv`` and ``NAME.json``.
+    parameter_sets : dict, optional
+        Already loaded parameter sets; default read from ``scenario_dir``.
+    fmu_info : FMUInfo, optional
+        Already read FMU (skips hashing and parsing it again for every run
+        of a sweep); default read from ``fmu_dir``.
+    fmu_instance : fmpy FMU instance, optional
+        An instantiated FMU of ``fmu_info`` to reuse; the caller resets it
+        between runs and frees it. Requires ``unzipdir``.
+    unzipdir : path-like, optional
+        Folder the FMU was extracted into (for ``fmu_instance``).
+    fmu_log : LogCollector, optional
+        The collector the instance was instantiated with; its ``messages``
+        are cleared at the start of the run.
 
     Returns
     -------
@@ -447,11 +470,13 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
 
     sdir = Path(scenario_dir or _sc.DEFAULT_SCENARIO_DIR)
     fdir = Path(fmu_dir or _sc.DEFAULT_FMU_DIR)
-    sets = _sc.load_parameter_sets(sdir)
+    sets = parameter_sets if parameter_sets is not None else _sc.load_parameter_sets(sdir)
     if not isinstance(scenario, Scenario):
         scenario = _sc.load_scenario(scenario, sdir, parameter_sets=sets,
                                      known_fmus=_sc.known_fmu_stems(fdir) or None)
-    info = read_fmu(fdir / f"{scenario.fmu}.fmu")
+    info = fmu_info if fmu_info is not None else read_fmu(fdir / f"{scenario.fmu}.fmu")
+    if fmu_instance is not None and unzipdir is None:
+        raise ValueError("run_scenario: fmu_instance needs the unzipdir it was extracted to")
     values, origin = _sc.resolve_parameters(scenario, sets, extra_sets=tuple(extra_sets),
                                             overrides=overrides)
     problems = check_run(info, values, scenario.signals, scenario.inputs)
@@ -469,7 +494,11 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
                   if v.causality == "calculatedParameter" and v.type == "Real"]
     outputs = list(scenario.signals) + [c for c in calculated if c not in scenario.signals]
 
-    log = _LogCollector()
+    if fmu_log is not None:
+        log = fmu_log
+        log.messages.clear()
+    else:
+        log = _LogCollector()
     reached = [scenario.start_time]
 
     def step_finished(t, recorder):
@@ -478,13 +507,15 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
 
     t0 = _time.perf_counter()
     try:
+        # with an instance, fmpy extracts nothing when given the unzipped folder
         res = fmpy.simulate_fmu(
-            str(info.path), validate=False, start_time=scenario.start_time,
+            str(unzipdir if fmu_instance is not None else info.path), validate=False,
+            start_time=scenario.start_time,
             stop_time=scenario.stop_time, relative_tolerance=rtol,
             output_interval=interval, fmi_type=scenario.fmi_type,
             start_values=start_values, output=outputs,
             input=_input_array(scenario.inputs), logger=log,
-            step_finished=step_finished, model_description=md)
+            step_finished=step_finished, model_description=md, fmu_instance=fmu_instance)
     except Exception as exc:  # fmpy raises plain Exception subclasses from the solver
         raise SimulationError(scenario.name, reached[0], scenario.stop_time,
                               f"{type(exc).__name__}: {exc}", log.messages) from exc
