@@ -14,7 +14,7 @@ from scipy.integrate import solve_ivp
 from pyharness.reference import arm as ra
 from pyharness.reference.params import ARM_NOMINAL
 
-from conftest import max_abs
+from components_helpers import max_abs
 
 DRIVEN = "ArmTracking_Examples_ArmTorqueDriven"
 FREE = "ArmTracking_Examples_ArmFreeSwing"

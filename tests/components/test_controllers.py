@@ -9,7 +9,7 @@ from pyharness.reference.params import (ARM_ACCURATE, ARM_NOMINAL, MOTOR_ACCURAT
                                         MOTOR_NOMINAL)
 from pyharness.reference.trajectory import PickAndPlace
 
-from conftest import max_abs
+from components_helpers import max_abs
 
 
 def test_pd_block(sim):

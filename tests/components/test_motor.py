@@ -11,7 +11,7 @@ import pytest
 from pyharness.reference import motor as rm
 from pyharness.reference.params import MOTOR_NOMINAL
 
-from conftest import max_abs, model_description
+from components_helpers import max_abs, model_description
 
 NOLOAD = "ArmTracking_Examples_MotorNoLoad"
 GEARED = "ArmTracking_Examples_GearedInertia"

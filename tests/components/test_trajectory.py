@@ -8,7 +8,7 @@ from pyharness.reference import arm as ra
 from pyharness.reference.params import ARM_NOMINAL
 from pyharness.reference.trajectory import PickAndPlace
 
-from conftest import max_abs
+from components_helpers import max_abs
 
 PNP = "ArmTracking_Examples_PickAndPlaceReference"
 CART = "ArmTracking_Examples_CartesianPathIK"

@@ -14,7 +14,7 @@ import pytest
 from pyharness.cosim import run_cosim
 from pyharness.runner import run_scenario
 
-from conftest import CTC_SINGLE, FMU_DIR, fmu_path, PD_CTRL, PD_SINGLE, PLANT, CTC_CTRL
+from cosim_helpers import CTC_SINGLE, FMU_DIR, fmu_path, PD_CTRL, PD_SINGLE, PLANT, CTC_CTRL
 
 STEPS = (4e-3, 2e-3, 1e-3, 5e-4)
 GRID = 4e-3  # every step divides it: errors are taken at common communication points

@@ -9,7 +9,7 @@ from pyharness.cosim import (CosimConfigError, CosimStepError, NotCoSimulationEr
                              config_from_data, cosimulate, load_config, run_cosim)
 from pyharness.runner import SimulationError
 
-from conftest import COSIM_DIR, PD_CTRL, PLANT, REPO, fmu_path
+from cosim_helpers import COSIM_DIR, PD_CTRL, PLANT, REPO, fmu_path
 
 PD_CONN = [("plant.qm1", "ctrl.qm1"), ("plant.qm2", "ctrl.qm2"),
            ("plant.wm1", "ctrl.wm1"), ("plant.wm2", "ctrl.wm2"),

@@ -1,7 +1,7 @@
 """Arrays and matrix algebra; algorithm sections, for/if, user functions with arrays."""
 import numpy as np
 
-from conftest import BOTH, simulate
+from exporter_helpers import BOTH, simulate
 
 W = np.array([[1., 2], [3, 4], [5, 6]])
 V = np.array([1., -1])

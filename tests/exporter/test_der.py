@@ -2,7 +2,7 @@
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from conftest import simulate
+from exporter_helpers import simulate
 
 
 def test_der_of_nonstate_expression(fmu):

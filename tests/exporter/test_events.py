@@ -1,7 +1,7 @@
 """Time events, sampled when-clauses, state events with reinit."""
 import numpy as np
 
-from conftest import BOTH, at, simulate
+from exporter_helpers import BOTH, at, simulate
 
 
 @BOTH

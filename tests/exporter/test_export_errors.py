@@ -9,7 +9,7 @@ from pyharness.exporter.errors import (CompilerFailure, ModelError, ModelicaSynt
                                        UnsupportedConstruct)
 from pyharness.exporter.fmu import compile_shared
 
-from conftest import MODELS
+from exporter_helpers import MODELS
 
 UNSUP = MODELS / "unsupported"
 

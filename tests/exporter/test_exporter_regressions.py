@@ -6,7 +6,7 @@ import fmpy
 import numpy as np
 import pytest
 
-from conftest import at, simulate
+from exporter_helpers import at, simulate
 
 
 def test_output_alias_of_component_state_keeps_start(fmu):

@@ -7,7 +7,7 @@ import fmpy
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from conftest import MODELS, simulate
+from exporter_helpers import MODELS, simulate
 
 R, L, K, JM, BM = 3.5, 1.3e-3, 0.047, 3.3e-6, 1e-4
 

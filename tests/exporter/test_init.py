@@ -1,7 +1,7 @@
 """Start values, fixed, initial equations."""
 import numpy as np
 
-from conftest import BOTH, at, simulate
+from exporter_helpers import BOTH, at, simulate
 
 
 @BOTH

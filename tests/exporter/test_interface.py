@@ -1,7 +1,7 @@
 """Tunable parameters via start_values; top-level inputs and outputs."""
 import numpy as np
 
-from conftest import BOTH, at, simulate
+from exporter_helpers import BOTH, at, simulate
 
 
 @BOTH

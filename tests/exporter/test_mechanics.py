@@ -3,7 +3,7 @@ import fmpy
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from conftest import BOTH, simulate
+from exporter_helpers import BOTH, simulate
 
 
 def test_gear_has_only_independent_states(fmu):

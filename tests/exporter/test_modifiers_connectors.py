@@ -2,7 +2,7 @@
 import numpy as np
 import rumoca
 
-from conftest import BOTH, MODELS, at, simulate
+from exporter_helpers import BOTH, MODELS, at, simulate
 
 
 @BOTH

@@ -119,10 +119,23 @@ static int check_vrs(Instance *c, const char *fn, const fmi2ValueReference vr[],
     return 0;
 }
 
-/* Lazy continuous evaluation, only where r is meant to be consistent. */
+/* Lazy evaluation, only where r is meant to be consistent.  In initialization
+ * mode the initial system is solved from the current inputs and parameters, so
+ * an importer (a co-simulation master) can read outputs before leaving it. */
 static fmi2Status refresh(Instance *c, const char *fn)
 {
-    if (!c->dirty || !(c->state & (ST_RUNNING | ST_TERMINATED))) return fmi2OK;
+    if (!c->dirty) return fmi2OK;
+    if (c->state == ST_INIT) {
+        ModelData *m = &c->m;
+        m->time = c->start_time;
+        m->initializing = 1;
+        int rc = model_initialize(m);
+        m->initializing = 0;
+        if (rc) return model_failed(c, fn);
+        c->dirty = 0;
+        return fmi2OK;
+    }
+    if (!(c->state & (ST_RUNNING | ST_TERMINATED))) return fmi2OK;
     if (model_eval(&c->m)) return model_failed(c, fn);
     c->dirty = 0;
     return fmi2OK;
