@@ -7,7 +7,9 @@ from pyharness.reference import params as rp
 from harness_helpers import MOTOR_SCENARIO, SCENARIO_DIR, write_scenario
 
 SCENARIO_NAMES = ["motor_step", "motor_pd_step", "arm_open_loop", "arm_pd", "arm_ctc",
-                  "arm_ctc_ffc", "arm_ctc_ffc_structured", "arm_ctc_ffc_unstructured"]
+                  "arm_ctc_ffc", "arm_ctc_ffc_structured", "arm_ctc_ffc_unstructured",
+                  # chapter 4: the neural controllers, thesis mode and online mode
+                  "arm_otc", "arm_fel", "arm_otc_online", "arm_fel_online"]
 
 
 def test_every_thesis_scenario_has_a_valid_file():
