@@ -65,6 +65,14 @@ def main(argv=None):
     ref = trajectory.PickAndPlace(offset=0.0, amplitude=10.0, startTime=0.0, holdTime=1.0,
                                   moveTime=1.5, blendTime=0.3)
 
+    def arm_pd_scipy():
+        t = np.arange(0, 10.0 + 1e-12, 1e-2)
+        closed_loop.simulate_arm_system(t, control="pd", Kp=9.42, Kd=0.0345,
+                                        references=(ref, ref), rtol=1e-6, atol=1e-9)
+
+    bench_case("arm_pd (2 motors, gears, arm, PD only)",
+               FMUS / "ArmTracking_Scenarios_ArmPD.fmu", 10.0, 1e-2, arm_pd_scipy, args.repeat)
+
     def arm_scipy():
         t = np.arange(0, 10.0 + 1e-12, 1e-2)
         closed_loop.simulate_arm_system(
