@@ -19,7 +19,10 @@
 
 #define RT_EVENT_ITER_MAX 100
 #define RT_LOCATE_ITER_MAX 200
-#define RT_MAX_STEPS_PER_CALL 50000000L
+/* a model that needs more steps than this in one communication step is ill-posed
+ * or far stiffer than its tolerance allows: fail (with the time reached) rather
+ * than appear to hang */
+#define RT_MAX_STEPS_PER_CALL 100000L
 
 /* RODAS4 (Hairer & Wanner, Solving ODEs II, section IV.7): six stages,
  * order 4 with an embedded order-3 solution, L-stable and stiffly accurate,
@@ -369,7 +372,9 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         for (;;) {
             if (++steps > RT_MAX_STEPS_PER_CALL) {
                 snprintf(it->msg, sizeof it->msg,
-                         "too many steps in one communication step; reached t = %.17g", t);
+                         "more than %ld steps in one communication step (step size %.3g): "
+                         "the model is ill-posed or extremely stiff here; reached t = %.17g",
+                         RT_MAX_STEPS_PER_CALL, it->h, t);
                 return 1;
             }
             if (!(it->h > 0.0)) it->h = initial_step(it, it->y, it->f0, t_end - t);
