@@ -253,6 +253,30 @@ from the FMUs in `fmus/` (built-in exporter, co-simulation). Definitions of our 
 """
 
 
+README_BEGIN = "<!-- thesis-table:begin (python -m pyharness thesis-table --update-readme) -->"
+README_END = "<!-- thesis-table:end -->"
+
+
+def update_readme(table_md, readme=None):
+    """Replace the block between the README's thesis-table markers with ``table_md``.
+
+    Parameters
+    ----------
+    table_md : str
+        The markdown table (:func:`format_table` with ``markdown=True``).
+    readme : path-like, optional
+        Default: the repository's README.md.
+    """
+    path = Path(readme) if readme else REPO / "README.md"
+    text = path.read_text()
+    try:
+        head, rest = text.split(README_BEGIN, 1)
+        _, tail = rest.split(README_END, 1)
+    except ValueError:
+        raise ValueError(f"{path} has no '{README_BEGIN}' ... '{README_END}' block") from None
+    path.write_text(f"{head}{README_BEGIN}\n{table_md}{README_END}{tail}")
+
+
 @command("thesis-table", "simulate every scenario and print the thesis's numbers beside ours")
 class ThesisTableCommand:
     @staticmethod
@@ -261,6 +285,8 @@ class ThesisTableCommand:
         p.add_argument("--write", metavar="PATH", default=None,
                        help="also write the table to PATH (with a heading if --markdown)")
         p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
+        p.add_argument("--update-readme", action="store_true",
+                       help="also replace the results table in README.md")
 
     @staticmethod
     def run(args):
@@ -271,6 +297,8 @@ class ThesisTableCommand:
             out = Path(args.write)
             out.parent.mkdir(parents=True, exist_ok=True)
             out.write_text((MARKDOWN_HEADER if args.markdown else "") + text)
+        if args.update_readme:
+            update_readme(text if args.markdown else format_table(rows, markdown=True))
         return 0
 
 

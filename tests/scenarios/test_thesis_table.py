@@ -49,3 +49,16 @@ def test_missing_fmus_give_a_clear_error(tmp_path, capsys):
     from pyharness.cli import main
     assert main(["thesis-table", "--fmu-dir", str(tmp_path)]) == 1
     assert "make fmus" in capsys.readouterr().err
+
+
+def test_readme_carries_the_committed_results_table(tmp_path):
+    # the README's results block is the same table as docs/thesis_results.md (which the
+    # test above checks against fresh FMUs); update_readme rewrites only that block
+    readme = (tt.REPO / "README.md").read_text()
+    block = readme.split(tt.README_BEGIN, 1)[1].split(tt.README_END, 1)[0].strip()
+    doc_table = DOC.read_text().split(tt.MARKDOWN_HEADER, 1)[-1].strip()
+    assert block == doc_table
+    copy = tmp_path / "README.md"
+    copy.write_text(f"intro\n{tt.README_BEGIN}\nold\n{tt.README_END}\noutro\n")
+    tt.update_readme("| a | b |\n", readme=copy)
+    assert copy.read_text() == f"intro\n{tt.README_BEGIN}\n| a | b |\n{tt.README_END}\noutro\n"
