@@ -559,12 +559,17 @@ class _Instance:
         self.dirty = False
 
     def close(self):
+        """Free the instance once: a second fmi2FreeInstance would free freed memory
+        (worker_clear_cache and the exit finalizer may both get here)."""
         import shutil
-        try:
-            self.fmu.freeInstance()
-        except Exception:
-            pass  # at exit: nothing left to report to
-        shutil.rmtree(self.unzipdir, ignore_errors=True)
+        fmu, self.fmu = self.fmu, None
+        if fmu is not None:
+            try:
+                fmu.freeInstance()
+            except Exception:
+                pass  # at exit: nothing left to report to
+        if self.unzipdir:
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
 _SERIAL = itertools.count(1)
