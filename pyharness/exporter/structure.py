@@ -366,10 +366,24 @@ class Analyser:
         return idx
 
     def report_count(self, n_eq, n_unknown):
+        # a maximum matching tells which variables or equations are left over
+        nodes = list(range(len(self.eqs))) + [("slot", k) for k in range(len(self.slots))]
+        match_v = {}
+        for i in nodes:
+            _augment(i, self.adj, match_v, set(), set(), self.active)
+        matched_eqs = set(match_v.values())
+        if n_eq < n_unknown:
+            free = sorted(s.name for s in self.vars if self.active(s) and s not in match_v)
+            detail = "no equation determines " + ", ".join(free[:10]) + \
+                (" ..." if len(free) > 10 else "")
+        else:
+            extra = [self.eqs[i] for i in nodes if not isinstance(i, tuple)
+                     and i not in matched_eqs]
+            detail = "equations left over: " + ", ".join(
+                f"{e.file.rsplit('/', 1)[-1]}:{e.line}" for e in extra[:10])
         raise ModelError(f"the model has {n_eq} equations for {n_unknown} unknowns "
                          f"({'too many equations' if n_eq > n_unknown else 'missing equations'}"
-                         "); check unconnected inputs and over-specified connections",
-                         self.fm.file, 0)
+                         f"): {detail}", self.fm.file, 0)
 
     def singular(self, i, ce, cv):
         names = sorted({s.name for e in ce for s in self.node_vars(e)})[:12]
