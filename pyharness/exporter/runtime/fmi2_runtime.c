@@ -273,9 +273,9 @@ fmi2Status fmi2SetupExperiment(fmi2Component comp, fmi2Boolean toleranceDefined,
 {
     Instance *c = (Instance *)comp;
     if (bad_state(c, "fmi2SetupExperiment", ST_INSTANTIATED)) return fmi2Error;
-    (void)stopTimeDefined;
-    (void)stopTime;
     c->rtol = (toleranceDefined && tolerance > 0.0) ? tolerance : 1e-6;
+    /* the solver may step past a communication point (dense output), never past this */
+    c->it.t_stop = stopTimeDefined ? stopTime : 1e300;
     if (c->type == fmi2CoSimulation) rt_integrator_set_tolerance(&c->it, c->rtol);
     c->start_time = startTime;
     c->m.time = startTime;

@@ -50,6 +50,13 @@ static const double RC[NSTAGE][NSTAGE] = {
      -6.058818238834054, 0}};
 static const double RCT[NSTAGE] = {0, 0.386, 0.21, 0.63, 1, 1};
 static const double RD[NSTAGE] = {0.25, -0.1043, 0.1035, -0.0362, 0, 0};
+/* RODAS4's continuous extension (order 3) from the first five stages:
+ *   y(s) = (1-s) y0 + s (y1 + (1-s) (kd1 + s kd2)),  kd_r = sum_j RH[r][j] k_j */
+static const double RH[2][5] = {
+    {10.12623508344586, -7.487995877610167, -34.80091861555747, -7.992771707568823,
+     1.025137723295662},
+    {-0.6762803392801253, 6.087714651680015, 16.43084320892478, 24.76722511418386,
+     -6.594389125716872}};
 
 int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
                        rt_alloc_fn alloc)
@@ -59,8 +66,9 @@ int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
     it->nz = nz;
     rt_integrator_set_tolerance(it, rtol);
     it->next_time = 1e300;
+    it->t_stop = 1e300;
 
-    size_t nd = (19 + NSTAGE) * n + 5 * nz + 2 * n * n + 2;
+    size_t nd = (21 + NSTAGE) * n + 5 * nz + 2 * n * n + 2;
     it->block = (double *)alloc(nd, sizeof(double));
     it->piv = (int *)alloc(n + 1, sizeof(int));
     if (!it->block || !it->piv) return 1;
@@ -69,6 +77,7 @@ int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
     it->y = p;    p += n;  it->ynew = p; p += n;
     it->f0 = p;   p += n;  it->f1 = p;   p += n;  it->f2 = p;  p += n;
     it->k1 = p;   p += n;  it->k2 = p;   p += n;  it->k3 = p;  p += n;  it->k4 = p; p += n;
+    it->yprev = p; p += n; it->fprev = p; p += n;
     it->kst = p; p += NSTAGE * n;
     it->dfdt = p; p += n;  it->ytmp = p; p += n;  it->ftmp = p; p += n;
     it->yhi = p;  p += n;  it->ymid = p; p += n;
@@ -98,6 +107,7 @@ void rt_integrator_set_tolerance(RtIntegrator *it, double rtol)
 void rt_integrator_restart(RtIntegrator *it)
 {
     it->h = 0.0;
+    it->ahead = 0;
 }
 
 int rt_event_iteration(ModelData *m, int *terminate, double *next_time,
@@ -335,16 +345,25 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         return 1;
     }
 
-    it->t_reached = t;
-    get_states(m, n, it->y);
-    if (rhs(it, m, t, it->y, it->f0)) return 1;
-    model_zero_crossings(m, it->za);
-
     int need_jac = 1;
     int fresh = 1;      /* r holds the evaluation at (t, y) */
     long steps = 0;
+    if (it->ahead) {
+        /* the last step already passed the previous communication point */
+        t = it->t_int;
+        fresh = 0;
+    } else {
+        it->t_reached = t;
+        get_states(m, n, it->y);
+        if (rhs(it, m, t, it->y, it->f0)) return 1;
+        model_zero_crossings(m, it->za);
+    }
+    it->ahead = 0;
+    /* steps may run past t_end (dense output) but never past the stop time */
+    double t_clip = it->t_stop > t_end ? it->t_stop : t_end;
 
     for (;;) {
+        if (t > t_end) break;             /* deliver t_end before anything after it */
         if (it->next_time <= t) {
             it->n_time_events++;
             if (handle_event(it, m, t)) return 1;
@@ -354,7 +373,7 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         }
         if (t >= t_end) break;
 
-        double target = t_end < it->next_time ? t_end : it->next_time;
+        double target = t_clip < it->next_time ? t_clip : it->next_time;
         double tiny = 64.0 * DBL_EPSILON * fmax(fabs(t), 1.0);
         if (target - t <= tiny) {
             /* gap below time resolution (rounded communication points) */
@@ -473,6 +492,19 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         if (nz > 0 && any_crossed(nz, it->za, it->zb)) {
             double tev;
             if (locate_event(it, m, t, h, tnew, &tev)) return 1;
+            if (tev > t_end) {
+                /* the crossing lies past the communication point: stop there on the
+                 * interpolant; the next doStep finds the crossing again */
+                interpolate(it, t, h, t_end, it->ymid);
+                memcpy(it->y, it->ymid, n * sizeof(double));
+                t = t_end;
+                it->t_reached = t;
+                if (rhs(it, m, t, it->y, it->f0)) return 1;
+                model_zero_crossings(m, it->za);
+                need_jac = 1;
+                fresh = 1;
+                break;
+            }
             t = tev;
             it->t_reached = t;
             memcpy(it->y, it->yhi, n * sizeof(double));
@@ -484,8 +516,11 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
             continue;
         }
 
+        memcpy(it->yprev, it->y, n * sizeof(double));
+        memcpy(it->fprev, it->f0, n * sizeof(double));
+        it->t_prev = t;
         t = tnew;
-        it->t_reached = t;
+        it->t_reached = t < t_end ? t : t_end;
         memcpy(it->y, it->ynew, n * sizeof(double));
         memcpy(it->f0, it->f2, n * sizeof(double));
         if (nz > 0) memcpy(it->za, it->zb, nz * sizeof(double));
@@ -493,6 +528,25 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         fresh = 1;
     }
 
+    if (t > t_end) {
+        /* dense output: interpolate the step [t_prev, t] at t_end with the method's
+         * own continuous extension and keep the solution at t for the next step */
+        double hs = t - it->t_prev, sx = (t_end - it->t_prev) / hs;
+        for (size_t i = 0; i < n; i++) {
+            double kd1 = 0.0, kd2 = 0.0;
+            for (int j = 0; j < 5; j++) {
+                kd1 += RH[0][j] * it->kst[(size_t)j * n + i];
+                kd2 += RH[1][j] * it->kst[(size_t)j * n + i];
+            }
+            it->ytmp[i] = (1.0 - sx) * it->yprev[i]
+                        + sx * (it->y[i] + (1.0 - sx) * (kd1 + sx * kd2));
+        }
+        if (rhs(it, m, t_end, it->ytmp, it->ftmp)) return 1;
+        it->ahead = 1;
+        it->t_int = t;
+        it->t_reached = t_end;
+        return 0;
+    }
     /* leave r consistent at exactly t_end */
     if (!fresh || m->time != t_end)
         if (rhs(it, m, t_end, it->y, it->f0)) return 1;

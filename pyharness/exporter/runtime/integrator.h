@@ -29,6 +29,12 @@ typedef struct RtIntegrator {
     double next_time;   /* next time event reported by model_event_update */
     int    terminated;  /* set when the model called terminate()       */
     double t_reached;   /* last time with an accepted, consistent solution */
+    double t_stop;      /* never integrate past max(t_stop, communication point) */
+
+    /* dense output: the last accepted step may end past the communication point;
+     * the point itself is interpolated and the next doStep continues from t_int */
+    int    ahead;       /* 1: y, f0, za hold the solution at t_int > m->time       */
+    double t_int, t_prev;
 
     /* statistics */
     long n_steps, n_rejected, n_rhs, n_jac, n_state_events, n_time_events;
@@ -36,6 +42,7 @@ typedef struct RtIntegrator {
     /* work storage (one allocation) */
     double *block;
     double *y, *ynew, *f0, *f1, *f2, *k1, *k2, *k3, *k4, *kst, *dfdt, *ytmp, *ftmp;
+    double *yprev, *fprev;   /* start of the last accepted step */
     double *J, *W;
     double *za, *zb, *zlo, *zhi, *zmid, *yhi, *ymid;
     int    *piv;
@@ -48,7 +55,8 @@ int  rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
 void rt_integrator_free(RtIntegrator *it, rt_free_fn dealloc);
 void rt_integrator_set_tolerance(RtIntegrator *it, double rtol);
 
-/* Forget the step-size history (after an event or a reset). */
+/* Forget the step-size history and any solution computed past the current
+ * time (after an event, a reset, or inputs set by the importer). */
 void rt_integrator_restart(RtIntegrator *it);
 
 /* Event iteration at m->time: model_event_update until again == 0.
