@@ -252,6 +252,7 @@ class Analyser:
             protected |= eq.residual.free_symbols
         eqs, aliases, mapping = eliminate_aliases(fm, fm.equations, protected)
         self.aliases = aliases
+        self.protected = protected
         alias_set = set(mapping)
         # unknowns: continuous variables that are not aliases, inputs or states-to-be
         cont = [s for v in fm.vars if v.variability == "continuous"
@@ -320,11 +321,57 @@ class Analyser:
         for d in deriv_list:
             v, _ = fm.sym_info[d]
             v.hidden = False
+        unknowns = self.eliminate_scaled_pairs(unknowns, set(states))
         steps = self.sort_and_solve(list(range(len(self.eqs))), unknowns, known=set(states))
         continuous = System(steps, unknowns, state_list, deriv_list)
         init = self.initial_system(unknowns, state_list)
-        return Analysis(continuous, init, aliases, state_list, deriv_list, self.discrete,
+        return Analysis(continuous, init, self.aliases, state_list, deriv_list, self.discrete,
                         len(self.parent), dummies, freed=list(self.freed))
+
+    def eliminate_scaled_pairs(self, unknowns, states):
+        """Remove equations ``a*x + b*y = 0`` (a, b parameters or constants) between two
+        unknowns, after index reduction: gears, flange torques and the differentiated
+        constraints are such pairs, and without them the accelerations of a geared arm
+        form one large linear system instead of a small one."""
+        fm = self.fm
+        unk = set(unknowns)
+        fixed_syms = {s for s, (v, _) in fm.sym_info.items()
+                      if v.variability in ("parameter", "constant")}
+        mapping, new_aliases = {}, []
+        eqs = list(self.eqs)
+        changed = True
+        while changed:
+            changed = False
+            kept = []
+            for e in eqs:
+                r = e.residual
+                u = [x for x in r.free_symbols if x in unk]
+                if len(u) != 2 or any(x in self.protected for x in u):
+                    kept.append(e)
+                    continue
+                x, y = sorted(u, key=lambda q: q.name)
+                a, b = sp.diff(r, x), sp.diff(r, y)
+                if (not (a.free_symbols | b.free_symbols) <= fixed_syms or a == 0
+                        or sp.expand(r - a * x - b * y) != 0):
+                    kept.append(e)
+                    continue
+                # x = -(b/a) y: eliminate x; later equations see y only
+                expr = -(b / a) * y
+                mapping = {k: v.xreplace({x: expr}) for k, v in mapping.items()}
+                mapping[x] = expr
+                unk.discard(x)
+                changed = True
+                rest = kept + eqs[eqs.index(e) + 1:]
+                eqs = [Equation(q.lhs.xreplace({x: expr}), q.rhs.xreplace({x: expr}),
+                                q.file, q.line, label=q.label) for q in rest]
+                break
+        if not mapping:
+            return unknowns
+        self.eqs = eqs
+        # earlier aliases pointed at symbols that may now be eliminated themselves
+        self.aliases = [(s, ex.xreplace(mapping)) for s, ex in self.aliases] + \
+            [(s, ex) for s, ex in mapping.items()]
+        return [s for s in unknowns if s in unk]
 
     # ------------------------------------------------------------ helpers
     def incidence(self, expr):
