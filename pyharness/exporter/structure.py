@@ -571,7 +571,8 @@ class Analyser:
                 continue
             ids = [key for _, key in comp]
             vs = [eq_var[i] for i in ids]
-            steps.append(self.solve_step([eqs[i] for i in ids], vs))
+            st = self.solve_step([eqs[i] for i in ids], vs)
+            steps.extend(st if isinstance(st, list) else [st])
         return steps
 
     def rel_deps_block(self, b):
@@ -599,10 +600,66 @@ class Analyser:
         F = [e.residual for e in eqs]
         J = sp.Matrix([[sp.diff(f, v) for v in vs] for f in F])
         if not (J.free_symbols & set(vs)):
+            torn = self.tear_linear(eqs, vs, J)
+            if torn is not None:
+                return torn
             zero = {v: sp.Integer(0) for v in vs}
             b = [-f.xreplace(zero) for f in F]
             return SolveStep("linear", vs, eqs, solution=(J, b))
         return SolveStep("newton", vs, eqs)
+
+    def tear_linear(self, eqs, vs, J):
+        """Tearing of a linear block: most unknowns follow one by one from equations whose
+        coefficient is a parameter expression (never zero at run time), leaving a small
+        linear system in the tearing variables. Returns a list of steps, or None."""
+        fm = self.fm
+        n = len(vs)
+        if n < 4:
+            return None
+        fixed = {s for s, (v, _) in fm.sym_info.items()
+                 if v.variability in ("parameter", "constant")}
+        unsolved = set(vs)
+        assigned, order, tear = set(), [], []
+        while unsolved:
+            progress = True
+            while progress:
+                progress = False
+                for i in range(n):
+                    if i in assigned:
+                        continue
+                    u = [vs[j] for j in range(n) if J[i, j] != 0 and vs[j] in unsolved]
+                    if len(u) != 1:
+                        continue
+                    j = vs.index(u[0])
+                    coeff = J[i, j]
+                    if not coeff.free_symbols <= fixed:
+                        continue
+                    r = eqs[i].residual
+                    order.append((eqs[i], u[0], -r.xreplace({u[0]: sp.Integer(0)}) / coeff))
+                    assigned.add(i)
+                    unsolved.discard(u[0])
+                    progress = True
+            if unsolved:
+                count = {v: sum(1 for i in range(n) if i not in assigned
+                                and J[i, vs.index(v)] != 0) for v in unsolved}
+                v = max(sorted(unsolved, key=lambda q: q.name), key=lambda q: count[q])
+                tear.append(v)
+                unsolved.discard(v)
+        rest = [eqs[i] for i in range(n) if i not in assigned]
+        if len(tear) != len(rest) or len(tear) >= n - 1:
+            return None
+        sub = {}
+        for _, v, sol in order:
+            sub[v] = sol.xreplace(sub)
+        F = [e.residual.xreplace(sub) for e in rest]
+        Jt = sp.Matrix([[sp.diff(f, v) for v in tear] for f in F])
+        if Jt.free_symbols & set(vs):
+            return None
+        zero = {v: sp.Integer(0) for v in tear}
+        bt = [-f.xreplace(zero) for f in F]
+        steps = [SolveStep("linear", tear, rest, solution=(Jt, bt))]
+        steps += [SolveStep("explicit", [v], [e], solution=sol) for e, v, sol in order]
+        return steps
 
     # ---------------------------------------------------------- initialization
     def initial_system(self, unknowns, states):
