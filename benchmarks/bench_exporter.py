@@ -40,6 +40,11 @@ def bench_case(name, fmu, stop, interval, scipy_fn, repeat):
         rows[label] = best_of(lambda: fmpy.simulate_fmu(
             unzip, model_description=md, fmi_type=kind, stop_time=stop,
             output_interval=interval, relative_tolerance=1e-6), repeat)
+    # the solver alone: one communication step over the whole interval (fmpy's Python loop
+    # over output points excluded) -- shows what the per-output-point overhead costs
+    rows["  (CS solver alone: one communication step)"] = best_of(lambda: fmpy.simulate_fmu(
+        unzip, model_description=md, fmi_type="CoSimulation", stop_time=stop,
+        output_interval=stop, relative_tolerance=1e-6), repeat)
     rows["scipy solve_ivp (Radau) on NumPy equations"] = best_of(scipy_fn, repeat)
     ref = rows["scipy solve_ivp (Radau) on NumPy equations"][0]
     print(f"\n{name}: {stop} s simulated, output every {interval} s, best of {repeat}")
