@@ -3,11 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
-import sympy as sp
 
 from .cprint import ModelPrinter
 from .flatten import TIME, FlatModel
-from .errors import ModelError
 from .structure import Analysis
 
 __all__ = ["generate_c"]
@@ -248,7 +246,7 @@ class CodeGen:
                 self.w(f"    r[{w.flag.vr}] = ({self.c(w.cond)}) ? 1.0 : 0.0;")
         for s, (t0, dt) in enumerate(fm.samples):
             self.w(f"    {{ double t0 = {self.c(t0)}, dt = {self.c(dt)};")
-            self.w(f"      if (!(dt > 0)) return rt_fail(m, \"sample interval must be positive\");")
+            self.w("      if (!(dt > 0)) return rt_fail(m, \"sample interval must be positive\");")
             self.w(f"      m->sample_next[{s}] = t0 >= m->time ? t0 : "
                    f"t0 + ceil((m->time - t0) / dt - 1e-9) * dt; }}")
         self.w("    if (model_eval(m)) return 1;")

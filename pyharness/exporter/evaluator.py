@@ -108,8 +108,6 @@ class Evaluator:
     def scalar(self, e, ctx):
         v = self.value(e, ctx)
         if is_arr(v):
-            if v.size == 1 and False:
-                return v.reshape(-1)[0]
             raise self.err(f"expected a scalar, got an array of size {v.shape}", e, ctx)
         return v
 
@@ -724,7 +722,6 @@ class Evaluator:
         if any(is_arr(a) for a, nd in zip(args, declared) if nd == 0):
             arr_args = [a for a, nd in zip(args, declared) if nd == 0 and is_arr(a)]
             shp = arr_args[0].shape
-            outs = None
             out = np.empty(shp, dtype=object)
             for idx in np.ndindex(*shp):
                 sub = [a[idx] if (is_arr(a) and nd == 0) else a for a, nd in zip(args, declared)]
@@ -1166,7 +1163,6 @@ class Evaluator:
     def for_statement(self, st, ctx, k):
         name, rng = st.iterators[k]
         if not isinstance(rng, A.Range):
-            vals = self.value(rng, ctx)
             raise self.unsupported("for-loop over an array (use a range a:b)", st, ctx)
         start = self.scalar(rng.start, ctx)
         step = self.scalar(rng.step, ctx) if rng.step is not None else sp.Integer(1)

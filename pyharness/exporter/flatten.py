@@ -10,7 +10,6 @@ Array sizes must be known when the model is flattened.
 from __future__ import annotations
 
 import itertools
-import math
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
@@ -19,7 +18,7 @@ import sympy as sp
 
 from . import ast as A
 from .errors import ModelError, UnsupportedConstruct
-from .library import BUILTIN_TYPES, Library
+from .library import Library
 
 __all__ = ["flatten", "FlatModel", "FlatVar", "Equation", "Block", "WhenClause", "TIME"]
 
@@ -299,7 +298,6 @@ class Flattener:
         self.top = top
         self.instantiate_into(top, self.cls, None, is_top=True)
         self.fm.experiment = self.experiment_annotation(self.cls)
-        self.bind_parameters()
         ev = Evaluator(self)
         self.evaluator = ev
         self.process_connections(ev)
@@ -475,9 +473,6 @@ class Flattener:
         return arr.reshape(-1)[k] if arr.ndim else arr.item()
 
     # ----------------------------------------------------------- parameters
-    def bind_parameters(self):
-        pass  # parameter bindings become equations/assignments in binding_equations
-
     def binding_equations(self, ev):
         """Declaration equations ``Real x = e`` of non-parameters become equations."""
         for v in list(self.fm.vars):

@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import hashlib
 import os
 import re
 import shutil
 import subprocess
-import tempfile
 import uuid
 import zipfile
 from pathlib import Path
@@ -20,7 +18,7 @@ from . import ast as A
 from .codegen import generate_c
 from .errors import CompilerFailure, ModelError, ValidationFailure
 from .evaluator import Evaluator
-from .flatten import FlatModel, flatten
+from .flatten import Flattener
 from .library import Library
 from .structure import analyse
 
@@ -79,21 +77,9 @@ def _attr_text(v, name):
     return None
 
 
-def prepare(fm: FlatModel, fl):
-    """Start values, variable table and initialization code."""
-    ev = Evaluator(fl)
-    values = [0.0] * max(fm.n_slots, 1)
-    init_code = []
-    calc = {}       # vr -> (var, expr array) for calculated parameters / start expressions
-    table = []
-    an_states = set()
-    return ev, values, init_code, calc, table
-
-
-def build_model(lib: Library, model: str, out_dir, identifier=None, keep_sources=None,
-                validate=True, log=None):
-    """Flatten, analyse, generate, compile, package and validate one model."""
-    fl_obj = __import__("pyharness.exporter.flatten", fromlist=["Flattener"]).Flattener(lib, model)
+def build_model(lib: Library, model: str, identifier=None):
+    """Flatten and analyse one model; return it with its C code and modelDescription.xml."""
+    fl_obj = Flattener(lib, model)
     fm = fl_obj.run()
     start_ev = Evaluator(fl_obj)
 
@@ -133,8 +119,6 @@ def build_model(lib: Library, model: str, out_dir, identifier=None, keep_sources
                 values[v.vr + k] = x
             caus = "parameter" if v.variability == "parameter" else "local"
             var_ = "fixed" if v.variability == "parameter" else "constant"
-            if v.variability == "parameter" and not v.top_level and v.binding is not None and False:
-                caus = "parameter"
             for k in range(v.size):
                 pinfo[v.vr + k] = (caus, var_, "exact", lit[k])
         else:
@@ -221,7 +205,6 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
     index = {}
     units = set()
     disc = an.discrete
-    alias_set = {s for s, _ in an.aliases}
     for v in fm.vars:
         if v.hidden and not any(s in deriv_index or s in state_set
                                 for s in v.symbols.reshape(-1)):
@@ -384,7 +367,7 @@ def build_fmu(mo_file, model, out_dir, identifier=None, validate=True, work_dir=
     lib.load(mo_file)
     for p in extra_paths:
         lib.load(p)
-    fm, an, ident, guid, c_text, xml = build_model(lib, model, out_dir, identifier)
+    fm, an, ident, guid, c_text, xml = build_model(lib, model, identifier)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     work = Path(work_dir) if work_dir else out_dir / ".build" / ident

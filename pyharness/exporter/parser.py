@@ -233,8 +233,6 @@ class Parser:
         while True:
             if self.at_kw("import"):
                 self.unsupported("import clause", "refer to classes by their full name")
-            if self.at_kw("annotation") or self.at_kw("end") and self.peek().kind != "ident" and False:
-                return
             if self.at_kw("end", "public", "protected", "equation", "algorithm", "external",
                           "annotation") or (self.at_kw("initial") and
                                             self.peek().text in ("equation", "algorithm")):

@@ -18,7 +18,7 @@ import numpy as np
 import sympy as sp
 
 from .errors import ModelError, UnsupportedConstruct
-from .flatten import TIME, Block, Equation, FlatModel, FlatVar
+from .flatten import TIME, Equation, FlatModel
 
 __all__ = ["analyse", "System", "SolveStep"]
 
@@ -337,7 +337,7 @@ class Analyser:
         unk = set(unknowns)
         fixed_syms = {s for s, (v, _) in fm.sym_info.items()
                       if v.variability in ("parameter", "constant")}
-        mapping, new_aliases = {}, []
+        mapping = {}
         eqs = list(self.eqs)
         changed = True
         while changed:
@@ -550,7 +550,7 @@ class Analyser:
                 syms = e.residual.free_symbols | self.rel_deps(e.residual)
             else:
                 b = blk_by_id[key]
-                syms = set(b.reads) | self.rel_deps_block(b)
+                syms = set(b.reads)
             out = []
             for s in syms:
                 p = producer.get(s)
@@ -574,12 +574,6 @@ class Analyser:
             st = self.solve_step([eqs[i] for i in ids], vs)
             steps.extend(st if isinstance(st, list) else [st])
         return steps
-
-    def rel_deps_block(self, b):
-        out = set()
-        for line in b.code:
-            pass
-        return out
 
     def solve_step(self, eqs, vs):
         fm = self.fm
