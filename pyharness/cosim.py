@@ -59,7 +59,7 @@ import tomllib
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
-from typing import Mapping, Sequence
+from typing import Mapping
 
 import numpy as np
 
@@ -245,21 +245,13 @@ def config_from_data(data, *, name="cosim", base_dir=None, fmu_dir=None, path=No
     base = Path(base_dir) if base_dir else Path.cwd()
     fdir = Path(fmu_dir or _sc.DEFAULT_FMU_DIR)
 
+    # the scenario files' number check, so both formats report problems alike
     for key, required, positive in (("stop_time", True, True), ("step", True, True),
                                     ("start_time", False, False),
                                     ("relative_tolerance", False, True),
                                     ("output_interval", False, True)):
-        if key not in data:
-            if required:
-                problems.append(f"missing key '{key}'")
-            continue
-        v = data[key]
-        if not _num(v):
-            problems.append(f"key '{key}': expected a finite number, got {v!r}")
-        elif positive and v <= 0:
-            problems.append(f"key '{key}' = {v!r} must be > 0")
-        elif not positive and v < 0:
-            problems.append(f"key '{key}' = {v!r} must be >= 0")
+        _sc._check_number(data, key, problems, required=required, positive=positive,
+                          nonnegative=not positive)
     method = data.get("method", "gauss-seidel")
     if method not in METHODS:
         problems.append(f"key 'method' = {method!r}: expected one of {', '.join(METHODS)}")
