@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .cprint import ModelPrinter
-from .flatten import TIME, FlatModel
+from .flatmodel import TIME, FlatModel
 from .structure import Analysis
 
 __all__ = ["generate_c"]

@@ -17,8 +17,9 @@ import sympy as sp
 
 from . import ast as A
 from .errors import ModelError, UnsupportedConstruct
-from .flatten import (INITIAL, PRE_BASE, R_BASE, TIME, Block, Ctx, Equation, FlatVar,
-                      FunctionDef, Instance, WhenClause)
+from .flatmodel import (INITIAL, PRE_BASE, R_BASE, TIME, Block, Equation, FlatVar,
+                        FunctionDef, WhenClause)
+from .instance import Ctx, Instance
 from .cprint import ModelPrinter
 
 __all__ = ["Evaluator"]

@@ -18,7 +18,7 @@ import numpy as np
 import sympy as sp
 
 from .errors import ModelError, UnsupportedConstruct
-from .flatten import TIME, Equation, FlatModel
+from .flatmodel import TIME, Equation, FlatModel
 
 __all__ = ["analyse", "System", "SolveStep"]
 
