@@ -48,7 +48,14 @@ class ModelPrinter(C99CodePrinter):
 
     def _print_Indexed(self, expr):
         base = str(expr.base.label)
-        idx = self._print(expr.indices[0])
+        i = expr.indices[0]
+        idx = self._print(i)
+        # an index read from storage (a double: an Integer input or variable) is cast;
+        # loop counters are C ints already
+        if not i.is_Integer and (i.atoms(sp.Indexed) or any(
+                not (s.name.startswith("i_") and s not in self.fm.sym_info)
+                for s in i.free_symbols)):
+            return f"{base}[(int)({idx})]"
         return f"{base}[{idx}]"
 
     def _print_BooleanTrue(self, expr):

@@ -58,6 +58,28 @@ def shape(x):
     return x.shape if is_arr(x) else ()
 
 
+def _walk(node):
+    """Every AST node under ``node`` (lists, tuples, dicts and dataclass fields)."""
+    stack = [node]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, (list, tuple)):
+            stack.extend(x)
+        elif isinstance(x, dict):
+            stack.extend(x.values())
+        elif isinstance(x, A.Node) and not isinstance(x, A.ClassDef):
+            yield x
+            stack.extend(getattr(x, f) for f in x.__dataclass_fields__ if f != "line")
+
+
+def _refs(node):
+    return [x for x in _walk(node) if isinstance(x, A.Ref)]
+
+
+def _calls(node):
+    return [x for x in _walk(node) if isinstance(x, A.Call)]
+
+
 def elementwise(f, *args):
     arrs = [a for a in args if is_arr(a)]
     if not arrs:
@@ -431,11 +453,17 @@ class Evaluator:
             if is_arr(val):
                 ints = []
                 for x in val.reshape(-1):
+                    x = self._structural_index(x, s, ctx)
                     if not (sp.sympify(x).is_Integer):
                         raise self.unsupported("slice with bounds known only at run time", s, ctx)
+                    if not 0 <= int(x) - 1 < arr.shape[k]:
+                        raise self.err(f"subscript {int(x)} out of range 1..{arr.shape[k]}",
+                                       s, ctx)
                     ints.append(int(x) - 1)
                 idx.append(ints)
-            elif sp.sympify(val).is_Integer:
+                continue
+            val = self._structural_index(val, s, ctx)
+            if sp.sympify(val).is_Integer:
                 i = int(val) - 1
                 if not 0 <= i < arr.shape[k]:
                     raise self.err(f"subscript {i + 1} out of range 1..{arr.shape[k]}", s, ctx)
@@ -443,6 +471,10 @@ class Evaluator:
             elif sp.sympify(val).is_number:
                 raise self.err(f"subscript {val} is not an integer", s, ctx)
             else:
+                if self.mode == "eq":
+                    raise self.unsupported(f"subscript '{val}' that changes during simulation, "
+                                           "in an equation", s, ctx,
+                                           "use an algorithm section, or a parameter")
                 idx.append(("rt", val))
                 runtime = True
         while len(idx) < arr.ndim:
@@ -473,6 +505,21 @@ class Evaluator:
             for s in var.symbols.reshape(-1):
                 self.reads.add(s)
         return out.reshape(out_shape) if out_shape else out[0]
+
+    def _structural_index(self, val, node, ctx):
+        """A subscript made only of parameters and constants is evaluated at export (the
+        parameters become structural), so the element is known and range-checked."""
+        x = sp.sympify(val)
+        syms = x.free_symbols
+        if not syms or x.atoms(sp.Indexed) or any(
+                s not in self.fm.sym_info or
+                self.fm.sym_info[s][0].variability not in ("parameter", "constant")
+                for s in syms):
+            return val
+        v = self.const_number(x, node, ctx)
+        if v != int(v):
+            raise self.err(f"subscript {x} = {v} is not an integer", node, ctx)
+        return sp.Integer(int(v))
 
     # ------------------------------------------------------------- calls
     def _v_Call(self, e, ctx):
@@ -602,10 +649,9 @@ class Evaluator:
         return out
 
     # -------------------------------------------------------- user functions
-    def function_def(self, fcls, arg_shapes, node, ctx):
-        key = (fcls.full_name, tuple(arg_shapes))
-        if key in self.fm.functions:
-            return self.fm.functions[key]
+    def function_def(self, fcls, arg_shapes, node, ctx, args=None):
+        """The FunctionDef of ``fcls`` for arguments of these shapes (and, for the scalar
+        inputs that size its results or locals, these values: one C function per value)."""
         ins, outs, locs = [], [], []
         fctx = Ctx(None, fcls, {})
         # resolve inheritance of functions (rare): only direct components
@@ -623,38 +669,139 @@ class Evaluator:
             (ins if role == "in" else outs if role == "out" else locs).append(entry)
         if len(arg_shapes) > len(ins):
             raise self.err(f"too many arguments for {fcls.full_name}", node, ctx)
+        # scalar inputs named in the sizes of outputs or locals: their values must be known
+        # at export (parameters then become structural), and they specialise the function
+        in_sizes = set()
+        for group in (ins, outs, locs):
+            for _, dims_ast, _ in group:
+                for d in dims_ast:
+                    in_sizes |= {r.parts[0][0] for r in _refs(d)}
+        size_vals = {}
+        for k, (name, _, comp) in enumerate(ins):
+            if name not in in_sizes or k >= len(arg_shapes) or arg_shapes[k] != ():
+                continue
+            a = args[k] if args is not None else None
+            try:
+                val = self.const_number(a, node, ctx)
+            except (ModelError, TypeError, ValueError):
+                raise self.unsupported(
+                    f"array size in function {fcls.full_name} given by the argument '{name}'"
+                    f" = {a}, which is not known when the model is exported", node, ctx,
+                    "pass a constant or a parameter")
+            if val != int(val):
+                raise self.err(f"argument '{name}' of {fcls.full_name} sizes an array but is "
+                               f"{val}, not an integer", node, ctx)
+            size_vals[name] = int(val)
+        key = (fcls.full_name, tuple(arg_shapes)) + \
+            ((tuple(sorted(size_vals.items())),) if size_vals else ())
+        if key in self.fm.functions:
+            return self.fm.functions[key]
+        # a call met while compiling a function: recursion
+        stack = self.__dict__.setdefault("_fstack", [])
+        for k, (skey, sfd) in enumerate(stack):
+            if skey == key:
+                if k != len(stack) - 1:
+                    cycle = " -> ".join(n for (n, *_), _ in stack[k:]) + f" -> {fcls.full_name}"
+                    raise self.unsupported(f"mutually recursive functions ({cycle})", node, ctx,
+                                           "a function may call itself, not a function "
+                                           "that calls it back")
+                return sfd
+            if skey[0] == fcls.full_name:
+                raise self.unsupported(f"recursive call of {fcls.full_name} with argument "
+                                       "sizes or size arguments other than its caller's",
+                                       node, ctx)
         env = {}
-        c_name = "f_" + fcls.full_name.replace(".", "_") + f"_{len(self.fm.functions)}"
+        c_name = "f_" + fcls.full_name.replace(".", "_") + \
+            f"_{len(self.fm.functions) + len(stack)}"
+        while any(f.c_name == c_name for f in self.fm.functions.values()):
+            c_name += "x"
         fd = FunctionDef(fcls, fcls.full_name, c_name, [], [], [])
-        # sizes: input sizes come from the call; others may use size(input, k)
+        # sizes: input sizes come from the call; others may use size(input, k) and the
+        # values of scalar size inputs
         for k, (name, dims_ast, comp) in enumerate(ins):
             dims = arg_shapes[k] if k < len(arg_shapes) else ()
-            env[name] = self._local(name, dims)
+            env[name] = sp.Integer(size_vals[name]) if name in size_vals \
+                else self._local(name, dims)
             fd.inputs.append((name, dims))
-        for group, lst in ((outs, fd.outputs), (locs, fd.locals)):
-            for name, dims_ast, comp in group:
-                old = self.mode
-                self.mode = "func"
-                try:
-                    dims = tuple(int(self.const_number(self.scalar(d, Ctx(None, fcls, env)),
-                                                       comp, fctx)) for d in dims_ast)
-                finally:
-                    self.mode = old
-                env[name] = self._local(name, dims)
-                lst.append((name, dims))
+        old = self.mode
+        self.mode = "func"
+        try:
+            for k, (name, dims_ast, comp) in enumerate(ins):
+                dims = arg_shapes[k] if k < len(arg_shapes) else ()
+                if len(dims_ast) != len(dims):
+                    raise self.err(f"argument '{name}' of {fcls.full_name} has "
+                                   f"{len(dims)} dimensions, the function declares "
+                                   f"{len(dims_ast)}", node, ctx)
+                for j, d in enumerate(dims_ast):
+                    if isinstance(d, A.Colon):
+                        continue
+                    want = int(self.const_number(self.scalar(d, Ctx(None, fcls, env)),
+                                                 comp, fctx))
+                    if want != dims[j]:
+                        raise self.err(f"argument '{name}' of {fcls.full_name} has size "
+                                       f"{dims[j]} in dimension {j + 1}, the function "
+                                       f"declares {want}", node, ctx)
+            for group, lst in ((outs, fd.outputs), (locs, fd.locals)):
+                for name, dims_ast, comp in group:
+                    dims = []
+                    for d in dims_ast:
+                        if isinstance(d, A.Colon):
+                            raise self.unsupported("function variable of flexible size "
+                                                   f"'{name}[:]'", comp, fctx)
+                        n = self.const_number(self.scalar(d, Ctx(None, fcls, env)), comp,
+                                              fctx)
+                        if n != int(n) or n < 0:
+                            raise self.err(f"size {n} of '{name}' is not a non-negative "
+                                           "integer", comp, fctx)
+                        dims.append(int(n))
+                    dims = tuple(dims)
+                    env[name] = self._local(name, dims)
+                    lst.append((name, dims))
+        finally:
+            self.mode = old
         fd.env = env
-        # inline single-assignment functions (keeps der() and solving symbolic)
+        # inline single-assignment functions (keeps der() and solving symbolic), unless
+        # recursive
         if (len(fcls.algorithms) == 1 and len(fcls.algorithms[0]) == 1 and len(outs) == 1
                 and not locs and isinstance(fcls.algorithms[0][0], A.Assign)
                 and isinstance(fcls.algorithms[0][0].target, A.Ref)
                 and fcls.algorithms[0][0].target.simple
                 and fcls.algorithms[0][0].target.dotted == outs[0][0]
-                and (outs[0][2].mod is None or outs[0][2].mod.value is None)):
+                and (outs[0][2].mod is None or outs[0][2].mod.value is None)
+                and not self._recursive(fcls)):
             fd.inline_expr = fcls.algorithms[0][0].value
         else:
-            self.compile_function(fd, fcls, ins, outs, locs, env)
+            stack.append((key, fd))
+            try:
+                self.compile_function(fd, fcls, ins, outs, locs, env)
+            finally:
+                stack.pop()
         self.fm.functions[key] = fd
         return fd
+
+    def _recursive(self, fcls):
+        """Does ``fcls`` call itself, directly or through other functions?"""
+        seen = set()
+
+        def calls(c):
+            nodes = list(c.algorithms) + [comp.mod for comp in c.components if comp.mod]
+            for call in _calls(nodes):
+                try:
+                    g = self.lib.lookup(call.func, c, call.line, c.file)
+                except ModelError:
+                    continue
+                if isinstance(g, A.ClassDef) and g.kind == "function":
+                    yield g
+
+        todo = list(calls(fcls))
+        while todo:
+            g = todo.pop()
+            if g is fcls:
+                return True
+            if id(g) not in seen:
+                seen.add(id(g))
+                todo.extend(calls(g))
+        return False
 
     def _local(self, name, dims):
         base = sp.IndexedBase(f"L_{name}")
@@ -732,7 +879,7 @@ class Evaluator:
         return self.call_scalarised(fcls, args, e, ctx)
 
     def call_scalarised(self, fcls, args, e, ctx):
-        fd = self.function_def(fcls, [shape(a) for a in args], e, ctx)
+        fd = self.function_def(fcls, [shape(a) for a in args], e, ctx, args)
         if fd.inline_expr is not None:
             env = {name: a for (name, _), a in zip(fd.inputs, args)}
             saved_mode = self.mode
@@ -746,7 +893,12 @@ class Evaluator:
     def hoist_call(self, fd, args, e, ctx):
         """A call that cannot be inlined: run it as a C function before its use."""
         if self.quiet:
-            raise self.err(f"function {fd.name} cannot be evaluated when exporting", e, ctx)
+            raise self.unsupported(f"call of function {fd.name} evaluated when exporting (in "
+                                   "an array size or a structural parameter)", e, ctx,
+                                   "only functions whose body is one assignment are "
+                                   "evaluated at export")
+        if self.mode == "when_eq":
+            return self.hoist_event_call(fd, args, e, ctx)
         if self.mode == "eq":
             outs = []
             for name, dims in fd.outputs:
@@ -766,6 +918,8 @@ class Evaluator:
             self.fm.blocks.append(Block("call", reads, writes, call=(fd, args, outs),
                                         file=ctx.cls.file, line=e.line))
             return outs
+        if self.mode == "func" and any(sfd is fd for _, sfd in self.__dict__.get("_fstack", ())):
+            return self.lazy_call(fd, args)
         # algorithm / function / when: emit the call into temporaries
         pad = "    " * self.indent
         names_in, names_out = [], []
@@ -795,6 +949,55 @@ class Evaluator:
                 outs.append(sp.Indexed(base, 0))
         fail = "return 1;" if self.mode == "func" else f'return rt_fail(m, "function {fd.name} failed");'
         self.code.append(f"{pad}if ({fd.c_name}({', '.join(names_in + names_out)})) {fail}")
+        return outs
+
+    def lazy_call(self, fd, args):
+        """A recursive call inside the function being compiled: evaluated where its value
+        is used (a GNU C statement expression), so that a call in an untaken branch of an
+        if-expression is not made. The call runs at most once per evaluation of the
+        statement; its outputs are shared through temporaries declared before it."""
+        pad = "    " * self.indent
+        self.tmp_counter += 1
+        tag = self.tmp_counter
+        single = len(fd.outputs) == 1 and not fd.outputs[0][1]
+        done = f"_done{tag}"
+        if not single:
+            self.code.append(f"{pad}int {done} = 0;")
+        names_in, setup = [], []
+        for (name, dims), a in zip(fd.inputs, args):
+            vals = a.reshape(-1) if is_arr(a) else [a]
+            t = f"_in{tag}_{len(names_in)}"
+            setup.append(f"double {t}[{max(len(vals), 1)}];")
+            setup.extend(f"{t}[{k}] = {self.printer.c(x)};" for k, x in enumerate(vals))
+            names_in.append(t)
+        names_out = []
+        for name, dims in fd.outputs:
+            t = f"_out{tag}_{len(names_out)}"
+            n = int(np.prod(dims)) if dims else 1
+            if single:      # self-contained: also right in a while-condition
+                setup.append(f"double {t}[1];")
+            else:
+                self.code.append(f"{pad}double {t}[{n}];")
+            names_out.append(t)
+        call = f"if ({fd.c_name}({', '.join(names_in + names_out)})) return 1;"
+        call = f"{' '.join(setup)} {call}" if single else \
+            f"if (!{done}) {{ {' '.join(setup)} {call} {done} = 1; }}"
+        outs = []
+        for (name, dims), t in zip(fd.outputs, names_out):
+            n = int(np.prod(dims)) if dims else 1
+            elems = []
+            for k in range(n):
+                self.tmp_counter += 1
+                sym = sp.Symbol(f"_lazy{self.tmp_counter}", real=True)
+                self.printer.extra[sym] = f"({{ {call} {t}[{k}]; }})"
+                elems.append(sym)
+            if dims:
+                arr = np.empty(n, dtype=object)
+                for k, x in enumerate(elems):
+                    arr[k] = x
+                outs.append(arr.reshape(dims))
+            else:
+                outs.append(elems[0])
         return outs
 
     # ============================================================== equations

@@ -114,6 +114,14 @@ def build_model(lib: Library, model: str, identifier=None):
             for k in range(v.size):
                 pinfo[v.vr + k] = ("calculatedParameter", "fixed", "calculated", None)
             continue
+        if v.name in fm.structural_params:
+            # array sizes, subscripts or function specialisations were computed from its
+            # value at export: a constant of the FMU, not settable
+            for k, x in enumerate(v.symbols.reshape(-1)):
+                val = fl_obj.param_value(x, v.file, v.line)
+                values[v.vr + k] = val
+                pinfo[v.vr + k] = ("local", "constant", "exact", val)
+            continue
         if lit is not None:
             for k, x in enumerate(lit):
                 values[v.vr + k] = x
