@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import sympy as sp
 
 from .cprint import ModelPrinter
 from .flatmodel import TIME, FlatModel
@@ -58,6 +59,16 @@ class CodeGen:
         self.w("    return 1;")
         self.w("}")
         self.w("")
+        self.w("/* the instance being evaluated (warnings of asserts inside functions) and the")
+        self.w("   message of an assert that failed inside a function */")
+        self.w("static _Thread_local ModelData *rt_current;")
+        self.w("static _Thread_local const char *fn_error;")
+        self.w("static int rt_fail_call(ModelData *m, const char *what) {")
+        self.w("    const char *msg = fn_error ? fn_error : what;")
+        self.w("    fn_error = 0;")
+        self.w("    return rt_fail(m, msg);")
+        self.w("}")
+        self.w("")
         self.w("static int model_rel(ModelData *m, int k, int actual) {")
         self.w("    if (m->initializing || m->event_mode) m->rel[k] = actual;")
         self.w("    return m->rel[k];")
@@ -75,6 +86,7 @@ class CodeGen:
             self.w("")
         body_eval = self.steps(an.continuous.steps, "eval")
         body_init = self.steps(an.init.steps, "init")
+        body_event = self.steps(an.event.steps, "event")
         self.out.extend(self.helpers)
         self.start_values()
         self.w("static void apply_aliases(ModelData *m) {")
@@ -83,11 +95,23 @@ class CodeGen:
             self.w(f"    r[{fm.vr_of(s)}] = {self.c(expr)};")
         self.w("}")
         self.w("")
+        self.check_asserts()
         self.w("int model_eval(ModelData *m) {")
         self.w("    double *r = m->r; double *pre = m->pre; (void)r; (void)pre;")
+        self.w("    rt_current = m;")
         self.out.extend(body_eval)
         self.w("    apply_aliases(m);")
-        self.w("    return 0;")
+        self.w("    return check_asserts(m, 0);")
+        self.w("}")
+        self.w("")
+        self.w("/* at an event instant: the continuous equations, the when-conditions and the")
+        self.w("   equations of the when-clauses, sorted together */")
+        self.w("static int model_eval_event(ModelData *m, int *terminate) {")
+        self.w("    double *r = m->r; double *pre = m->pre; (void)r; (void)pre; (void)terminate;")
+        self.w("    rt_current = m;")
+        self.out.extend(body_event)
+        self.w("    apply_aliases(m);")
+        self.w("    return check_asserts(m, 0);")
         self.w("}")
         self.w("")
         self.zero_crossings()
@@ -160,9 +184,11 @@ class CodeGen:
                     lines.append("    {")
                     lines.extend("    " + l for l in b.code)
                     lines.append("    }")
+                elif b.kind == "when":
+                    lines.extend(self.when_block(b))
                 else:
                     fd, args, outs = b.call
-                    lines.append("    {")
+                    lines.append("    {" if b.guard is None else f"    if ({self.c(b.guard)}) {{")
                     names = []
                     for k, a in enumerate(args):
                         vals = a.reshape(-1) if isinstance(a, np.ndarray) else [a]
@@ -176,7 +202,7 @@ class CodeGen:
                         lines.append(f"        double out{k}[{len(vals)}];")
                         names.append(f"out{k}")
                         outs_flat.append(vals)
-                    lines.append(f"        if ({fd.c_name}({', '.join(names)})) return rt_fail(m, "
+                    lines.append(f"        if ({fd.c_name}({', '.join(names)})) return rt_fail_call(m, "
                                  f"{_cstr('function ' + fd.name + ' failed')});")
                     for k, vals in enumerate(outs_flat):
                         for j, x in enumerate(vals):
@@ -229,7 +255,10 @@ class CodeGen:
         self.w("int model_initialize(ModelData *m) {")
         self.w("    double *r = m->r; double *pre = m->pre; (void)r; (void)pre;")
         self.w("    m->initializing = 1;")
+        self.w("    rt_current = m;")
         self.out.extend("    " + l for l in init_code)
+        # pre(v) during initialization: the start values (section 8.6)
+        self.w(f"    memcpy(pre, r, {max(fm.n_slots, 1)} * sizeof(double));")
         # relations start from their actual values, found by evaluating twice
         self.w("    for (int it = 0; it < 20; it++) {")
         self.w("        if (it > 0 && !update_relations(m)) break;")
@@ -238,80 +267,130 @@ class CodeGen:
         self.w("        }")
         self.w("    }")
         self.w("    apply_aliases(m);")
+        # the when-conditions start from their values at initialization: a condition that
+        # is true there does not fire at the first event iteration
         for w in fm.whens:
-            if w.cond_kind == "initial":
-                self.when_body(w, "    ")
-        for w in fm.whens:
-            if w.flag is not None:
-                self.w(f"    r[{w.flag.vr}] = ({self.c(w.cond)}) ? 1.0 : 0.0;")
+            for t in w.triggers:
+                if t.kind == "bool":
+                    self.w(f"    r[{t.flag.vr}] = ({self.c(t.cond)}) ? 1.0 : 0.0;")
         for s, (t0, dt) in enumerate(fm.samples):
             self.w(f"    {{ double t0 = {self.c(t0)}, dt = {self.c(dt)};")
             self.w("      if (!(dt > 0)) return rt_fail(m, \"sample interval must be positive\");")
             self.w(f"      m->sample_next[{s}] = t0 >= m->time ? t0 : "
                    f"t0 + ceil((m->time - t0) / dt - 1e-9) * dt; }}")
         self.w("    if (model_eval(m)) return 1;")
+        self.w("    if (check_asserts(m, 1)) return 1;")
         self.w(f"    memcpy(pre, r, {max(fm.n_slots, 1)} * sizeof(double));")
         self.w("    m->initializing = 0;")
         self.w("    return 0;")
         self.w("}")
         self.w("")
 
-    def when_body(self, w, pad):
-        # one block: temporaries of hoisted calls in w.code are used by the assignments
-        self.w(pad + "{")
-        self.out.extend(pad + l for l in w.code)
-        if w.assigns:
-            # all right-hand sides first: the assignments of one clause are simultaneous
-            self.w(pad + f"    double tmp[{len(w.assigns)}];")
-            for k, (s, e) in enumerate(w.assigns):
-                self.w(pad + f"    tmp[{k}] = {self.c(e)};")
-            for k, (s, e) in enumerate(w.assigns):
-                self.w(pad + f"    r[{self.fm.vr_of(s)}] = tmp[{k}];")
-        self.w(pad + "}")
-        for s, e in w.reinits:
-            self.w(pad + f"r[{self.fm.vr_of(s)}] = {self.c(e)};")
-        if w.terminate:
-            self.w(pad + "*terminate = 1;")
+    def when_block(self, b):
+        """An algorithm of when-statements (section 11.1.2): the variables it assigns start
+        from pre(v); each when-statement runs when its first firing branch fires."""
+        fm = self.fm
+        lines = ["    {"]
+        for s in b.writes:
+            lines.append(f"        r[{fm.vr_of(s)}] = pre[{fm.vr_of(s)}];")
+        for w in b.whens:
+            for k, br in enumerate(w.branches):
+                own = sp.Or(*[fm.trigger_fires(t) for t in br.triggers])
+                kw = "if" if k == 0 else "} else if"
+                lines.append(f"        {kw} ({self.c(own)}) {{")
+                lines.extend("    " + l for l in br.code)
+            lines.append("        }")
+        lines.append("    }")
+        return lines
+
+    def assert_lines(self, a, pad, guard=None):
+        text = f"assert failed: {a.message} ({a.file.rsplit('/', 1)[-1]}:{a.line})"
+        cond = f"!({self.c(a.cond)})"
+        if guard is not None:
+            cond = f"({self.c(guard)}) && {cond}"
+        if a.level == "warning":
+            return [f"{pad}if ({cond}) rt_log_warning(m, {_cstr(text)});"]
+        return [f"{pad}if ({cond}) return rt_fail(m, {_cstr(text)});"]
+
+    def check_asserts(self):
+        """assert(...) of the equation sections (section 8.3.7); the initial ones only at
+        initialization."""
+        self.w("static int check_asserts(ModelData *m, int initial) {")
+        self.w("    double *r = m->r; double *pre = m->pre; (void)r; (void)pre; (void)initial;")
+        for a in self.fm.asserts:
+            if a.initial:
+                self.w("    if (initial) {")
+                self.out.extend(self.assert_lines(a, "        "))
+                self.w("    }")
+            else:
+                self.out.extend(self.assert_lines(a, "    "))
+        self.w("    return 0;")
+        self.w("}")
+        self.w("")
 
     def event_update(self):
         fm = self.fm
         n = max(fm.n_slots, 1)
+        self.w("static int eval_event_consistent(ModelData *m, int *terminate) {")
+        self.w("    for (int it = 0; it < 20; it++) {")
+        self.w("        if (model_eval_event(m, terminate)) return 1;")
+        self.w("        if (!update_relations(m)) return 0;")
+        self.w("    }")
+        self.w('    return rt_fail(m, "relations did not settle at an event (chattering)");')
+        self.w("}")
+        self.w("")
         self.w("int model_event_update(ModelData *m, int *again, int *terminate, double *next_time) {")
         self.w("    double *r = m->r; double *pre = m->pre; (void)r; (void)pre;")
         self.w(f"    memcpy(pre, r, {n} * sizeof(double));")
         self.w("    *again = 0; *terminate = 0;")
         self.w("    m->event_mode = 1;")
-        self.w("    if (eval_consistent(m)) { m->event_mode = 0; return 1; }")
+        ticks = {}
+        for w in fm.whens:
+            for t in w.triggers:
+                if t.kind == "sample":
+                    ticks[t.sample] = t.flag
         ns = len(fm.samples)
         if ns:
+            # a clock ticks in the first event iteration at its instant only (section 3.7.5)
             self.w(f"    int tick[{ns}];")
             self.w(f"    for (int s = 0; s < {ns}; s++) tick[s] = m->time >= m->sample_next[s] - "
                    "1e-10 * (1.0 + fabs(m->time));")
+            for k, v in sorted(ticks.items()):
+                self.w(f"    r[{v.vr}] = tick[{k}] ? 1.0 : 0.0;")
+        self.w("    if (eval_event_consistent(m, terminate)) { m->event_mode = 0; return 1; }")
+        # reinit, terminate and the asserts of when-equations, from the solved system;
+        # reinit assigns at the end of the event iteration step (section 8.3.6)
+        reinits = []
         for w in fm.whens:
-            if w.cond_kind == "sample":
-                self.w(f"    if (tick[{w.sample}]) {{")
-                self.when_body(w, "        ")
-                self.w("    }")
-            elif w.cond_kind == "bool":
-                self.w("    {")
-                self.w(f"        int c = ({self.c(w.cond)}) ? 1 : 0;")
-                self.w(f"        int fire = c && !(pre[{w.flag.vr}] > 0.5);")
-                self.w(f"        r[{w.flag.vr}] = c;")
-                self.w("        if (fire) {")
-                self.when_body(w, "            ")
-                self.w("        }")
-                self.w("    }")
+            if w.kind != "equation":
+                continue
+            for k, br in enumerate(w.branches):
+                fire = fm.branch_fires(w, k)
+                for x, e in br.reinits:
+                    reinits.append((fire, x, e))
+                for a in br.asserts:
+                    self.out.extend(self.assert_lines(a, "    ", guard=fire))
+                if br.terminate:
+                    self.w(f"    if ({self.c(fire)}) *terminate = 1;")
+        if reinits:
+            self.w(f"    {{ double rv[{len(reinits)}]; int rf[{len(reinits)}];")
+            for j, (fire, x, e) in enumerate(reinits):
+                self.w(f"      rf[{j}] = ({self.c(fire)}) ? 1 : 0;")
+                self.w(f"      rv[{j}] = rf[{j}] ? ({self.c(e)}) : 0.0;")
+            for j, (fire, x, e) in enumerate(reinits):
+                self.w(f"      if (rf[{j}]) {{ r[{fm.vr_of(x)}] = rv[{j}]; *again = 1; }}")
+            self.w("    }")
         for s, (t0, dt) in enumerate(fm.samples):
             self.w(f"    if (tick[{s}]) {{ double t0 = {self.c(t0)}, dt = {self.c(dt)};")
             self.w(f"        double k = floor((m->sample_next[{s}] - t0) / dt + 0.5);")
             self.w(f"        m->sample_next[{s}] = t0 + (k + 1.0) * dt; }}")
-        self.w("    if (eval_consistent(m)) { m->event_mode = 0; return 1; }")
-        disc = sorted({fm.vr_of(s) for s in self.an.discrete})
-        for v in fm.vars:
-            pass
+        tick_vrs = {v.vr for v in ticks.values()}
+        disc = sorted({fm.vr_of(s) for s in self.an.discrete} - tick_vrs)
         if disc:
             self.w(f"    static const int disc_vr[{len(disc)}] = {{{', '.join(map(str, disc))}}};")
             self.w(f"    for (int k = 0; k < {len(disc)}; k++) if (r[disc_vr[k]] != pre[disc_vr[k]]) *again = 1;")
+        for v in ticks.values():
+            self.w(f"    r[{v.vr}] = 0.0;")
         self.w("    m->event_mode = 0;")
         self.w("    double nt = 1e300;")
         if ns:

@@ -76,6 +76,15 @@ class ModelPrinter(C99CodePrinter):
             out = f"(({self._print(c)}) ? ({self._print(e)}) : {out})"
         return out
 
+    def _print_And(self, expr):
+        return "(" + " && ".join(f"({self._print(a)})" for a in expr.args) + ")"
+
+    def _print_Or(self, expr):
+        return "(" + " || ".join(f"({self._print(a)})" for a in expr.args) + ")"
+
+    def _print_Not(self, expr):
+        return f"(!({self._print(expr.args[0])}))"
+
     def _print_Relational(self, expr):
         op = {"==": "==", "!=": "!=", "<": "<", "<=": "<=", ">": ">", ">=": ">="}[expr.rel_op]
         return f"(({self._print(expr.lhs)}) {op} ({self._print(expr.rhs)}))"

@@ -17,8 +17,8 @@ import sympy as sp
 
 from . import ast as A
 from .errors import ModelError, UnsupportedConstruct
-from .flatmodel import (INITIAL, PRE_BASE, R_BASE, TIME, Block, Equation, FlatVar,
-                        FunctionDef, WhenClause)
+from .flatmodel import (INITIAL, PRE_BASE, R_BASE, TIME, Assertion, Block, Equation, FlatVar,
+                        FunctionDef, Trigger, WhenBranch, WhenClause)
 from .instance import Ctx, Instance
 from .cprint import ModelPrinter
 
@@ -110,6 +110,7 @@ class Evaluator:
         self.file = ""
         self.printer = ModelPrinter(self.fm)
         self.cur_func = None
+        self.guard = None           # when_eq mode: the firing condition of the branch
 
     # ================================================================ errors
     def err(self, msg, node, ctx):
@@ -321,7 +322,7 @@ class Evaluator:
         if direct in (sp.true, sp.false) or self.quiet:
             return direct
         iter_syms = {s for s in direct.free_symbols if s.name.startswith("i_")}
-        if self.no_event or self.mode in ("func", "when") or iter_syms:
+        if self.no_event or self.mode in ("func", "when", "when_eq") or iter_syms:
             return direct
         # parameters only: no event needed
         moving = [s for s in direct.free_symbols
@@ -546,7 +547,16 @@ class Evaluator:
             return self.value(args[1], ctx)
         if name == "sample":
             raise self.unsupported("sample() outside a when-condition", e, ctx)
-        if name in ("edge", "change", "delay", "spatialDistribution", "homotopy", "cardinality",
+        if name in ("edge", "change"):
+            # section 3.7.5: edge(b) = b and not pre(b); change(v) = v <> pre(v)
+            if len(args) != 1 or not isinstance(args[0], A.Ref):
+                raise self.err(f"{name}() takes a variable", e, ctx)
+            now = self.value(args[0], ctx)
+            before = self.reference(args[0], ctx, pre=True)
+            f = ((lambda x, p: sp.And(x, sp.Not(p))) if name == "edge"
+                 else (lambda x, p: sp.Ne(x, p)))
+            return elementwise(f, now, before)
+        if name in ("delay", "spatialDistribution", "homotopy", "cardinality",
                     "inStream", "actualStream", "semiLinear", "reinit", "terminate", "assert",
                     "String", "ndims", "matrix", "vector", "scalar", "cat", "outerProduct",
                     "symmetric", "skew", "cross", "product", "diagonal", "linspace"):
@@ -1026,7 +1036,15 @@ class Evaluator:
         elif isinstance(eq, A.EqCall):
             name = eq.call.func.dotted
             if name == "assert":
-                return  # checks are not translated; the exporter warns nowhere on purpose
+                if sink is not None and sink not in (self.fm.equations,
+                                                     self.fm.initial_equations):
+                    raise self.unsupported("assert inside an if-equation whose condition "
+                                           "changes during simulation", eq, ctx,
+                                           "use assert(not c or cond, ...)")
+                a = self.assertion(eq.call, ctx, eq)
+                a.initial = initial
+                self.fm.asserts.append(a)
+                return
             raise self.unsupported(f"{name}() as an equation", eq, ctx)
         elif isinstance(eq, A.EqConnect):
             raise self.unsupported("connect inside an if-equation", eq, ctx)
@@ -1044,6 +1062,28 @@ class Evaluator:
             self.add_array_equation(self.value(el, ctx), val, ctx.cls.file, eq.line, ctx,
                                     False, explicit=True, sink=target)
 
+    def hoist_event_call(self, fd, args, e, ctx):
+        """A call inside a when-equation: a block of the event system, run only when its
+        branch fires; its outputs are discrete variables."""
+        outs = []
+        for name, dims in fd.outputs:
+            self.tmp_counter += 1
+            v = FlatVar(f"_ecall{len(self.fm.event_blocks)}_{self.tmp_counter}.{name}", "Real",
+                        dims, "discrete", "local", hidden=True, file=ctx.cls.file, line=e.line)
+            self.fm.add_var(v)
+            outs.append(v.symbols if dims else v.symbols.item())
+        reads = set()
+        for a in args:
+            for x in (a.reshape(-1) if is_arr(a) else [a]):
+                reads |= {s for s in sp.sympify(x).free_symbols if s in self.fm.sym_info}
+        reads |= {s for s in sp.sympify(self.guard).free_symbols if s in self.fm.sym_info}
+        writes = []
+        for o in outs:
+            writes.extend(o.reshape(-1) if is_arr(o) else [o])
+        self.fm.event_blocks.append(Block("call", reads, writes, call=(fd, args, outs),
+                                          file=ctx.cls.file, line=e.line, guard=self.guard))
+        return outs
+
     def add_array_equation(self, lhs, rhs, file, line, ctx, initial, explicit=False,
                            sink=None):
         target = sink if sink is not None else (
@@ -1056,7 +1096,8 @@ class Evaluator:
         for l, r in zip(ls, rs):
             l, r = sp.sympify(l), sp.sympify(r)
             ex = l if (explicit and l in self.fm.sym_info) else None
-            target.append(Equation(l, r, file, line, explicit=ex))
+            boolean = l in self.fm.sym_info and self.fm.sym_info[l][0].type == "Boolean"
+            target.append(Equation(l, r, file, line, explicit=ex, boolean=boolean))
 
     def for_equation(self, eq, ctx, initial, target, k):
         name, rng = eq.iterators[k]
@@ -1124,79 +1165,210 @@ class Evaluator:
                                        eq.line))
 
     # ---------------------------------------------------------------- when
-    def when_condition(self, cond, ctx, node):
-        """Returns (kind, sample index or None, sympy condition)."""
-        if isinstance(cond, A.Call) and cond.func.dotted == "sample":
-            if len(cond.args) != 2:
-                raise self.err("sample(start, interval) takes two arguments", node, ctx)
-            start = self.scalar(cond.args[0], ctx)
-            interval = self.scalar(cond.args[1], ctx)
-            self.fm.samples.append((start, interval))
-            return "sample", len(self.fm.samples) - 1, None
-        if isinstance(cond, A.Call) and cond.func.dotted == "initial":
-            return "initial", None, None
-        if isinstance(cond, A.ArrayCons):
-            raise self.unsupported("when with a vector of conditions", node, ctx,
-                                   "use 'or' of the conditions")
-        c = self.condition(cond, ctx)
-        return "bool", None, c
-
-    def _when_flag(self, ctx, line):
-        v = FlatVar(f"_when{len(self.fm.whens)}", "Boolean", (), "discrete", "local",
-                    hidden=True, file=ctx.cls.file, line=line)
-        self.fm.add_var(v)
-        return v
+    def when_triggers(self, cond, ctx, node):
+        """The triggers of a when-condition: one, or one per element of ``{c1, c2, ...}``."""
+        elems = cond.elements if isinstance(cond, A.ArrayCons) else [cond]
+        out = []
+        for c in elems:
+            if isinstance(c, A.Call) and c.func.dotted == "sample":
+                if len(c.args) != 2 or c.kwargs:
+                    raise self.err("sample(start, interval) takes two arguments", node, ctx)
+                start = self.scalar(c.args[0], ctx)
+                interval = self.scalar(c.args[1], ctx)
+                self.fm.samples.append((start, interval))
+                k = len(self.fm.samples) - 1
+                tick = FlatVar(f"_sample{k}", "Boolean", (), "discrete", "local", hidden=True,
+                               file=ctx.cls.file, line=node.line,
+                               description="true in the first event iteration of a tick")
+                self.fm.add_var(tick)
+                out.append(Trigger("sample", sample=k, flag=tick))
+                continue
+            if isinstance(c, A.Call) and c.func.dotted == "initial" and not c.args:
+                out.append(Trigger("initial"))
+                continue
+            val = self.value(c, ctx)
+            for x in (val.reshape(-1) if is_arr(val) else [val]):
+                x = sp.sympify(x)
+                if x.is_number and x not in (sp.true, sp.false):
+                    raise self.err("a when-condition must be a Boolean expression", node, ctx)
+                flag = FlatVar(f"_cond{self.fm.n_triggers}", "Boolean", (), "discrete",
+                               "local", hidden=True, file=ctx.cls.file, line=node.line,
+                               description="value of a when-condition")
+                self.fm.n_triggers += 1
+                self.fm.add_var(flag)
+                out.append(Trigger("bool", cond=x, flag=flag))
+        return out
 
     def when_equation(self, eq, ctx):
-        if len(eq.branches) > 1:
-            raise self.unsupported("elsewhen", eq, ctx, "use separate when-equations")
-        cond, body = eq.branches[0]
-        kind, smp, c = self.when_condition(cond, ctx, eq)
-        wc = WhenClause(kind, smp, c, [], [], [], set(), file=ctx.cls.file, line=eq.line)
-        wc.flag = self._when_flag(ctx, eq.line) if kind == "bool" else None
-        saved = (self.mode, self.code, self.indent, self.reads, self.writes)
-        # calls that cannot be inlined are emitted as C into the clause's own code
-        self.mode, self.code, self.indent, self.reads, self.writes = "when", [], 2, set(), set()
-
-        def assign(lhs, rhs, sub):
-            if shape(lhs) != shape(rhs):
-                raise self.err("when-equation sides differ in size", sub, ctx)
-            for l, r in zip(lhs.reshape(-1) if is_arr(lhs) else [lhs],
-                            rhs.reshape(-1) if is_arr(rhs) else [rhs]):
-                if l not in self.fm.sym_info:
-                    raise self.err("left side of a when-equation must be a variable", sub, ctx)
-                wc.assigns.append((l, sp.sympify(r)))
-                wc.writes.add(l)
-
+        """A when-equation with its elsewhen branches (section 8.3.5): the assignments
+        ``v = e`` of every branch, sorted later with the rest of the model at events."""
+        wc = WhenClause("equation", [], file=ctx.cls.file, line=eq.line)
+        for cond, _ in eq.branches:
+            wc.branches.append(WhenBranch(self.when_triggers(cond, ctx, eq), line=eq.line))
+        saved = (self.mode, self.guard)
         try:
-            for sub in body:
-                if isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Ref):
-                    assign(self.value(sub.lhs, ctx), self.value(sub.rhs, ctx), sub)
-                elif (isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Tuple)
-                      and isinstance(sub.rhs, A.Call)):
-                    fcls = self.lib.lookup(sub.rhs.func, ctx.cls, sub.line, ctx.cls.file)
-                    outs = self.call_function(fcls, sub.rhs, ctx)
-                    for el, val in zip(sub.lhs.elements, outs):
-                        if el is not None:
-                            assign(self.value(el, ctx), val, sub)
-                elif isinstance(sub, A.EqCall) and sub.call.func.dotted == "reinit":
-                    x = self.value(sub.call.args[0], ctx)
-                    val = self.value(sub.call.args[1], ctx)
-                    for l, r in zip(x.reshape(-1) if is_arr(x) else [x],
-                                    val.reshape(-1) if is_arr(val) else [val]):
-                        wc.reinits.append((l, sp.sympify(r)))
-                elif isinstance(sub, A.EqCall) and sub.call.func.dotted == "terminate":
-                    wc.terminate = True
-                elif isinstance(sub, A.EqCall) and sub.call.func.dotted == "assert":
-                    pass
-                else:
-                    raise self.unsupported("this equation inside a when-clause", sub, ctx,
-                                           "use 'variable = expression'")
-            wc.code = self.code
-            wc.reads = {x for x in self.reads if not isinstance(x, tuple)}
+            sets = []
+            for k, ((_, body), br) in enumerate(zip(eq.branches, wc.branches)):
+                # calls hoisted out of the branch run only when the branch fires
+                self.mode, self.guard = "when_eq", self.fm.branch_fires(wc, k)
+                self.when_body(body, ctx, br)
+                sets.append({s for s, _ in br.assigns})
+            if any(s != sets[0] for s in sets[1:]):
+                raise self.err("the branches of a when/elsewhen-equation must assign the same "
+                               "variables (section 8.3.5.2)", eq, ctx)
         finally:
-            self.mode, self.code, self.indent, self.reads, self.writes = saved
+            self.mode, self.guard = saved
+        wc.writes = sets[0] if sets else set()
+        self.register_when(wc, ctx)
+
+    def register_when(self, wc, ctx):
+        """Single assignment rule (section 8.3.5.3): one when-clause per variable."""
+        for s in wc.writes:
+            other = self.fm.when_writer.get(s)
+            if other is not None and other is not wc:
+                raise ModelError(f"{s.name} is assigned in two when-clauses (lines {other.line} "
+                                 f"and {wc.line}); the single assignment rule (section 8.3.5.3) "
+                                 "allows one: use elsewhen to give one priority", wc.file,
+                                 wc.line)
+            self.fm.when_writer[s] = wc
         self.fm.whens.append(wc)
+
+    def when_body(self, body, ctx, br):
+        """Collect the equations of one when-branch (section 8.3.5.2)."""
+        for sub in body:
+            if isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Ref):
+                self.when_assign(self.value(sub.lhs, ctx), self.value(sub.rhs, ctx), sub, ctx, br)
+            elif (isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Tuple)
+                  and isinstance(sub.rhs, A.Call)):
+                fcls = self.lib.lookup(sub.rhs.func, ctx.cls, sub.line, ctx.cls.file)
+                outs = self.call_function(fcls, sub.rhs, ctx)
+                for el, val in zip(sub.lhs.elements, outs):
+                    if el is not None:
+                        self.when_assign(self.value(el, ctx), val, sub, ctx, br)
+            elif isinstance(sub, A.EqFor):
+                self.when_for(sub, ctx, br, 0)
+            elif isinstance(sub, A.EqIf):
+                self.when_if(sub, ctx, br)
+            elif isinstance(sub, A.EqCall) and sub.call.func.dotted == "reinit":
+                if len(sub.call.args) != 2:
+                    raise self.err("reinit(x, expr) takes two arguments", sub, ctx)
+                x = self.value(sub.call.args[0], ctx)
+                val = self.value(sub.call.args[1], ctx)
+                if shape(x) != shape(val):
+                    raise self.err("reinit: the sides differ in size", sub, ctx)
+                for l, r in zip(x.reshape(-1) if is_arr(x) else [x],
+                                val.reshape(-1) if is_arr(val) else [val]):
+                    if l not in self.fm.sym_info:
+                        raise self.err("reinit needs a variable as its first argument", sub, ctx)
+                    br.reinits.append((l, sp.sympify(r)))
+            elif isinstance(sub, A.EqCall) and sub.call.func.dotted == "terminate":
+                br.terminate = True
+            elif isinstance(sub, A.EqCall) and sub.call.func.dotted == "assert":
+                br.asserts.append(self.assertion(sub.call, ctx, sub))
+            elif isinstance(sub, A.EqWhen):
+                raise self.err("when-equations cannot be nested (section 8.3.5.1)", sub, ctx)
+            else:
+                raise self.unsupported("this equation inside a when-clause", sub, ctx,
+                                       "use 'variable = expression'")
+
+    def when_assign(self, lhs, rhs, node, ctx, br):
+        if shape(lhs) != shape(rhs):
+            raise self.err("when-equation sides differ in size", node, ctx)
+        for l, r in zip(lhs.reshape(-1) if is_arr(lhs) else [lhs],
+                        rhs.reshape(-1) if is_arr(rhs) else [rhs]):
+            if l not in self.fm.sym_info:
+                raise self.err("the left side of a when-equation must be a variable "
+                               "(section 8.3.5.2)", node, ctx)
+            if any(l == s for s, _ in br.assigns):
+                raise self.err(f"{l.name} is assigned twice in one when-clause", node, ctx)
+            br.assigns.append((l, sp.sympify(r)))
+
+    def when_for(self, eq, ctx, br, k):
+        name, rng = eq.iterators[k]
+        vals = self.value(rng, ctx)
+        if not is_arr(vals):
+            raise self.err("for-equation range must be a vector", eq, ctx)
+        for v in vals.reshape(-1):
+            c2 = ctx.with_env(**{name: v})
+            if k + 1 < len(eq.iterators):
+                self.when_for(eq, c2, br, k + 1)
+            else:
+                self.when_body(eq.body, c2, br)
+
+    def when_if(self, eq, ctx, br):
+        """An if-equation inside a when-clause: each variable gets the branch's value."""
+        conds = [self.condition(c, ctx) for c, _ in eq.branches]
+        bodies = [body for _, body in eq.branches] + [eq.else_]
+        parts = []
+        for body in bodies:
+            sub = WhenBranch(br.triggers, line=eq.line)
+            self.when_body(body, ctx, sub)
+            parts.append(sub)
+        known = all(c in (sp.true, sp.false) for c in conds)
+        if known:
+            pick = next((p for c, p in zip(conds, parts) if c == sp.true), parts[-1])
+            chosen = [pick]
+            conds_used = [sp.true]
+        else:
+            chosen, conds_used = parts, conds + [sp.true]
+            names = [{s for s, _ in p.assigns} for p in parts]
+            if any(n != names[0] for n in names[1:]):
+                raise self.err("the branches of an if-equation inside a when-clause must assign "
+                               "the same variables (section 8.3.5.2)", eq, ctx)
+        first = chosen[0]
+        for s, _ in first.assigns:
+            vals = [dict(p.assigns)[s] for p in chosen]
+            expr = vals[0] if len(vals) == 1 else sp.Piecewise(
+                *[(v, c) for v, c in zip(vals[:-1], conds_used)], (vals[-1], True))
+            self.when_assign(s, expr, eq, ctx, br)
+        for p, c in zip(chosen, conds_used):
+            for s, e in p.reinits:
+                br.reinits.append((s, e if c == sp.true else sp.Piecewise((e, c), (s, True))))
+            for a in p.asserts:
+                if c != sp.true:
+                    a.cond = sp.Or(sp.Not(c), a.cond)
+                br.asserts.append(a)
+            if p.terminate:
+                if c != sp.true:
+                    raise self.unsupported("terminate() inside a conditional branch of a "
+                                           "when-clause", eq, ctx)
+                br.terminate = True
+
+    # ------------------------------------------------------------- assert
+    def assertion(self, call, ctx, node):
+        """assert(condition, message[, level]) (section 8.3.7); the condition is treated
+        with noEvent."""
+        args = list(call.args)
+        level = call.kwargs.get("level", args[2] if len(args) > 2 else None)
+        if len(args) < 2 and "message" not in call.kwargs:
+            raise self.err("assert(condition, message) needs a condition and a message",
+                           node, ctx)
+        old = self.no_event
+        self.no_event = True
+        try:
+            cond = sp.sympify(self.scalar(args[0], ctx))
+        finally:
+            self.no_event = old
+        msg_ast = call.kwargs.get("message", args[1] if len(args) > 1 else None)
+        message = self.message_text(msg_ast)
+        lvl = "error"
+        if level is not None:
+            text = getattr(level, "dotted", "")
+            if text.rsplit(".", 1)[-1] not in ("error", "warning"):
+                raise self.err("the level of assert must be AssertionLevel.error or "
+                               "AssertionLevel.warning", node, ctx)
+            lvl = text.rsplit(".", 1)[-1]
+        file = ctx.cls.file if ctx.cls else self.fm.file
+        return Assertion(cond, message, lvl, file, getattr(node, "line", 0))
+
+    def message_text(self, e):
+        """The text of a String expression: literals and their concatenation; other parts
+        (e.g. String(x)) appear as '...'."""
+        if isinstance(e, A.Str):
+            return e.value
+        if isinstance(e, A.BinOp) and e.op == "+":
+            return self.message_text(e.left) + self.message_text(e.right)
+        return "..."
 
     # ============================================================ algorithms
     def model_algorithm(self, stmts, ctx):
@@ -1206,8 +1378,23 @@ class Evaluator:
                                    whens[0], ctx, "put the when-statements in an algorithm "
                                    "section of their own")
         if whens:
-            for w in whens:
-                self.when_statement(w, ctx)
+            clauses = [self.when_statement(w, ctx) for w in whens]
+            writes = set().union(*[wc.writes for wc in clauses])
+            for s in writes:
+                other = self.fm.when_writer.get(s)
+                if other is not None and other not in clauses:
+                    raise ModelError(f"{s.name} is assigned in two when-clauses (lines "
+                                     f"{other.line} and {clauses[0].line}); the single "
+                                     "assignment rule (section 8.3.5.3) allows one",
+                                     ctx.cls.file, clauses[0].line)
+                self.fm.when_writer[s] = clauses[0]
+            reads = set().union(*[wc.reads for wc in clauses])
+            reads |= {t.flag.symbols.item() for wc in clauses for t in wc.triggers
+                      if t.kind == "bool"}
+            blk = Block("when", reads - writes, sorted(writes, key=self.fm.vr_of),
+                        file=ctx.cls.file, line=whens[0].line, whens=clauses)
+            self.fm.whens.extend(clauses)
+            self.fm.event_blocks.append(blk)
             return
         saved = (self.mode, self.code, self.indent, self.reads, self.writes)
         self.mode, self.code, self.indent, self.reads, self.writes = "alg", [], 1, set(), set()
@@ -1222,26 +1409,43 @@ class Evaluator:
             self.mode, self.code, self.indent, self.reads, self.writes = saved
 
     def when_statement(self, w, ctx):
-        if len(w.branches) > 1:
-            raise self.unsupported("elsewhen", w, ctx, "use separate when-statements")
-        cond, body = w.branches[0]
-        kind, smp, c = self.when_condition(cond, ctx, w)
-        wc = WhenClause(kind, smp, c, [], [], [], set(), file=ctx.cls.file, line=w.line)
-        wc.flag = self._when_flag(ctx, w.line) if kind == "bool" else None
+        """A when-statement with its elsewhen branches: C code per branch, run in order."""
+        wc = WhenClause("statement", [], file=ctx.cls.file, line=w.line)
         saved = (self.mode, self.code, self.indent, self.reads, self.writes)
-        self.mode, self.code, self.indent, self.reads, self.writes = "when", [], 2, set(), set()
         try:
-            for st in body:
-                self.statement(st, ctx)
-            wc.code = self.code
-            wc.writes = set(self.writes)
-            wc.reads = {x for x in self.reads if not isinstance(x, tuple)}
+            writes, reads = set(), set()
+            for cond, body in w.branches:
+                br = WhenBranch(self.when_triggers(cond, ctx, w), line=w.line)
+                self.mode, self.code, self.indent, self.reads, self.writes = \
+                    "when", [], 2, set(), set()
+                for st in body:
+                    self.statement(st, ctx)
+                br.code = self.code
+                writes |= self.writes
+                reads |= {x for x in self.reads if not isinstance(x, tuple)}
+                wc.branches.append(br)
+            wc.writes, wc.reads = writes, reads
         finally:
             self.mode, self.code, self.indent, self.reads, self.writes = saved
-        self.fm.whens.append(wc)
+        return wc
 
     def emit(self, line):
         self.code.append("    " * self.indent + line)
+
+    def assert_statement(self, st, ctx):
+        """assert in an algorithm or a function: an error stops the evaluation with the
+        message, a warning is logged (section 8.3.7)."""
+        a = self.assertion(st.call, ctx, st)
+        self.track_read(a.cond)
+        text = f"assert failed: {a.message} ({a.file.rsplit('/', 1)[-1]}:{a.line})"
+        lit = '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
+        cond = self.printer.c(a.cond)
+        if a.level == "warning":
+            self.emit(f"if (!({cond})) rt_log_warning(rt_current, {lit});")
+        elif self.mode == "func":
+            self.emit(f"if (!({cond})) {{ fn_error = {lit}; return 1; }}")
+        else:
+            self.emit(f"if (!({cond})) return rt_fail(m, {lit});")
 
     def lvalue(self, target, ctx):
         if not isinstance(target, A.Ref):
@@ -1349,6 +1553,7 @@ class Evaluator:
         elif isinstance(st, A.CallStmt):
             name = st.call.func.dotted
             if name == "assert":
+                self.assert_statement(st, ctx)
                 return
             if name == "terminate" and self.mode == "when":
                 self.emit("*terminate = 1;")

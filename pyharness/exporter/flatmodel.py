@@ -21,8 +21,9 @@ import sympy as sp
 
 from .errors import ModelError
 
-__all__ = ["FlatModel", "FlatVar", "Equation", "Block", "WhenClause", "Relation",
-           "FunctionDef", "TIME", "INITIAL", "R_BASE", "PRE_BASE"]
+__all__ = ["FlatModel", "FlatVar", "Equation", "Block", "Trigger", "WhenBranch", "WhenClause",
+           "Assertion", "Relation", "FunctionDef", "TIME", "INITIAL", "R_BASE", "PRE_BASE",
+           "BOOLEAN_EQUATION"]
 
 TIME = sp.Symbol("time", real=True)
 INITIAL = sp.Symbol("INITIAL")            # C: m->initializing
@@ -62,6 +63,9 @@ class FlatVar:
                 for idx in itertools.product(*(range(d) for d in self.dims))]
 
 
+BOOLEAN_EQUATION = sp.Function("BooleanEquation")
+
+
 @dataclass(eq=False)
 class Equation:
     lhs: Any
@@ -70,38 +74,88 @@ class Equation:
     line: int
     explicit: Any = None          # symbol if the equation reads ``symbol = rhs``
     label: str = ""
+    boolean: bool = False         # an equation between Boolean values (no residual form)
 
     @property
     def residual(self):
-        return self.lhs - self.rhs
+        """``lhs - rhs``; for Boolean equations an opaque ``BooleanEquation(lhs, rhs)`` that
+        carries the incidence but can only be solved as ``symbol = rhs``."""
+        if self.boolean:
+            return BOOLEAN_EQUATION(self.lhs, self.rhs)
+        try:
+            return self.lhs - self.rhs
+        except TypeError:          # a Boolean expression on one side
+            return BOOLEAN_EQUATION(self.lhs, self.rhs)
 
 
 @dataclass(eq=False)
 class Block:
     """A causal piece of code: reads some symbols, writes others."""
-    kind: str                     # 'algorithm' or 'call'
+    kind: str                     # 'algorithm', 'call' or 'when' (an algorithm of when-statements)
     reads: set
     writes: list                  # symbols written (unknowns it solves for)
     code: list = field(default_factory=list)   # C lines (algorithm)
     call: Any = None              # (function, [arg arrays], [out arrays]) for 'call'
     file: str = ""
     line: int = 0
+    guard: Any = None             # 'call' inside a when-equation: runs only when this is true
+    whens: list = field(default_factory=list)  # 'when': its WhenClauses, in source order
+
+
+@dataclass(eq=False)
+class Trigger:
+    """One condition of a when-clause (an element of a vector condition)."""
+    kind: str                     # 'sample', 'bool' or 'initial'
+    sample: Optional[int] = None  # clock index ('sample')
+    cond: Any = None              # sympy Boolean ('bool')
+    flag: Any = None              # FlatVar holding the condition's value ('bool'), or the
+                                  # clock's tick ('sample': true in the first event iteration)
+
+
+@dataclass(eq=False)
+class WhenBranch:
+    """The ``when`` or one ``elsewhen`` part of a when-clause."""
+    triggers: list                # [Trigger]: fires when any of them fires
+    assigns: list = field(default_factory=list)     # [(symbol, expr)] (equations)
+    reinits: list = field(default_factory=list)     # [(symbol, expr)]
+    asserts: list = field(default_factory=list)     # [Assertion]
+    code: list = field(default_factory=list)        # C lines (statements)
+    terminate: bool = False
+    line: int = 0
 
 
 @dataclass(eq=False)
 class WhenClause:
-    cond_kind: str                # 'sample', 'bool', 'initial'
-    sample: Optional[int]         # clock index
-    cond: Any                     # sympy Boolean (for 'bool')
-    assigns: list                 # [(symbol, expr)]
-    reinits: list                 # [(symbol, expr)]
-    code: list                    # C lines (when-statements of algorithms)
-    writes: set
-    terminate: bool = False
-    flag: Any = None              # FlatVar holding the condition's previous value
-    reads: set = field(default_factory=set)   # model symbols its C code reads
+    """A when-equation or a when-statement with its elsewhen branches (section 8.3.5).
+
+    Its equations are active at the instants its branches fire; the analysis sorts them with
+    the rest of the model into the event system. A variable it assigns keeps its value
+    (``v = pre(v)``) at every other instant."""
+    kind: str                     # 'equation' or 'statement'
+    branches: list                # [WhenBranch]
+    writes: set = field(default_factory=set)
+    reads: set = field(default_factory=set)   # model symbols its C code reads (statements)
     file: str = ""
     line: int = 0
+
+    @property
+    def triggers(self):
+        return [t for b in self.branches for t in b.triggers]
+
+    @property
+    def active_at_initialization(self):
+        return any(t.kind == "initial" for t in self.triggers)
+
+
+@dataclass(eq=False)
+class Assertion:
+    """``assert(condition, message, level)`` (section 8.3.7)."""
+    cond: Any
+    message: str
+    level: str                    # 'error' or 'warning'
+    file: str = ""
+    line: int = 0
+    initial: bool = False         # from an initial equation: checked at initialization only
 
 
 @dataclass
@@ -134,6 +188,10 @@ class FlatModel:
         self.initial_equations: list[Equation] = []
         self.blocks: list[Block] = []
         self.whens: list[WhenClause] = []
+        self.event_blocks: list[Block] = []     # blocks active only at events (when-clauses)
+        self.when_writer: dict = {}             # symbol -> the WhenClause assigning it
+        self.n_triggers = 0
+        self.asserts: list[Assertion] = []
         self.relations: list[Relation] = []
         self._rel_index: dict = {}
         self.samples: list = []             # [(start expr, interval expr)]
@@ -141,6 +199,7 @@ class FlatModel:
         self.der_syms: dict = {}            # symbol -> der symbol
         self.der_of: dict = {}              # der symbol -> symbol
         self.pre_syms: dict = {}            # symbol -> pre symbol
+        self.pre_of: dict = {}              # pre symbol -> symbol
         self.experiment: dict = {}
         self.description = ""
         self.n_slots = 0
@@ -192,8 +251,30 @@ class FlatModel:
 
     def pre(self, sym):
         if sym not in self.pre_syms:
-            self.pre_syms[sym] = sp.Symbol(f"pre({sym.name})", real=True)
+            v = self.sym_info[sym][0] if sym in self.sym_info else None
+            real = v is None or v.type == "Real"
+            self.pre_syms[sym] = (sp.Symbol(f"pre({sym.name})", real=True) if real
+                                  else sp.Symbol(f"pre({sym.name})"))
+            self.pre_of[self.pre_syms[sym]] = sym
         return self.pre_syms[sym]
+
+    # ------------------------------------------------------------ when-clauses
+    def trigger_fires(self, t):
+        """True in the event iteration where trigger ``t`` fires (section 8.5): a sample
+        tick, initial(), or a Boolean condition that becomes true (c and not pre(c))."""
+        if t.kind == "initial":
+            return INITIAL
+        f = t.flag.symbols.item()
+        if t.kind == "sample":
+            return f
+        return sp.And(f, sp.Not(self.pre(f)))
+
+    def branch_fires(self, wc, k):
+        """Branch ``k`` of when-clause ``wc`` is active: one of its triggers fires and no
+        earlier branch is active (elsewhen priority)."""
+        own = sp.Or(*[self.trigger_fires(t) for t in wc.branches[k].triggers])
+        earlier = [self.branch_fires(wc, j) for j in range(k)]
+        return sp.And(own, *[sp.Not(x) for x in earlier]) if earlier else own
 
     def relation(self, op, lhs, rhs):
         key = (op, lhs, rhs)

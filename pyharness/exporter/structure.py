@@ -18,7 +18,7 @@ import numpy as np
 import sympy as sp
 
 from .errors import ModelError, UnsupportedConstruct
-from .flatmodel import TIME, Equation, FlatModel
+from .flatmodel import INITIAL, TIME, Equation, FlatModel
 
 __all__ = ["analyse", "System", "SolveStep"]
 
@@ -51,6 +51,7 @@ class Analysis:
     n_differentiated: int = 0
     dummies: list = field(default_factory=list)
     freed: list = field(default_factory=list)   # states/parameters set by initial equations
+    event: System = None      # solved at event instants (when-clauses active)
 
 
 def _fixed_attr(v):
@@ -77,17 +78,21 @@ def _moving(fm, s):
 
 
 def classify(fm: FlatModel):
-    """Variables assigned in when-clauses are discrete."""
+    """Discrete-time variables (section 3.8.4): those assigned in when-clauses, declared
+    discrete, and every Integer and Boolean variable."""
     discrete = set()
     for w in fm.whens:
         for s in w.writes:
             discrete.add(s)
+    for b in fm.event_blocks:
+        discrete.update(b.writes)
     for s in list(discrete):
         v, _ = fm.sym_info[s]
         if v.variability == "continuous":
             v.variability = "discrete"
     for v in fm.vars:
-        if v.variability == "discrete":
+        if v.variability == "discrete" or (v.type != "Real" and
+                                           v.variability not in ("parameter", "constant")):
             discrete.update(v.symbols.reshape(-1))
     return discrete
 
@@ -240,12 +245,23 @@ class Analyser:
         protected = set()
         for b in fm.blocks:
             protected |= set(b.reads) | set(b.writes)
+        # the event system reads these symbols as they are (and C code addresses them)
         for w in fm.whens:
-            for _, e in w.assigns:
-                protected |= e.free_symbols
-            protected |= set(w.reads) | set(w.writes)   # its C code addresses them directly
-            if w.cond is not None:
-                protected |= w.cond.free_symbols
+            for br in w.branches:
+                for _, e in br.assigns:
+                    protected |= e.free_symbols
+                for x, e in br.reinits:
+                    protected |= e.free_symbols | {x}
+                for a in br.asserts:
+                    protected |= a.cond.free_symbols
+            for t in w.triggers:
+                if t.cond is not None:
+                    protected |= t.cond.free_symbols
+            protected |= set(w.reads) | set(w.writes)
+        for b in fm.event_blocks:
+            protected |= set(b.reads) | set(b.writes)
+        for a in fm.asserts:
+            protected |= a.cond.free_symbols
         for rel in fm.relations:
             protected |= sp.sympify(rel.lhs).free_symbols | sp.sympify(rel.rhs).free_symbols
         for eq in fm.initial_equations:
@@ -324,9 +340,95 @@ class Analyser:
         unknowns = self.eliminate_scaled_pairs(unknowns, set(states))
         steps = self.sort_and_solve(list(range(len(self.eqs))), unknowns, known=set(states))
         continuous = System(steps, unknowns, state_list, deriv_list)
+        self.check_reinits(set(states))
+        event = self.event_system(unknowns, state_list)
         init = self.initial_system(unknowns, state_list)
         return Analysis(continuous, init, self.aliases, state_list, deriv_list, self.discrete,
-                        len(self.parent), dummies, freed=list(self.freed))
+                        len(self.parent), dummies, freed=list(self.freed), event=event)
+
+    # ---------------------------------------------------------- events
+    def check_reinits(self, states):
+        """reinit(x, e): x must be a continuous-time state (section 8.3.6)."""
+        for w in self.fm.whens:
+            for br in w.branches:
+                for x, _ in br.reinits:
+                    v, _ = self.fm.sym_info[x]
+                    if x not in states:
+                        kind = (v.variability if v.variability in ("parameter", "constant",
+                                                                   "discrete") else
+                                "not a state")
+                        raise ModelError(f"reinit({v.name}, ...): {v.name} is {kind}; reinit "
+                                         "applies to a continuous-time Real variable selected "
+                                         "as a state (section 8.3.6)", w.file, w.line)
+
+    def when_equations(self, clauses):
+        """``v = if <branch 1 fires> then e1 elseif ... else pre(v)`` for every variable
+        assigned in these when-equations (section 8.3.5.1)."""
+        fm = self.fm
+        eqs = []
+        for w in clauses:
+            if w.kind != "equation":
+                continue
+            for s in sorted(w.writes, key=fm.vr_of):
+                pieces = [(dict(br.assigns)[s], fm.branch_fires(w, k))
+                          for k, br in enumerate(w.branches)]
+                rhs = sp.Piecewise(*pieces, (fm.pre(s), True))
+                eqs.append(Equation(s, rhs, w.file, w.line, explicit=s,
+                                    boolean=fm.sym_info[s][0].type == "Boolean",
+                                    label=f"when-equation for {s.name}"))
+        return eqs
+
+    def event_system(self, unknowns, states):
+        """The system solved at an event instant: the continuous equations, the conditions
+        of every when-clause and the equations of the clauses (active or holding their
+        values), sorted together (section 8.5)."""
+        fm = self.fm
+        eqs, unk = [], list(unknowns)
+        for w in fm.whens:
+            for t in w.triggers:
+                if t.kind == "bool":
+                    f = t.flag.symbols.item()
+                    eqs.append(Equation(f, t.cond, w.file, w.line, explicit=f, boolean=True,
+                                        label="when-condition"))
+                    unk.append(f)
+        wheq = self.when_equations(fm.whens)
+        eqs += wheq
+        unk += [e.explicit for e in wheq]
+        for b in fm.event_blocks:
+            unk.extend(b.writes)
+        blocks = list(fm.blocks) + list(fm.event_blocks)
+        try:
+            steps = self.sort_and_solve(list(range(len(self.eqs))), unk, known=set(states),
+                                        extra_eqs=eqs, blocks=blocks)
+        except ModelError as exc:
+            raise ModelError("at events: " + exc.message, exc.file, exc.line) from None
+        self.check_discrete_loops(steps)
+        return System(steps, unk, states, [])
+
+    def check_discrete_loops(self, steps):
+        for st in steps:
+            if st.kind in ("linear", "newton") and len(st.unknowns) >= 1:
+                bad = [u for u in st.unknowns if self.fm.sym_info[u][0].type != "Real"]
+                if bad:
+                    e = st.equations[0]
+                    raise UnsupportedConstruct(
+                        "algebraic loop through the Integer or Boolean variable "
+                        f"{bad[0].name}", e.file, e.line, "break it with pre()")
+
+    def initial_when_parts(self):
+        """What of the when-clauses is active during initialization (section 8.6): the
+        clauses with initial() among their conditions."""
+        fm = self.fm
+        active = [w for w in fm.whens if w.active_at_initialization]
+        eqs = self.when_equations(active)
+        unk = [e.explicit for e in eqs]
+        blocks = []
+        for b in fm.event_blocks:
+            if (b.kind == "when" and any(w.active_at_initialization for w in b.whens)) or \
+                    (b.guard is not None and INITIAL in sp.sympify(b.guard).free_symbols):
+                blocks.append(b)
+                unk.extend(b.writes)
+        return eqs, unk, blocks
 
     def eliminate_scaled_pairs(self, unknowns, states):
         """Remove equations ``a*x + b*y = 0`` (a, b parameters or constants) between two
@@ -503,12 +605,13 @@ class Analyser:
         return chosen
 
     # ---------------------------------------------------------- sorting
-    def sort_and_solve(self, eq_ids, unknowns, known, extra_eqs=()):
+    def sort_and_solve(self, eq_ids, unknowns, known, extra_eqs=(), blocks=None):
         fm = self.fm
+        blocks = fm.blocks if blocks is None else blocks
         eqs = [self.eqs[i] for i in eq_ids] + list(extra_eqs)
         unk = set(unknowns)
         inc = [{s for s in e.residual.free_symbols if s in unk} for e in eqs]
-        slots = [(b, k) for b in fm.blocks for k in range(len(b.writes))]
+        slots = [(b, k) for b in blocks for k in range(len(b.writes))]
         n = len(eqs) + len(slots)
 
         def adj(i):
@@ -536,9 +639,9 @@ class Analyser:
         for i in range(len(eqs)):
             node_of[i] = ("eq", i)
             nodes.append(("eq", i))
-        for b in fm.blocks:
+        for b in blocks:
             nodes.append(("blk", id(b)))
-        blk_by_id = {id(b): b for b in fm.blocks}
+        blk_by_id = {id(b): b for b in blocks}
         producer = {}
         for v, i in match_v.items():
             producer[v] = ("eq", i) if i < len(eqs) else ("blk", id(slots[i - len(eqs)][0]))
@@ -673,21 +776,29 @@ class Analyser:
         mapping = dict(self.aliases)
         for e in fm_eqs:
             init_eqs.append(Equation(e.lhs.xreplace(mapping), e.rhs.xreplace(mapping), e.file,
-                                     e.line, explicit=e.explicit))
+                                     e.line, explicit=e.explicit, boolean=e.boolean))
+        w_eqs, w_unk, w_blocks = self.initial_when_parts()
+        blocks = list(fm.blocks) + w_blocks
+        base_unk = list(unknowns) + w_unk
         if not init_eqs:
             self.freed = []
-            steps = self.sort_and_solve(list(range(len(self.eqs))), unknowns, set(states))
-            return System(steps, unknowns, states, [])
+            steps = self.sort_and_solve(list(range(len(self.eqs))), base_unk, set(states),
+                                        extra_eqs=w_eqs, blocks=blocks)
+            return System(steps, base_unk, states, [])
         # free the states the initial equations determine, keep the others at start
         cand = [s for s in states if not self.fixed(s)]
         # parameters declared fixed=false are computed by the initial equations
         cand += [s for v in fm.vars if v.variability == "parameter" and _fixed_attr(v) is False
                  for s in v.symbols.reshape(-1)]
-        all_unk = list(unknowns) + cand
+        # so are discrete variables of when-clauses that an initial equation determines
+        in_init = set().union(*[e.residual.free_symbols for e in init_eqs])
+        cand += [s for w in fm.whens for s in sorted(w.writes, key=fm.vr_of)
+                 if s in in_init and s not in set(w_unk) and not self.fixed(s)]
+        all_unk = base_unk + cand
         unk = set(all_unk)
-        eqs = self.eqs + init_eqs
+        eqs = self.eqs + w_eqs + init_eqs
         inc = [{s for s in e.residual.free_symbols if s in unk} for e in eqs]
-        slots = [(b, k) for b in fm.blocks for k in range(len(b.writes))]
+        slots = [(b, k) for b in blocks for k in range(len(b.writes))]
         n = len(eqs) + len(slots)
         cand_set = set(cand)
 
@@ -702,11 +813,12 @@ class Analyser:
                              "free states can satisfy, or they contradict the model",
                              fm.file, init_eqs[0].line)
         freed = [s for s in cand if s in match_v]
-        self.freed = freed
+        self.freed = [s for s in freed if s in set(states) or s in fm.sym_info and
+                      fm.sym_info[s][0].variability == "parameter"]
         fixed = [s for s in states if s not in freed]
-        steps = self.sort_and_solve(list(range(len(self.eqs))), list(unknowns) + freed,
-                                    set(fixed), extra_eqs=init_eqs)
-        return System(steps, list(unknowns) + freed, fixed, [])
+        steps = self.sort_and_solve(list(range(len(self.eqs))), base_unk + freed,
+                                    set(fixed), extra_eqs=w_eqs + init_eqs, blocks=blocks)
+        return System(steps, base_unk + freed, fixed, [])
 
     def fixed(self, s):
         v, _ = self.fm.sym_info[s]

@@ -25,7 +25,6 @@ def _line_of(path, needle):
     ("Record.mo", "Record.UsesRecord", "record Point", "record"),
     ("Import.mo", "Import.UsesImport", "import Import.Consts.c", "import"),
     ("InnerOuter.mo", "InnerOuter.UsesInnerOuter", "outer parameter", "outer"),
-    ("Elsewhen.mo", "Elsewhen", "when time >= 0.5", "elsewhen"),
     ("ComponentArray.mo", "ComponentArray.UsesComponentArray", "Decay d[2]", "array of components"),
 ])
 def test_unsupported_construct_names_file_line_construct(tmp_path, mo, cls, needle, word):

@@ -39,7 +39,9 @@ typedef struct {
     double rtol;
     double start_time;
     double *z;
+    double me_next_time; /* ME: next time event reported by fmi2NewDiscreteStates */
     RtIntegrator it;
+    const char *last_warning; /* rt_log_warning: the message logged last */
 } Instance;
 
 /* ---- logging ---------------------------------------------------------- */
@@ -58,6 +60,14 @@ static void logmsg(Instance *c, fmi2Status status, const char *category,
     /* pass the text as an argument so '%' in model messages stays literal */
     c->cb.logger(c->cb.componentEnvironment, c->name ? c->name : "?", status,
                  category, "%s", buf);
+}
+
+void rt_log_warning(ModelData *m, const char *msg)
+{
+    Instance *c = (Instance *)m;   /* ModelData is the first member of Instance */
+    if (!c || c->last_warning == msg) return;
+    c->last_warning = msg;
+    logmsg(c, fmi2Warning, "logStatusWarning", "t = %.17g: %s", m->time, msg);
 }
 
 static const char *state_name(int s)
@@ -167,6 +177,7 @@ static void reset_data(Instance *c)
     rt_integrator_set_tolerance(&c->it, c->rtol);
     rt_integrator_restart(&c->it);
     c->it.next_time = 1e300;
+    c->me_next_time = 1e300;
     c->state = ST_INSTANTIATED;
 }
 
@@ -329,9 +340,9 @@ fmi2Status fmi2Terminate(fmi2Component comp)
     if (bad_state(c, "fmi2Terminate", ST_INIT | ST_RUNNING)) return fmi2Error;
     if (c->type == fmi2CoSimulation) {
         logmsg(c, fmi2OK, "logAll",
-               "integrator statistics: steps=%ld rejected=%ld rhs=%ld jacobians=%ld "
-               "state_events=%ld time_events=%ld",
-               c->it.n_steps, c->it.n_rejected, c->it.n_rhs, c->it.n_jac,
+               "integrator statistics: steps=%ld rejected=%ld (indicators %ld) rhs=%ld "
+               "jacobians=%ld state_events=%ld time_events=%ld",
+               c->it.n_steps, c->it.n_rejected, c->it.n_zrejected, c->it.n_rhs, c->it.n_jac,
                c->it.n_state_events, c->it.n_time_events);
     }
     c->state = ST_TERMINATED;
@@ -558,6 +569,13 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component comp, fmi2EventInfo *info)
     size_t nkeep = model_n_states < 64 ? model_n_states : 64;
     for (size_t i = 0; i < nkeep; i++) xs[i] = m->r[model_state_vr[i]];
 
+    /* an importer whose time is a rounding error short of the time event it
+     * was given handles that event: evaluate it at its exact time (just before
+     * it, a relation time >= t0 would not switch and the model would no longer
+     * report t0 as a future event) */
+    if (c->me_next_time > m->time && c->me_next_time - m->time <= RT_TIME_TOL(m->time))
+        m->time = c->me_next_time;
+
     int again = 0, term = 0;
     double nt = 1e300;
     m->event_mode = 1;
@@ -576,6 +594,7 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component comp, fmi2EventInfo *info)
     info->valuesOfContinuousStatesChanged = changed ? fmi2True : fmi2False;
     info->nextEventTimeDefined = nt < 1e299 ? fmi2True : fmi2False;
     info->nextEventTime = nt < 1e299 ? nt : 0.0;
+    c->me_next_time = nt;
     if (term)
         logmsg(c, fmi2OK, "logEvents", "model requested termination at t = %.17g", m->time);
     return fmi2OK;
@@ -652,7 +671,12 @@ fmi2Status fmi2GetDerivatives(fmi2Component comp, fmi2Real derivatives[], size_t
         check_nx(c, "fmi2GetDerivatives", nx, model_n_states, derivatives))
         return fmi2Error;
     fmi2Status s = refresh(c, "fmi2GetDerivatives");
-    if (s != fmi2OK) return s;
+    if (s != fmi2OK) {
+        /* importers that do not stop on the status (fmpy's CVODE callback ignores
+         * it) would integrate whatever the array held: give them NaN instead */
+        for (size_t i = 0; i < nx; i++) derivatives[i] = NAN;
+        return s;
+    }
     for (size_t i = 0; i < nx; i++) derivatives[i] = c->m.r[model_deriv_vr[i]];
     return fmi2OK;
 }
@@ -666,7 +690,10 @@ fmi2Status fmi2GetEventIndicators(fmi2Component comp, fmi2Real eventIndicators[]
         return fmi2Error;
     if (ni == 0) return fmi2OK;
     fmi2Status s = refresh(c, "fmi2GetEventIndicators");
-    if (s != fmi2OK) return s;
+    if (s != fmi2OK) {
+        for (size_t i = 0; i < ni; i++) eventIndicators[i] = NAN;
+        return s;
+    }
     model_zero_crossings(&c->m, c->z);
     for (size_t i = 0; i < ni; i++) eventIndicators[i] = c->z[i];
     return fmi2OK;
@@ -753,11 +780,19 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint,
                currentCommunicationPoint, m->time);
         return fmi2Error;
     }
-    m->time = currentCommunicationPoint;   /* absorb rounding of the importer's time grid */
+    /* absorb rounding of the importer's time grid; within RT_TIME_TOL the FMU's
+     * own time stays (it may be a time event the last step ended on, a rounding
+     * error after the importer's point: going back would undo the event) */
+    if (fabs(dt) > RT_TIME_TOL(m->time)) m->time = currentCommunicationPoint;
 
     /* inputs or parameters set at the communication point may switch
      * relations or fire when-clauses: settle them before integrating */
     if (c->set_since_step) {
+        /* a time event a rounding error ahead is handled at its exact time */
+        if (c->it.next_time > m->time && c->it.next_time - m->time <= RT_TIME_TOL(m->time)) {
+            m->time = c->it.next_time;
+            c->it.n_time_events++;
+        }
         if (model_eval(m)) return model_failed(c, "fmi2DoStep");
         int term = 0;
         double nt;
@@ -787,7 +822,8 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint,
         logmsg(c, fmi2OK, "logEvents", "model requested termination at t = %.17g", m->time);
         return fmi2Discard;
     }
-    m->time = t_end;
+    /* m->time is t_end, or a time event within RT_TIME_TOL of it that was
+     * handled in this step */
     return fmi2OK;
 }
 

@@ -81,4 +81,10 @@ typedef int (*rt_residual_fn)(void *ctx, const double *x, double *F);
 int rt_solve_nonlinear(int n, double *x, rt_residual_fn residual, void *ctx,
                        double tol, int max_iter);
 
+/* ---- services provided by the runtime (fmi2_runtime.c) to the generated code ---- */
+
+/* Log a warning of the model (a failed assert with level = AssertionLevel.warning) through
+ * the importer's logger; the same message is not repeated until another one was logged. */
+void rt_log_warning(ModelData *m, const char *msg);
+
 #endif
