@@ -957,7 +957,7 @@ class Evaluator:
                 outs.append(arr)
             else:
                 outs.append(sp.Indexed(base, 0))
-        fail = "return 1;" if self.mode == "func" else f'return rt_fail(m, "function {fd.name} failed");'
+        fail = "return 1;" if self.mode == "func" else f'return rt_fail_call(m, "function {fd.name} failed");'
         self.code.append(f"{pad}if ({fd.c_name}({', '.join(names_in + names_out)})) {fail}")
         return outs
 
