@@ -35,7 +35,7 @@ class CodeGen:
         self.out.append(line)
 
     # ------------------------------------------------------------------
-    def generate(self, init_code):
+    def generate(self, computed):
         fm, an = self.fm, self.an
         self.w("/* Generated from the Modelica model " + fm.name + ". Do not edit. */")
         self.w("#include <math.h>")
@@ -116,7 +116,7 @@ class CodeGen:
         self.w("")
         self.zero_crossings()
         self.relations_update()
-        self.initialize(init_code, body_init)
+        self.initialize(computed, body_init)
         self.event_update()
         return "\n".join(self.out) + "\n"
 
@@ -250,13 +250,14 @@ class CodeGen:
         self.w("}")
         self.w("")
 
-    def initialize(self, init_code, body_init):
+    def initialize(self, computed, body_init):
         fm = self.fm
         self.w("int model_initialize(ModelData *m) {")
         self.w("    double *r = m->r; double *pre = m->pre; (void)r; (void)pre;")
         self.w("    m->initializing = 1;")
         self.w("    rt_current = m;")
-        self.out.extend("    " + l for l in init_code)
+        for vr, e in computed:         # calculated parameters and start values
+            self.w(f"    r[{vr}] = {self.c(e)};")
         # pre(v) during initialization: the start values (section 8.6)
         self.w(f"    memcpy(pre, r, {max(fm.n_slots, 1)} * sizeof(double));")
         # relations start from their actual values, found by evaluating twice
@@ -411,5 +412,5 @@ def _where(st):
     return ""
 
 
-def generate_c(fm, an, identifier, guid, values, init_code):
-    return CodeGen(fm, an, identifier, guid, values).generate(init_code)
+def generate_c(fm, an, identifier, guid, values, computed):
+    return CodeGen(fm, an, identifier, guid, values).generate(computed)

@@ -16,11 +16,12 @@ import sympy as sp
 
 from . import ast as A
 from .codegen import generate_c
-from .errors import CompilerFailure, ModelError, ValidationFailure
+from .errors import CompilerFailure, ValidationFailure
 from .evaluator import Evaluator
 from .flatten import Flattener
 from .library import Library
 from .structure import analyse
+from .values import classify_values
 
 __all__ = ["build_fmu", "sanitize_identifier", "RUNTIME_DIR", "fmi_headers_dir", "TOOL_NAME"]
 
@@ -44,27 +45,6 @@ class _Var:
                  nominal=None):
         self.__dict__.update(locals())
         del self.__dict__["self"]
-
-
-def _literal(ev, src, size=1):
-    """Numeric value of an attribute/binding if it is a literal (no symbols), else None.
-
-    A scalar given for an array (``each start = 1``) applies to every element."""
-    expr, ctx = src
-    val = ev.value(expr, ctx)
-    if size > 1 and not isinstance(val, np.ndarray):
-        val = np.array([val] * size, dtype=object)
-    vals = val.reshape(-1) if isinstance(val, np.ndarray) else [val]
-    out = []
-    for x in vals:
-        x = sp.sympify(x)
-        if x in (sp.true, sp.false):
-            out.append(1.0 if x == sp.true else 0.0)
-        elif x.free_symbols:
-            return None, val
-        else:
-            out.append(float(x))
-    return out, val
 
 
 def _attr_text(v, name):
@@ -92,101 +72,18 @@ def build_model(lib: Library, model: str, identifier=None):
     an = analyse(fm, start_of)
     identifier = identifier or sanitize_identifier(model)
     ev = Evaluator(fl_obj)
-    values = [0.0] * max(fm.n_slots, 1)
-    init_lines = []
+    table = classify_values(fl_obj, fm, an, ev)
+    values, pinfo = table.values, table.info
     state_set = set(an.states)
     deriv_index = {d: s for s, d in zip(an.states, an.derivatives)}
-    pinfo = {}          # vr -> (causality, variability, initial, start)
-
-    # parameters: literal bindings are tunable, others are calculated in order
-    params = [v for v in fm.vars if v.variability in ("parameter", "constant")]
     freed = set(an.freed)
-    pending = []
-    for v in params:
-        src = v.binding or v.attrs.get("start")
-        if src is None:
-            lit, val = [0.0] * v.size, None
-        else:
-            lit, val = _literal(ev, src, v.size)
-        if any(x in freed for x in v.symbols.reshape(-1)):
-            for k, x in enumerate(lit or []):
-                values[v.vr + k] = x     # the initial equations' start guess
-            for k in range(v.size):
-                pinfo[v.vr + k] = ("calculatedParameter", "fixed", "calculated", None)
-            continue
-        if v.name in fm.structural_params:
-            # array sizes, subscripts or function specialisations were computed from its
-            # value at export: a constant of the FMU, not settable
-            for k, x in enumerate(v.symbols.reshape(-1)):
-                val = fl_obj.param_value(x, v.file, v.line)
-                values[v.vr + k] = val
-                pinfo[v.vr + k] = ("local", "constant", "exact", val)
-            continue
-        if lit is not None:
-            for k, x in enumerate(lit):
-                values[v.vr + k] = x
-            caus = "parameter" if v.variability == "parameter" else "local"
-            var_ = "fixed" if v.variability == "parameter" else "constant"
-            for k in range(v.size):
-                pinfo[v.vr + k] = (caus, var_, "exact", lit[k])
-        else:
-            arr = val.reshape(-1) if isinstance(val, np.ndarray) else [val]
-            pending.append((v, [sp.sympify(x) for x in arr]))
-            if v.attrs.get("start") is not None and v.binding is not None:
-                lit2, _ = _literal(ev, v.attrs["start"], v.size)
-                if lit2:
-                    for k, x in enumerate(lit2):
-                        values[v.vr + k] = x
-            for k in range(v.size):
-                pinfo[v.vr + k] = ("calculatedParameter" if v.variability == "parameter"
-                                   else "local", "fixed" if v.variability == "parameter"
-                                   else "constant", "calculated", None)
-    # order calculated parameters by dependency
-    done = {s for v in params for s in v.symbols.reshape(-1)} - \
-           {s for v, _ in pending for s in v.symbols.reshape(-1)}
-    order = []
-    remaining = list(pending)
-    while remaining:
-        progress = False
-        for item in list(remaining):
-            v, exprs = item
-            deps = set().union(*[e.free_symbols for e in exprs]) if exprs else set()
-            deps = {d for d in deps if d in fm.sym_info}
-            if deps <= done:
-                order.append(item)
-                done |= set(v.symbols.reshape(-1))
-                remaining.remove(item)
-                progress = True
-        if not progress:
-            bad = remaining[0][0]
-            raise ModelError(f"parameter {bad.name} depends on itself or on a variable that "
-                             "is not a parameter", bad.file, bad.line)
-    for v, exprs in order:
-        for k, e in enumerate(exprs):
-            init_lines.append(f"r[{v.vr + k}] = {ev.printer.c(e)};")
-    # start values of the other variables
-    for v in fm.vars:
-        if v.variability in ("parameter", "constant"):
-            continue
-        src = v.attrs.get("start")
-        if src is None:
-            continue
-        lit, val = _literal(ev, src, v.size)
-        if lit is not None:
-            for k, x in enumerate(lit):
-                values[v.vr + k] = x
-        else:
-            arr = val.reshape(-1) if isinstance(val, np.ndarray) else [val]
-            for k, e in enumerate(arr):
-                init_lines.append(f"r[{v.vr + k}] = {ev.printer.c(sp.sympify(e))};")
-            v.calc_start = True
     guid_src = f"{model}|{fm.n_slots}|{len(an.states)}|{[v.name for v in fm.vars]}"
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, guid_src + str(values))) + "}"
-    c_text = generate_c(fm, an, identifier, guid, values, init_lines)
+    c_text = generate_c(fm, an, identifier, guid, values, table.computed)
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, c_text)) + "}"
     c_text = c_text.replace(_guid_line_marker(c_text), f'const char *model_guid = "{guid}";')
     xml = model_description(fm, an, identifier, guid, values, pinfo, deriv_index, state_set,
-                            freed)
+                            freed, table.calc_start)
     return fm, an, identifier, guid, c_text, xml
 
 
@@ -208,7 +105,7 @@ def _der_unit(base):
 
 
 def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, state_set,
-                      freed=frozenset()):
+                      freed=frozenset(), calc_start=frozenset()):
     rows = []
     index = {}
     units = set()
@@ -239,10 +136,10 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
                 if s in state_set and s in freed:
                     initial, start = "approx", values[vr]   # set by initial equations
                 elif s in state_set:
-                    initial = "calculated" if getattr(v, "calc_start", False) else "exact"
+                    initial = "calculated" if v.name in calc_start else "exact"
                     start = None if initial == "calculated" else values[vr]
                 elif s in disc:
-                    initial = "calculated" if getattr(v, "calc_start", False) else "exact"
+                    initial = "calculated" if v.name in calc_start else "exact"
                     start = None if initial == "calculated" else values[vr]
                 else:
                     initial = "calculated"
