@@ -225,8 +225,13 @@ def test_model_error_raises_with_message(fmus, fmi_type):
     with pytest.raises(Exception) as excinfo:
         fmpy.simulate_fmu(str(fmus["DivZero"]), fmi_type=fmi_type, stop_time=2.0,
                           output_interval=0.01, logger=log)
-    assert "failed with status 3" in str(excinfo.value)
-    errors = [m for status, _, m in log.records if status == 3]
+    if fmi_type == "CoSimulation":
+        assert "failed with status 3" in str(excinfo.value)
+        errors = [m for status, _, m in log.records if status == 3]
+    else:
+        # ME: fmi2GetDerivatives returns fmi2Discard (FMI 2.0, 2.1.3: retry with a smaller
+        # step); CVODE does so until its step size vanishes just before t = 1
+        errors = [m for status, _, m in log.records if status == 2]
     assert any("division by zero in y = 1/x" in m for m in errors), log.text()
     if fmi_type == "CoSimulation":
         msg = next(m for m in errors if "fmi2DoStep" in m)

@@ -146,7 +146,20 @@ static fmi2Status refresh(Instance *c, const char *fn)
         return fmi2OK;
     }
     if (!(c->state & (ST_RUNNING | ST_TERMINATED))) return fmi2OK;
-    if (model_eval(&c->m)) return model_failed(c, fn);
+    if (model_eval(&c->m)) {
+        if (c->state == ST_CONT) {
+            /* Model Exchange, continuous-time mode: the importer's solver asked for
+             * a point where the model cannot be evaluated (an algebraic block
+             * without solution, a function outside its domain), typically a trial
+             * point of a too-long step.  FMI 2.0 (2.1.3): fmi2Discard, the
+             * importer retries with a smaller step; the instance stays usable. */
+            logmsg(c, fmi2Discard, "logStatusDiscard", "%s: model error at t = %.17g: %s",
+                   fn, c->m.time, c->m.error[0] ? c->m.error : "(no message)");
+            c->m.error[0] = '\0';
+            return fmi2Discard;
+        }
+        return model_failed(c, fn);
+    }
     c->dirty = 0;
     return fmi2OK;
 }

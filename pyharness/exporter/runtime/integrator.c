@@ -3,13 +3,28 @@
  * method of order 4 with an embedded order-3 solution, L-stable and stiffly
  * accurate, so the error estimate stays meaningful on stiff components such
  * as the motor's electrical pole (about -2.5e3 1/s).  One LU of
- * (1/(gamma h)) I - J per step and a finite-difference Jacobian; a cubic
- * Hermite interpolant between step ends locates state events.
+ * (1/(gamma h)) I - J per step and a finite-difference Jacobian; the
+ * method's continuous extension locates state events.
  *
  * Error control: per state e_i = |k6_i| weighted by
  * sc_i = atol + rtol * max(|y_i|, |ynew_i|) with atol = rtol * nominal and
  * nominal = 1 (the interface has no nominals).  A step is accepted when
  * max_i e_i / sc_i <= 1; the next step is h * min(4, max(0.2, 0.9 err^-1/4)).
+ *
+ * Event indicators: an indicator that has varied is also evaluated on the
+ * continuous extension at s = 1/4, 1/2, 3/4 of every step, and the first
+ * sign change among the five samples is located.  Two crossings can still
+ * hide between two samples of equal sign when the indicator bends back
+ * across zero there; with d = h/4 and D the largest second (plus third)
+ * difference of the samples (D ~ |z''| d^2), such an excursion needs a
+ * sample with |z| < D/8.  A step where a sample of equal-signed neighbours
+ * is below D/(8 kappa) (kappa = 1/4, a safety margin for the curvature
+ * estimate) and D/(8 kappa) exceeds the indicator resolution
+ * zt = rtol (1 + max |z|) is rejected and retried shorter, and the curvature
+ * |z''| ~ 16 D / h^2 caps the next step at sqrt(128 kappa max(|z|, zt) / |z''|).
+ * So grazing crossings deeper than about zt are found, also in models
+ * without continuous states, where the step would otherwise span the whole
+ * communication interval.
  */
 #include <math.h>
 #include <float.h>
@@ -23,6 +38,8 @@
  * or far stiffer than its tolerance allows: fail (with the time reached) rather
  * than appear to hang */
 #define RT_MAX_STEPS_PER_CALL 100000L
+/* indicator resolution: safety factor of the curvature test (see the top) */
+#define RT_ZKAPPA 0.25
 
 /* RODAS4 (Hairer & Wanner, Solving ODEs II, section IV.7): six stages,
  * order 4 with an embedded order-3 solution, L-stable and stiffly accurate,
@@ -68,10 +85,13 @@ int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
     it->next_time = 1e300;
     it->t_stop = 1e300;
 
-    size_t nd = (21 + NSTAGE) * n + 5 * nz + 2 * n * n + 2;
+    size_t nd = (21 + NSTAGE) * n + 10 * nz + 2 * n * n + 2;
     it->block = (double *)alloc(nd, sizeof(double));
     it->piv = (int *)alloc(n + 1, sizeof(int));
-    if (!it->block || !it->piv) return 1;
+    it->zvar = (int *)alloc(nz + 1, sizeof(int));
+    if (!it->block || !it->piv || !it->zvar) return 1;
+    memset(it->block, 0, nd * sizeof(double));
+    memset(it->zvar, 0, (nz + 1) * sizeof(int));
 
     double *p = it->block;
     it->y = p;    p += n;  it->ynew = p; p += n;
@@ -85,6 +105,8 @@ int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
     it->W = p;    p += n * n;
     it->za = p;   p += nz; it->zb = p;   p += nz;
     it->zlo = p;  p += nz; it->zhi = p;  p += nz; it->zmid = p; p += nz;
+    it->zs = p;   p += 3 * nz;
+    it->zref = p; p += nz; it->zcurv = p; p += nz;
     return 0;
 }
 
@@ -92,8 +114,10 @@ void rt_integrator_free(RtIntegrator *it, rt_free_fn dealloc)
 {
     if (it->block) dealloc(it->block);
     if (it->piv) dealloc(it->piv);
+    if (it->zvar) dealloc(it->zvar);
     it->block = NULL;
     it->piv = NULL;
+    it->zvar = NULL;
 }
 
 void rt_integrator_set_tolerance(RtIntegrator *it, double rtol)
@@ -170,12 +194,12 @@ static int rhs(RtIntegrator *it, ModelData *m, double t, const double *y,
     return 0;
 }
 
-/* Domain of an event indicator as FMI defines it (z > 0 or not).  An
- * indicator exactly zero at the start of the interval is at the event
- * just handled and is not counted as crossing. */
+/* Domain of an event indicator as FMI defines it (z > 0 or not); zero
+ * belongs to z <= 0, also at the start of a step: an indicator left exactly
+ * at zero by an event (a hand-written h <= 0 without hysteresis) that then
+ * becomes positive has changed its relation's value, which is an event. */
 static int crossed(double zl, double zr)
 {
-    if (zl == 0.0) return 0;
     return (zl > 0.0) != (zr > 0.0);
 }
 
@@ -183,6 +207,27 @@ static int any_crossed(size_t nz, const double *zl, const double *zr)
 {
     for (size_t i = 0; i < nz; i++)
         if (crossed(zl[i], zr[i])) return 1;
+    return 0;
+}
+
+/* Remember which indicators ever change: one that has kept its first value
+ * at every evaluation (a time-event relation's constant 1.0) is not sampled
+ * inside the steps. */
+static void note_indicators(RtIntegrator *it, const double *z)
+{
+    if (!it->zref_set) {
+        memcpy(it->zref, z, it->nz * sizeof(double));
+        it->zref_set = 1;
+        return;
+    }
+    for (size_t i = 0; i < it->nz; i++)
+        if (z[i] != it->zref[i]) it->zvar[i] = 1;
+}
+
+static int any_varying(const RtIntegrator *it)
+{
+    for (size_t i = 0; i < it->nz; i++)
+        if (it->zvar[i]) return 1;
     return 0;
 }
 
@@ -197,14 +242,24 @@ static int jacobian(RtIntegrator *it, ModelData *m, double t, const double *y,
         double d = sq * fmax(fabs(y[j]), it->atol / it->rtol);
         it->ytmp[j] = y[j] + d;
         d = it->ytmp[j] - y[j];
-        if (rhs(it, m, t, it->ytmp, it->ftmp)) return 1;
+        if (rhs(it, m, t, it->ytmp, it->ftmp)) {
+            /* the model may be undefined just past y (a domain limit, an
+             * algebraic block without solution): difference backwards */
+            it->ytmp[j] = y[j] - d;
+            d = it->ytmp[j] - y[j];
+            if (rhs(it, m, t, it->ytmp, it->ftmp)) return 1;
+        }
         for (size_t i = 0; i < n; i++) it->J[i * n + j] = (it->ftmp[i] - f0[i]) / d;
         it->ytmp[j] = y[j];
     }
     double dt = sq * fmax(fabs(t), 1.0);
     double t1 = t + dt;
     dt = t1 - t;
-    if (rhs(it, m, t1, y, it->ftmp)) return 1;
+    if (rhs(it, m, t1, y, it->ftmp)) {
+        t1 = t - dt;
+        dt = t1 - t;
+        if (rhs(it, m, t1, y, it->ftmp)) return 1;
+    }
     for (size_t i = 0; i < n; i++) it->dfdt[i] = (it->ftmp[i] - f0[i]) / dt;
     it->n_jac++;
     return 0;
@@ -225,31 +280,33 @@ static double initial_step(const RtIntegrator *it, const double *y,
     return h;
 }
 
-/* Cubic Hermite interpolant of the step [t, t+h] from the states and
- * derivatives at both ends (f0 at t, f2 at t+h). */
-static void interpolate(const RtIntegrator *it, double t, double h, double tau,
-                        double *yout)
+/* RODAS4's continuous extension of the step [t, t + h] from y0 to y1, the
+ * stages being in kst, at tau; exact at both ends. */
+static void dense(const RtIntegrator *it, const double *y0, const double *y1,
+                  double t, double h, double tau, double *yout)
 {
-    double s = (tau - t) / h, s2 = s * s, s3 = s2 * s;
-    double h00 = 2.0 * s3 - 3.0 * s2 + 1.0, h10 = s3 - 2.0 * s2 + s;
-    double h01 = -2.0 * s3 + 3.0 * s2, h11 = s3 - s2;
-    for (size_t i = 0; i < it->n; i++)
-        yout[i] = h00 * it->y[i] + h10 * h * it->f0[i] + h01 * it->ynew[i]
-                + h11 * h * it->f2[i];
+    size_t n = it->n;
+    double s = (tau - t) / h;
+    for (size_t i = 0; i < n; i++) {
+        double kd1 = 0.0, kd2 = 0.0;
+        for (int j = 0; j < 5; j++) {
+            kd1 += RH[0][j] * it->kst[(size_t)j * n + i];
+            kd2 += RH[1][j] * it->kst[(size_t)j * n + i];
+        }
+        yout[i] = (1.0 - s) * y0[i] + s * (y1[i] + (1.0 - s) * (kd1 + s * kd2));
+    }
 }
 
-/* Locate the first zero crossing in (t, tnew] by Illinois-modified regula
- * falsi on the continuous extension (the scheme CVODE uses).  On return
+/* Locate the first zero crossing in the bracket (tlo, thi] of the step
+ * [t, t + h] (it->y -> it->ynew) by Illinois-modified regula falsi on the
+ * continuous extension (the scheme CVODE uses).  On entry zlo, zhi hold
+ * the indicators at the bracket ends and yhi the states at thi.  On return
  * *tev is just past the crossing and it->yhi holds the states there. */
 static int locate_event(RtIntegrator *it, ModelData *m, double t, double h,
-                        double tnew, double *tev)
+                        double tlo, double thi, double *tev)
 {
     size_t nz = it->nz, n = it->n;
-    double tlo = t, thi = tnew;
-    double ttol = 100.0 * DBL_EPSILON * (fabs(tnew) + fabs(h));
-    memcpy(it->zlo, it->za, nz * sizeof(double));
-    memcpy(it->zhi, it->zb, nz * sizeof(double));
-    memcpy(it->yhi, it->ynew, n * sizeof(double));
+    double ttol = 100.0 * DBL_EPSILON * (fabs(thi) + fabs(h));
 
     double alpha = 1.0;
     int side = 0, sideprev = -1;
@@ -283,7 +340,7 @@ static int locate_event(RtIntegrator *it, ModelData *m, double t, double h,
             tmid = thi - ((fi > 5.0) ? 0.1 : 0.5 / fi) * (thi - tlo);
         }
 
-        interpolate(it, t, h, tmid, it->ymid);
+        dense(it, it->y, it->ynew, t, h, tmid, it->ymid);
         if (rhs(it, m, tmid, it->ymid, it->ftmp)) return 1;
         model_zero_crossings(m, it->zmid);
 
@@ -303,6 +360,85 @@ static int locate_event(RtIntegrator *it, ModelData *m, double t, double h,
     return 0;
 }
 
+/* The indicators of an accepted step [t, t + h]: samples S[k] at s = k/4
+ * (za, the three interior samples zs, zb).  *kfirst <- the first
+ * sub-interval k holding a sign change (4 if none).  Returns 1 if an
+ * indicator may cross twice unseen before or inside that sub-interval (see
+ * the top of the file), with the step reduction in *fac; refreshes the
+ * curvature estimates zcurv. */
+static int check_indicators(RtIntegrator *it, double h, int *kfirst, double *fac)
+{
+    size_t nz = it->nz;
+    const double *S[5] = {it->za, it->zs, it->zs + nz, it->zs + 2 * nz, it->zb};
+    int kf = 4;
+    for (size_t i = 0; i < nz; i++)
+        for (int k = 0; k < kf; k++)
+            if (crossed(S[k][i], S[k + 1][i])) { kf = k; break; }
+    *kfirst = kf;
+
+    double f = 1.0;
+    int reject = 0;
+    for (size_t i = 0; i < nz; i++) {
+        if (!it->zvar[i]) continue;
+        double z[5], zmax = 0.0;
+        for (int k = 0; k < 5; k++) {
+            z[k] = S[k][i];
+            zmax = fmax(zmax, fabs(z[k]));
+        }
+        double d2 = 0.0;
+        for (int k = 1; k < 4; k++) d2 = fmax(d2, fabs(z[k - 1] - 2.0 * z[k] + z[k + 1]));
+        double d3 = fmax(fabs(z[3] - 3.0 * z[2] + 3.0 * z[1] - z[0]),
+                         fabs(z[4] - 3.0 * z[3] + 3.0 * z[2] - z[1]));
+        double D = d2 + d3;
+        if (!isfinite(D)) continue;
+        it->zcurv[i] = 16.0 * D / (h * h);
+        double zt = it->rtol * (1.0 + zmax);
+        double bound = D / (8.0 * RT_ZKAPPA);
+        if (bound <= zt) continue;
+        for (int k = 0; k <= kf && k < 4; k++) {
+            if (crossed(z[k], z[k + 1])) continue;
+            double mk = fmin(fabs(z[k]), fabs(z[k + 1]));
+            if (mk < bound) {
+                reject = 1;
+                f = fmin(f, 0.9 * sqrt(fmax(mk, zt) / bound));
+            }
+        }
+    }
+    *fac = fmin(0.7, fmax(0.1, f));
+    return reject;
+}
+
+/* Largest step from the current indicator values za and the last curvature
+ * estimates that keeps every varying indicator resolved (see the top). */
+static double indicator_cap(const RtIntegrator *it)
+{
+    double hz = HUGE_VAL;
+    for (size_t i = 0; i < it->nz; i++) {
+        if (!it->zvar[i] || !(it->zcurv[i] > 0.0)) continue;
+        double za = fabs(it->za[i]);
+        double zt = it->rtol * (1.0 + za);
+        double hi = 0.8 * sqrt(128.0 * RT_ZKAPPA * fmax(za, zt) / it->zcurv[i]);
+        if (hi < hz) hz = hi;
+    }
+    return hz;
+}
+
+/* Evaluate the varying indicators at s = 1/4, 1/2, 3/4 of the step on the
+ * continuous extension (r is left at the last sample).  Returns 1 if the
+ * model cannot be evaluated there (it->msg). */
+static int sample_indicators(RtIntegrator *it, ModelData *m, double t, double h)
+{
+    for (int j = 1; j <= 3; j++) {
+        double tj = t + 0.25 * j * h;
+        dense(it, it->y, it->ynew, t, h, tj, it->ymid);
+        if (rhs(it, m, tj, it->ymid, it->ftmp)) return 1;
+        double *zj = it->zs + (size_t)(j - 1) * it->nz;
+        model_zero_crossings(m, zj);
+        note_indicators(it, zj);
+    }
+    return 0;
+}
+
 /* After an event: take the states the event iteration left in r, refresh
  * f0 and the indicator baseline, forget the step history. */
 static int restart_after_event(RtIntegrator *it, ModelData *m, double t)
@@ -310,6 +446,7 @@ static int restart_after_event(RtIntegrator *it, ModelData *m, double t)
     get_states(m, it->n, it->y);
     if (rhs(it, m, t, it->y, it->f0)) return 1;
     model_zero_crossings(m, it->za);
+    note_indicators(it, it->za);
     rt_integrator_restart(it);
     return 0;
 }
@@ -318,6 +455,10 @@ static int handle_event(RtIntegrator *it, ModelData *m, double t)
 {
     int term = 0;
     double nt;
+    /* a time event a rounding error away is taken at its exact time (the model
+     * would not report it as a future event any more, and a relation
+     * time >= t0 evaluated just before t0 would not switch) */
+    if (it->next_time > t && it->next_time - t <= RT_TIME_TOL(t)) t = it->next_time;
     m->time = t;
     put_states(m, it->n, it->y);
     if (model_eval(m)) {
@@ -326,8 +467,9 @@ static int handle_event(RtIntegrator *it, ModelData *m, double t)
         return 1;
     }
     if (rt_event_iteration(m, &term, &nt, it->msg, sizeof it->msg)) return 1;
-    if (term) { it->terminated = 1; return 0; }
+    if (term) { it->terminated = 1; it->t_reached = t; return 0; }
     it->next_time = nt;
+    it->t_reached = t;
     return restart_after_event(it, m, t);
 }
 
@@ -357,27 +499,37 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         get_states(m, n, it->y);
         if (rhs(it, m, t, it->y, it->f0)) return 1;
         model_zero_crossings(m, it->za);
+        note_indicators(it, it->za);
     }
     it->ahead = 0;
-    /* steps may run past t_end (dense output) but never past the stop time */
-    double t_clip = it->t_stop > t_end ? it->t_stop : t_end;
 
     for (;;) {
+        /* a time event within rounding of the end point is the end point: the
+         * event is handled in this call, at its exact time, whether the
+         * importer's time grid lands just before or just after it */
+        if (it->next_time != t_end && fabs(it->next_time - t_end) <= RT_TIME_TOL(t_end)
+            && it->next_time >= t)
+            t_end = it->next_time;
         if (t > t_end) break;             /* deliver t_end before anything after it */
-        if (it->next_time <= t) {
+        if (it->next_time <= t + RT_TIME_TOL(t)) {
             it->n_time_events++;
-            if (handle_event(it, m, t)) return 1;
+            if (handle_event(it, m, t)) return 1;   /* at next_time if just ahead */
             if (it->terminated) return 0;
+            t = m->time;
             need_jac = 1;
             fresh = 1;
+            continue;                     /* the next time event may be near t_end */
         }
         if (t >= t_end) break;
+        /* steps may run past t_end (dense output) but never past the stop time */
+        double t_clip = it->t_stop > t_end ? it->t_stop : t_end;
 
         double target = t_clip < it->next_time ? t_clip : it->next_time;
         double tiny = 64.0 * DBL_EPSILON * fmax(fabs(t), 1.0);
         if (target - t <= tiny) {
-            /* gap below time resolution (rounded communication points) */
-            t = target;
+            /* gap below time resolution (rounded communication points); no step
+             * was taken, so do not pass t_end (the dense output needs a step) */
+            t = target < t_end ? target : t_end;
             it->t_reached = t;
             fresh = 0;
             continue;
@@ -388,6 +540,9 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         int rejected = 0;
         double h, tnew, err;
         char reason[640];
+        int sample = nz > 0 && any_varying(it);   /* indicators inside the step */
+        double hz = sample ? indicator_cap(it) : HUGE_VAL;
+        int kfirst = 4;                           /* sub-interval of the first crossing */
         for (;;) {
             if (++steps > RT_MAX_STEPS_PER_CALL) {
                 snprintf(it->msg, sizeof it->msg,
@@ -399,8 +554,11 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
             if (!(it->h > 0.0)) it->h = initial_step(it, it->y, it->f0, t_end - t);
             if (it->h < hmin) it->h = hmin;
             h = it->h;
+            /* the indicators' curvature bounds the step (not the proposal) */
+            int capped = 0;
+            if (h > hz) { h = fmax(hz, hmin); capped = 1; }
             int clipped = 0;
-            if (t + 1.1 * h >= target) { h = target - t; clipped = 1; }
+            if (t + 1.1 * h >= target) { h = target - t; clipped = 1; capped = 0; }
             tnew = clipped ? target : t + h;
 
             if (need_jac) {
@@ -453,15 +611,37 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
                     stage_failed = rhs(it, m, tnew, it->ynew, it->f2);
             }
             int nonfinite = !singular && !stage_failed && !isfinite(err);
+
+            /* the event indicators over the step: at its end and, for those that
+             * vary, at interior points; an unresolved indicator rejects the step */
+            int zreject = 0;
+            double zfac = 1.0;
+            kfirst = 4;
+            if (nz > 0 && !singular && !stage_failed && !nonfinite && err <= 1.0) {
+                model_zero_crossings(m, it->zb);   /* r is at (tnew, ynew) */
+                note_indicators(it, it->zb);
+                if (!sample && any_varying(it)) sample = 1;
+                if (sample) {
+                    stage_failed = sample_indicators(it, m, t, h);
+                    if (!stage_failed) {
+                        zreject = check_indicators(it, h, &kfirst, &zfac);
+                        /* below this the indicators cannot be resolved further */
+                        if (zreject && h * zfac < 100.0 * hmin) zreject = 0;
+                    }
+                } else if (any_crossed(nz, it->za, it->zb)) {
+                    kfirst = 0;                    /* bracket: the whole step */
+                }
+            }
             int bad = singular || stage_failed || nonfinite;
             if (stage_failed) {
                 memcpy(reason, it->msg, sizeof reason - 1);
                 reason[sizeof reason - 1] = '\0';
             }
 
-            if (bad || err > 1.0) {
+            if (bad || err > 1.0 || zreject) {
                 it->n_rejected++;
-                double fac = bad ? 0.25 : fmax(0.2, 0.9 * pow(err, -1.0 / 3.0));
+                if (!bad && err <= 1.0) it->n_zrejected++;
+                double fac = bad ? 0.25 : err > 1.0 ? fmax(0.2, 0.9 * pow(err, -1.0 / 3.0)) : zfac;
                 if (rejected) fac = fmin(fac, 0.5);
                 rejected = 1;
                 it->h = h * fac;
@@ -481,26 +661,35 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
             double fac = err > 0.0 ? fmin(4.0, fmax(0.2, 0.9 * pow(err, -0.25))) : 4.0;
             if (rejected) fac = fmin(fac, 1.0);
             double hnext = h * fac;
-            /* a step shortened to hit a target says little about the scale */
-            if (clipped && hnext < it->h && fac >= 1.0) hnext = it->h;
+            /* a step shortened to hit a target or to resolve the indicators
+             * says little about the scale */
+            if ((clipped || capped) && hnext < it->h && fac >= 1.0) hnext = it->h;
             it->h = hnext;
             break;
         }
 
-        /* r is consistent with (tnew, ynew): f2 was the last evaluation */
-        if (nz > 0) model_zero_crossings(m, it->zb);
-        if (nz > 0 && any_crossed(nz, it->za, it->zb)) {
+        if (kfirst < 4) {
+            /* a crossing in the sub-interval [k/4, (k+1)/4] of the step */
+            size_t k = (size_t)kfirst;
+            double tlo = k == 0 ? t : t + 0.25 * (double)k * h;
+            double thi = k == 3 ? tnew : t + 0.25 * (double)(k + 1) * h;
+            const double *S[5] = {it->za, it->zs, it->zs + nz, it->zs + 2 * nz, it->zb};
+            memcpy(it->zlo, S[k], nz * sizeof(double));
+            memcpy(it->zhi, S[k + 1], nz * sizeof(double));
+            if (k == 3) memcpy(it->yhi, it->ynew, n * sizeof(double));
+            else dense(it, it->y, it->ynew, t, h, thi, it->yhi);
             double tev;
-            if (locate_event(it, m, t, h, tnew, &tev)) return 1;
+            if (locate_event(it, m, t, h, tlo, thi, &tev)) return 1;
             if (tev > t_end) {
                 /* the crossing lies past the communication point: stop there on the
                  * interpolant; the next doStep finds the crossing again */
-                interpolate(it, t, h, t_end, it->ymid);
+                dense(it, it->y, it->ynew, t, h, t_end, it->ymid);
                 memcpy(it->y, it->ymid, n * sizeof(double));
                 t = t_end;
                 it->t_reached = t;
                 if (rhs(it, m, t, it->y, it->f0)) return 1;
                 model_zero_crossings(m, it->za);
+                note_indicators(it, it->za);
                 need_jac = 1;
                 fresh = 1;
                 break;
@@ -509,8 +698,9 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
             it->t_reached = t;
             memcpy(it->y, it->yhi, n * sizeof(double));
             it->n_state_events++;
-            if (handle_event(it, m, t)) return 1;
+            if (handle_event(it, m, t)) return 1;   /* may move t onto a time event */
             if (it->terminated) return 0;
+            t = m->time;
             need_jac = 1;
             fresh = 1;
             continue;
@@ -525,22 +715,13 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         memcpy(it->f0, it->f2, n * sizeof(double));
         if (nz > 0) memcpy(it->za, it->zb, nz * sizeof(double));
         need_jac = 1;
-        fresh = 1;
+        fresh = !sample;   /* sampling left r at an interior point */
     }
 
     if (t > t_end) {
         /* dense output: interpolate the step [t_prev, t] at t_end with the method's
          * own continuous extension and keep the solution at t for the next step */
-        double hs = t - it->t_prev, sx = (t_end - it->t_prev) / hs;
-        for (size_t i = 0; i < n; i++) {
-            double kd1 = 0.0, kd2 = 0.0;
-            for (int j = 0; j < 5; j++) {
-                kd1 += RH[0][j] * it->kst[(size_t)j * n + i];
-                kd2 += RH[1][j] * it->kst[(size_t)j * n + i];
-            }
-            it->ytmp[i] = (1.0 - sx) * it->yprev[i]
-                        + sx * (it->y[i] + (1.0 - sx) * (kd1 + sx * kd2));
-        }
+        dense(it, it->yprev, it->y, it->t_prev, t - it->t_prev, t_end, it->ytmp);
         if (rhs(it, m, t_end, it->ytmp, it->ftmp)) return 1;
         it->ahead = 1;
         it->t_int = t;

@@ -9,6 +9,7 @@
 #ifndef RT_INTEGRATOR_H
 #define RT_INTEGRATOR_H
 
+#include <math.h>
 #include <stddef.h>
 #include "model_interface.h"
 
@@ -36,8 +37,19 @@ typedef struct RtIntegrator {
     int    ahead;       /* 1: y, f0, za hold the solution at t_int > m->time       */
     double t_int, t_prev;
 
+    /* event indicators between step ends: a varying indicator is sampled on the
+     * continuous extension at s = 1/4, 1/2, 3/4 of each step, so a step cannot
+     * hide two crossings; curvature bounds the next step (see integrator.c) */
+    double *zs;         /* [3 nz] indicators at the interior sample points       */
+    double *zref;       /* [nz] first value seen; an indicator equal to it at every
+                         * step end so far (time events: 1.0) is not sampled     */
+    double *zcurv;      /* [nz] curvature estimate |z''| from the last sampled step */
+    int    *zvar;       /* [nz] 1 once the indicator has changed                  */
+    int     zref_set;
+
     /* statistics */
     long n_steps, n_rejected, n_rhs, n_jac, n_state_events, n_time_events;
+    long n_zrejected;   /* steps rejected because the indicators were not resolved */
 
     /* work storage (one allocation) */
     double *block;
@@ -65,9 +77,19 @@ void rt_integrator_restart(RtIntegrator *it);
 int rt_event_iteration(ModelData *m, int *terminate, double *next_time,
                        char *msg, size_t msg_len);
 
+/* Time tolerance for comparing a communication point or an event iteration's
+ * time with a time event: an importer whose time is a floating-point sum of
+ * step sizes lands within a few ulps of the grid, and an event that near is
+ * taken at its exact time.  Well below the generated code's sample-tick
+ * tolerance (1e-10 (1 + |t|)) and above its "next time event" threshold
+ * (1e-12 (1 + |t|)). */
+#define RT_TIME_TOL(t) (1e-11 * (1.0 + fabs(t)))
+
 /* Integrate from m->time to exactly t_end, handling time and state events.
- * On return m->time and m->r are consistent at the time reached, which is
- * t_end unless the model terminated (it->terminated) or an error occurred.
+ * A time event within RT_TIME_TOL of t_end is taken as the end point (the
+ * event is handled there, in this call).  On return m->time and m->r are
+ * consistent at the time reached, which is t_end (or that time event)
+ * unless the model terminated (it->terminated) or an error occurred.
  * Returns 0 on success (also on termination), 1 on failure (it->msg). */
 int rt_integrate(RtIntegrator *it, ModelData *m, double t_end);
 

@@ -80,27 +80,48 @@ static double max_norm(int n, const double *v)
     return s;
 }
 
+/* Damped Newton with a forward-difference Jacobian.
+ *
+ * Convergence is decided on the Newton step, scaled by the variables:
+ * converged once a full step with |dx_i| <= tol * max(|x_i|, 1) has been
+ * applied.  Newton contracts the error by far more than that step, so the
+ * result is accurate to roundoff and, above all, does not depend on the
+ * start guess (a residual test |F| <= tol would return the start guess
+ * unchanged whenever it is already good enough, making the solution a
+ * staircase function of the block's inputs; an importer's finite-difference
+ * Jacobian of the derivatives would then see garbage).  A residual
+ * tolerance would also depend on how the equation happens to be scaled.
+ *
+ * At least one Newton step is always taken.  The function never reports
+ * success for a value that has not converged: after max_iter iterations,
+ * a singular Jacobian, or a residual that the damped step cannot reduce,
+ * it returns 1 with x back at the start guess, passed once more to the
+ * residual (which stores its argument in the model's variables, so the
+ * next attempt, e.g. after the integrator shortened its step, starts from
+ * the last solution rather than from the last trial point). */
 int rt_solve_nonlinear(int n, double *x, rt_residual_fn residual, void *ctx,
                        double tol, int max_iter)
 {
     if (n <= 0) return 0;
     if (!(tol > 0.0)) tol = 1e-10;
+    if (tol < 1e-14) tol = 1e-14;          /* below roundoff the step test could never pass */
     if (max_iter <= 0) max_iter = 50;
 
     size_t nn = (size_t)n;
-    double *mem = (double *)malloc((nn * nn + 4 * nn) * sizeof(double));
+    double *mem = (double *)malloc((nn * nn + 5 * nn) * sizeof(double));
     int *piv = (int *)malloc(nn * sizeof(int));
     if (!mem || !piv) { free(mem); free(piv); return 1; }
     double *J = mem, *F = J + nn * nn, *Ft = F + nn, *dx = Ft + nn, *xt = dx + nn;
+    double *x0 = xt + nn;
+    memcpy(x0, x, nn * sizeof(double));
     int rc = 1;
+    double fnorm;
 
     if (residual(ctx, x, F)) goto done;
-    double fnorm = max_norm(n, F);
+    fnorm = max_norm(n, F);
     if (!isfinite(fnorm)) goto done;
 
     for (int iter = 0; iter < max_iter; iter++) {
-        if (fnorm <= tol) { rc = 0; break; }
-
         /* forward-difference Jacobian, column j */
         memcpy(xt, x, nn * sizeof(double));
         for (int j = 0; j < n; j++) {
@@ -115,14 +136,24 @@ int rt_solve_nonlinear(int n, double *x, rt_residual_fn residual, void *ctx,
         if (rt_lu_factor(n, J, piv)) goto done;
         rt_lu_solve(n, J, piv, dx);
 
-        /* damping: halve the Newton step until the residual decreases */
+        /* the Newton step relative to the variables' scale */
+        double snorm = 0.0;
+        for (int i = 0; i < n; i++) {
+            double s = fabs(dx[i]) / (tol * fmax(fabs(x[i]), 1.0));
+            if (!(s <= snorm)) snorm = s;      /* also propagates NaN */
+        }
+        if (!isfinite(snorm)) goto done;
+
+        /* damping: halve the step until the residual decreases; a step below
+         * the tolerance is taken in full (the residual is at roundoff there
+         * and need not decrease) */
         double lambda = 1.0;
         int improved = 0;
         for (int k = 0; k < 30; k++) {
             for (int i = 0; i < n; i++) xt[i] = x[i] + lambda * dx[i];
             if (residual(ctx, xt, Ft) == 0) {
                 double fn = max_norm(n, Ft);
-                if (isfinite(fn) && fn < fnorm) {
+                if (isfinite(fn) && (fn < fnorm || (k == 0 && snorm <= 1.0))) {
                     memcpy(x, xt, nn * sizeof(double));
                     memcpy(F, Ft, nn * sizeof(double));
                     fnorm = fn;
@@ -132,17 +163,17 @@ int rt_solve_nonlinear(int n, double *x, rt_residual_fn residual, void *ctx,
             }
             lambda *= 0.5;
         }
-        if (!improved) {
-            /* converged to roundoff: a full step no longer changes x */
-            double step = 0.0;
-            for (int i = 0; i < n; i++)
-                step = fmax(step, fabs(dx[i]) / fmax(fabs(x[i]), 1.0));
-            if (step <= 1e3 * DBL_EPSILON && fnorm <= tol * 1e3) rc = 0;
+        if (!improved) break;                  /* stuck: not a solution */
+        if (lambda == 1.0 && snorm <= 1.0) {   /* a full step below the tolerance */
+            rc = 0;
             break;
         }
-        if (iter == max_iter - 1 && fnorm <= tol) rc = 0;
     }
 done:
+    if (rc) {
+        memcpy(x, x0, nn * sizeof(double));
+        (void)residual(ctx, x, F);
+    }
     free(mem);
     free(piv);
     return rc;
