@@ -95,3 +95,42 @@ def test_nonlinear_reports_failure(lib):
     assert rc != 0
     rc, _ = solve_nonlinear(lib, lambda v: [1.0 / 0.0], [1.0])
     assert rc != 0
+
+
+CUBIC_ROOT = 0.6823278038280193          # real root of y^3 + y = 1
+
+
+def test_nonlinear_solution_does_not_depend_on_the_start_guess(lib):
+    # a start guess already within the tolerance must still be improved to roundoff:
+    # otherwise the solution is a staircase function of the block's inputs, and an
+    # importer's difference-quotient Jacobian of the derivatives sees garbage
+    sols = []
+    for x0 in (CUBIC_ROOT + 1e-11, CUBIC_ROOT - 3e-12, 0.5, 2.0):
+        rc, (y,) = solve_nonlinear(lib, lambda v: [v[0]**3 + v[0] - 1.0], [x0], tol=1e-10)
+        assert rc == 0
+        sols.append(y)
+    assert max(sols) - min(sols) <= 2 * np.spacing(CUBIC_ROOT), sols
+    assert abs(sols[0] - CUBIC_ROOT) <= 2 * np.spacing(CUBIC_ROOT)
+
+
+def test_nonlinear_convergence_independent_of_residual_scale(lib):
+    # |F| <= tol would accept the start guess of a residual scaled by 1e-12
+    for scale in (1e-12, 1.0, 1e12):
+        rc, (y,) = solve_nonlinear(lib, lambda v: [scale * (v[0]**3 + v[0] - 1.0)], [0.5],
+                                   tol=1e-10)
+        assert rc == 0
+        assert abs(y - CUBIC_ROOT) < 1e-14, scale
+
+
+def test_nonlinear_failure_restores_the_start_guess(lib):
+    # no real root: the residual sees the start guess last, so the model's variables are
+    # left where the caller's last solution was, not at the last trial point
+    seen = []
+
+    def f(v):
+        seen.append(v[0])
+        return [v[0] ** 2 + 1.0]
+
+    rc, (x,) = solve_nonlinear(lib, f, [0.7], max_iter=5)
+    assert rc != 0
+    assert x == 0.7 and seen[-1] == 0.7

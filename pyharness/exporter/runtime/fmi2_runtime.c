@@ -582,12 +582,15 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component comp, fmi2EventInfo *info)
     size_t nkeep = model_n_states < 64 ? model_n_states : 64;
     for (size_t i = 0; i < nkeep; i++) xs[i] = m->r[model_state_vr[i]];
 
-    /* an importer whose time is a rounding error short of the time event it
-     * was given handles that event: evaluate it at its exact time (just before
-     * it, a relation time >= t0 would not switch and the model would no longer
-     * report t0 as a future event) */
-    if (c->me_next_time > m->time && c->me_next_time - m->time <= RT_TIME_TOL(m->time))
+    /* an importer whose time is a rounding error off the time event it was
+     * given handles that event: evaluate it at its exact time (just before it,
+     * a relation time >= t0 would not switch and the model would no longer
+     * report t0 as a future event; just after it, a sampled expression would
+     * read time a rounding error late) */
+    if (m->time != c->me_next_time && fabs(c->me_next_time - m->time) <= RT_TIME_TOL(m->time)) {
         m->time = c->me_next_time;
+        c->dirty = 1;
+    }
 
     int again = 0, term = 0;
     double nt = 1e300;

@@ -423,6 +423,20 @@ static double indicator_cap(const RtIntegrator *it)
     return hz;
 }
 
+/* A NaN indicator would silently count as z <= 0: treat it as a failed
+ * evaluation (the step is retried shorter, then the failure is reported). */
+static int indicators_finite(RtIntegrator *it, const double *z, double t)
+{
+    for (size_t i = 0; i < it->nz; i++) {
+        if (!isfinite(z[i])) {
+            snprintf(it->msg, sizeof it->msg,
+                     "event indicator %u is not finite at t = %.17g", (unsigned)i, t);
+            return 0;
+        }
+    }
+    return 1;
+}
+
 /* Evaluate the varying indicators at s = 1/4, 1/2, 3/4 of the step on the
  * continuous extension (r is left at the last sample).  Returns 1 if the
  * model cannot be evaluated there (it->msg). */
@@ -434,6 +448,7 @@ static int sample_indicators(RtIntegrator *it, ModelData *m, double t, double h)
         if (rhs(it, m, tj, it->ymid, it->ftmp)) return 1;
         double *zj = it->zs + (size_t)(j - 1) * it->nz;
         model_zero_crossings(m, zj);
+        if (!indicators_finite(it, zj, tj)) return 1;
         note_indicators(it, zj);
     }
     return 0;
@@ -490,6 +505,8 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
     int need_jac = 1;
     int fresh = 1;      /* r holds the evaluation at (t, y) */
     long steps = 0;
+    int n_near_events = 0;
+    double t_last_event = -HUGE_VAL;
     if (it->ahead) {
         /* the last step already passed the previous communication point */
         t = it->t_int;
@@ -512,6 +529,15 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
             t_end = it->next_time;
         if (t > t_end) break;             /* deliver t_end before anything after it */
         if (it->next_time <= t + RT_TIME_TOL(t)) {
+            /* time events a rounding error apart, without end: the model is ill-posed */
+            if (t > t_last_event + RT_TIME_TOL(t)) n_near_events = 0;
+            t_last_event = t;
+            if (++n_near_events > RT_EVENT_ITER_MAX) {
+                snprintf(it->msg, sizeof it->msg,
+                         "more than %d time events within %.3g s at t = %.17g",
+                         RT_EVENT_ITER_MAX, RT_TIME_TOL(t), t);
+                return 1;
+            }
             it->n_time_events++;
             if (handle_event(it, m, t)) return 1;   /* at next_time if just ahead */
             if (it->terminated) return 0;
@@ -621,7 +647,9 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
                 model_zero_crossings(m, it->zb);   /* r is at (tnew, ynew) */
                 note_indicators(it, it->zb);
                 if (!sample && any_varying(it)) sample = 1;
-                if (sample) {
+                if (!indicators_finite(it, it->zb, tnew)) {
+                    stage_failed = 1;
+                } else if (sample) {
                     stage_failed = sample_indicators(it, m, t, h);
                     if (!stage_failed) {
                         zreject = check_indicators(it, h, &kfirst, &zfac);
