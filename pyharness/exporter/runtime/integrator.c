@@ -16,12 +16,12 @@
  * sign change among the five samples is located.  Two crossings can still
  * hide between two samples of equal sign when the indicator bends back
  * across zero there; with d = h/4 and D the largest second (plus third)
- * difference of the samples (D ~ |z''| d^2), such an excursion needs a
- * sample with |z| < D/8.  A step where a sample of equal-signed neighbours
- * is below D/(8 kappa) (kappa = 1/4, a safety margin for the curvature
- * estimate) and D/(8 kappa) exceeds the indicator resolution
- * zt = rtol (1 + max |z|) is rejected and retried shorter, and the curvature
- * |z''| ~ 16 D / h^2 caps the next step at sqrt(128 kappa max(|z|, zt) / |z''|).
+ * difference of the samples (D ~ |z''| d^2), |z| between two samples a, b
+ * of equal sign is at least a (1-s) + b s - (D/kappa)/2 s (1-s) (kappa = 1/4,
+ * a safety margin for the curvature estimate).  A step where that bound
+ * dips below -zt, zt = rtol (1 + max |z|) being the indicator resolution,
+ * is rejected and retried shorter, and the curvature |z''| ~ 16 D / h^2
+ * caps the next step at sqrt(128 kappa max(|z|, zt) / |z''|).
  * So grazing crossings deeper than about zt are found, also in models
  * without continuous states, where the step would otherwise span the whole
  * communication interval.
@@ -393,14 +393,21 @@ static int check_indicators(RtIntegrator *it, double h, int *kfirst, double *fac
         if (!isfinite(D)) continue;
         it->zcurv[i] = 16.0 * D / (h * h);
         double zt = it->rtol * (1.0 + zmax);
-        double bound = D / (8.0 * RT_ZKAPPA);
-        if (bound <= zt) continue;
+        double De = D / RT_ZKAPPA;          /* curvature bound with a safety margin */
+        if (De / 8.0 <= zt) continue;       /* no dip deeper than the resolution */
         for (int k = 0; k <= kf && k < 4; k++) {
             if (crossed(z[k], z[k + 1])) continue;
-            double mk = fmin(fabs(z[k]), fabs(z[k + 1]));
-            if (mk < bound) {
+            /* |z| between the samples is at least the chord minus the curvature
+             * term, a (1-s) + b s - De/2 s (1-s); it dips below -zt only near a
+             * sample that is small compared with the curvature */
+            double a = fabs(z[k]), b = fabs(z[k + 1]);
+            double sm = 0.5 - (b - a) / De;
+            if (!(sm > 0.0 && sm < 1.0)) continue;
+            double gmin = a + (b - a) * sm - 0.5 * De * sm * (1.0 - sm);
+            if (gmin < -zt) {
                 reject = 1;
-                f = fmin(f, 0.9 * sqrt(fmax(mk, zt) / bound));
+                double mk = fmin(a, b);
+                f = fmin(f, 0.9 * sqrt(fmax(mk, zt) / (De / 8.0)));
             }
         }
     }
@@ -645,6 +652,7 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
             kfirst = 4;
             if (nz > 0 && !singular && !stage_failed && !nonfinite && err <= 1.0) {
                 model_zero_crossings(m, it->zb);   /* r is at (tnew, ynew) */
+                /* an indicator that crosses has changed, so it is sampled */
                 note_indicators(it, it->zb);
                 if (!sample && any_varying(it)) sample = 1;
                 if (!indicators_finite(it, it->zb, tnew)) {
@@ -656,8 +664,6 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
                         /* below this the indicators cannot be resolved further */
                         if (zreject && h * zfac < 100.0 * hmin) zreject = 0;
                     }
-                } else if (any_crossed(nz, it->za, it->zb)) {
-                    kfirst = 0;                    /* bracket: the whole step */
                 }
             }
             int bad = singular || stage_failed || nonfinite;
