@@ -94,6 +94,14 @@ def elementwise(f, *args):
     return out
 
 
+
+def _range_count(a, s, b):
+    """n of the range a:s:b = {a, a+s, ..., a+n*s}: floor((b-a)/s), -1 when empty. The
+    quotient is nudged by 1e-9 so that 0.1:0.1:0.3 keeps its last element despite
+    rounding."""
+    return max(int(np.floor((b - a) / s + 1e-9)), -1)
+
+
 class Evaluator:
     def __init__(self, flattener, quiet=False):
         self.fl = flattener
@@ -111,6 +119,7 @@ class Evaluator:
         self.printer = ModelPrinter(self.fm)
         self.cur_func = None
         self.guard = None           # when_eq mode: the firing condition of the branch
+        self.guards = []            # conditions of the if-branches being evaluated
 
     # ================================================================ errors
     def err(self, msg, node, ctx):
@@ -153,18 +162,48 @@ class Evaluator:
         start = self.scalar(e.start, ctx)
         step = self.scalar(e.step, ctx) if e.step is not None else sp.Integer(1)
         stop = self.scalar(e.stop, ctx)
+        # j:d:k is an Integer vector when j, d and k are Integer, a Real one otherwise
+        # (section 10.4.2.1)
+        integer = all(self.integer_valued(x, ctx) for x in (start, step, stop))
         try:
             a, s, b = (self.const_number(x, e, ctx) for x in (start, step, stop))
         except ModelError:
             raise self.unsupported("range with bounds that change at run time", e, ctx)
         if s == 0:
             raise self.err("range step is zero", e, ctx)
-        n = int(np.floor((b - a) / s + 1e-9)) + 1
-        vals = [a + k * s for k in range(max(n, 0))]
-        out = np.empty(len(vals), dtype=object)
-        for k, x in enumerate(vals):
-            out[k] = sp.Integer(int(x)) if float(x).is_integer() else sp.Float(x)
+        n = _range_count(a, s, b)
+        out = np.empty(n + 1, dtype=object)
+        for k in range(n + 1):
+            out[k] = sp.Integer(int(a) + k * int(s)) if integer else sp.Float(a + k * s)
         return out
+
+    def integer_valued(self, x, ctx):
+        """True when expression ``x`` is of type Integer: Integer literals, Integer
+        variables, loop counters and function variables, and +, -, * of those."""
+        x = sp.sympify(x)
+        if x.is_number:
+            return bool(x.is_Integer)
+        subs = {}
+        for ind in x.atoms(sp.Indexed):
+            label = str(ind.base.label)
+            comp = None
+            if label.startswith("L_") and ctx is not None and ctx.cls is not None:
+                comp = next((c for c in ctx.cls.components if c.name == label[2:]), None)
+            if comp is None:
+                return False
+            base = self.fl.resolve_type(comp.type_name, ctx.cls, comp.line)[0]
+            if base != "Integer":
+                return False
+            subs[ind] = sp.Dummy(integer=True)
+        x = x.xreplace(subs)
+        for sym in x.free_symbols:
+            if sym in self.fm.sym_info:
+                if self.fm.sym_info[sym][0].type != "Integer":
+                    return False
+            elif not sym.is_integer:
+                return False
+            subs[sym] = sp.Dummy(integer=True)
+        return bool(x.xreplace(subs).is_integer)
 
     def const_number(self, x, node, ctx):
         x = sp.sympify(x)
@@ -226,10 +265,36 @@ class Evaluator:
     def _v_Tuple(self, e, ctx):
         raise self.unsupported("parenthesised list outside a multi-output assignment", e, ctx)
 
+    def branch_guards(self, conds):
+        """Condition under which each branch of an if with conditions ``conds`` is taken
+        (the last one is the else branch)."""
+        out, before = [], []
+        for c in list(conds) + [sp.true]:
+            out.append(sp.And(c, *[sp.Not(b) for b in before]) if before else c)
+            before.append(c)
+        return out
+
+    def guarded(self, guard, fn, *args):
+        """Evaluate ``fn(*args)`` as part of a branch taken only when ``guard`` holds: calls
+        hoisted out of it run only then (an if-expression evaluates only the branch it
+        takes, section 3.6.5)."""
+        self.guards.append(guard)
+        try:
+            return fn(*args)
+        finally:
+            self.guards.pop()
+
+    def current_guard(self):
+        gs = [g for g in self.guards if g != sp.true]
+        if self.mode == "when_eq" and self.guard is not None:
+            gs = [self.guard] + gs
+        return sp.And(*gs) if gs else None
+
     def _v_IfExpr(self, e, ctx):
         conds = [self.condition(c, ctx) for c, _ in e.branches]
-        vals = [self.value(v, ctx) for _, v in e.branches]
-        else_ = self.value(e.else_, ctx)
+        gds = self.branch_guards(conds)
+        vals = [self.guarded(g, self.value, v, ctx) for g, (_, v) in zip(gds, e.branches)]
+        else_ = self.guarded(gds[-1], self.value, e.else_, ctx)
         # conditions known when exporting pick a branch
         for c, v in zip(conds, vals):
             if c == sp.true:
@@ -373,6 +438,7 @@ class Evaluator:
         val = self.lexical_constant(e, ctx)
         if val is not None:
             return val
+        self._not_a_value(e, ctx)
         close = ""
         if isinstance(ctx.inst, Instance):
             import difflib
@@ -380,30 +446,107 @@ class Evaluator:
         raise self.err(f"unknown name '{e.dotted}'" + (f" (did you mean {close}?)" if close
                                                        else ""), e, ctx)
 
+    def _not_a_value(self, e, ctx):
+        """A name that is a class, not a variable: a type used as a range (``for b in
+        Boolean``) or a function passed as an argument are valid Modelica not translated
+        here; another class is an error."""
+        if any(subs for _, subs in e.parts) or ctx is None or ctx.cls is None:
+            return
+        try:
+            found = self.lib.lookup(A.Ref([(n, []) for n, _ in e.parts], e.global_,
+                                          line=e.line), ctx.cls, e.line, ctx.cls.file)
+        except ModelError:
+            return
+        if isinstance(found, str) or found.kind == "type":
+            raise self.unsupported(f"the type {e.dotted} used as a value (a range or an "
+                                   "array dimension over a type)", e, ctx,
+                                   "use an Integer range or size")
+        if found.kind == "function":
+            raise self.unsupported(f"the function {e.dotted} used as a value (a functional "
+                                   "argument)", e, ctx)
+        raise self.err(f"'{e.dotted}' is a class ({found.kind}), not a variable", e, ctx)
+
     def lexical_constant(self, e, ctx):
+        """A constant found by lexical lookup (section 5.3): ``c`` declared (or inherited)
+        in an enclosing class, or ``P.Q.c`` in a class ``P`` found in one. Only constants
+        may be referred to this way (5.3.1)."""
         scope = ctx.cls
         name0 = e.parts[0][0]
         while scope is not None:
-            for comp in scope.components:
-                if comp.name == name0 and len(e.parts) == 1:
-                    if "constant" not in comp.prefixes:
+            comp, owner = self._class_component(scope, name0, e, ctx)
+            if comp is not None:
+                if len(e.parts) > 1:
+                    return None
+                if "constant" not in comp.prefixes:
+                    if scope is ctx.cls:
                         return None
-                    return self.package_constant(comp, scope, e, ctx)
+                    raise self.err(f"'{name0}' is found in the enclosing class "
+                                   f"{scope.full_name or '<top>'} but is not a constant: only "
+                                   "constants may be used from an enclosing class (section "
+                                   "5.3.1)", e, ctx)
+                return self.package_constant(comp, owner, e, ctx)
             cls = self.lib.member_class(scope, name0) if scope.kind != "<file>" else \
                 scope.classes.get(name0)
             if cls is not None and len(e.parts) > 1:
                 c = cls
                 for part, _ in e.parts[1:-1]:
-                    c = self.lib.member_class(c, part)
+                    c = self.lib.member_class(self._short_base(c, e, ctx), part)
                     if c is None:
                         return None
                 last = e.parts[-1][0]
-                for comp in c.components:
-                    if comp.name == last and "constant" in comp.prefixes:
-                        return self.package_constant(comp, c, e, ctx)
+                comp, owner = self._class_component(c, last, e, ctx)
+                if comp is not None:
+                    if "constant" not in comp.prefixes:
+                        raise self.err(f"'{e.dotted}' is not a constant: only constants of a "
+                                       "class can be used through its name (section 5.3.2)",
+                                       e, ctx)
+                    return self.package_constant(comp, owner, e, ctx)
+                return None
+            if cls is not None:
                 return None
             scope = scope.parent
         return None
+
+    def _short_base(self, c, e, ctx):
+        """The class a short class definition ``package P2 = P`` stands for."""
+        for _ in range(50):
+            if c.short_base is None:
+                return c
+            if c.short_mod is not None and c.short_mod.args:
+                raise self.unsupported(f"'{e.dotted}' through the modified short class "
+                                       f"{c.full_name}", e, ctx)
+            base = self.lib.lookup(c.short_base, c.parent, c.line, c.file)
+            if isinstance(base, str):
+                return c
+            c = base
+        raise self.err("cyclic short class definition", e, ctx)
+
+    def _class_component(self, cls, name, e, ctx, _seen=None):
+        """(component, class declaring it) for ``name`` declared in ``cls`` or inherited
+        by it, else (None, None)."""
+        cls = self._short_base(cls, e, ctx) if cls.kind != "<file>" else cls
+        for comp in cls.components:
+            if comp.name == name:
+                return comp, cls
+        _seen = _seen if _seen is not None else set()
+        if id(cls) in _seen:
+            return None, None
+        _seen.add(id(cls))
+        for ext in cls.extends:
+            try:
+                base = self.lib.lookup(ext.name, cls, ext.line, cls.file, extends_of=cls)
+            except ModelError:
+                continue
+            if isinstance(base, str):
+                continue
+            comp, owner = self._class_component(base, name, e, ctx, _seen)
+            if comp is not None:
+                if ext.mod is not None and ext.mod.args:
+                    raise self.unsupported(f"'{e.dotted}' inherited through the modified "
+                                           f"extends {ext.name.dotted}(...) of "
+                                           f"{cls.full_name}", e, ctx)
+                return comp, owner
+        return None, None
 
     def package_constant(self, comp, cls, e, ctx):
         if comp.mod is None or comp.mod.value is None:
@@ -579,7 +722,17 @@ class Evaluator:
             if name == "cat":
                 k = int(self.const_number(self.scalar(args[0], ctx), e, ctx))
                 parts = [self.value(a, ctx) for a in args[1:]]
-                return np.concatenate(parts, axis=k - 1)
+                if not parts or any(not is_arr(p) or not 1 <= k <= p.ndim for p in parts):
+                    raise self.err(f"cat({k}, ...) of arrays with fewer than {k} dimensions",
+                                   e, ctx)
+                try:
+                    return np.concatenate(parts, axis=k - 1)
+                except ValueError:
+                    raise self.err(f"cat({k}, ...): sizes {[p.shape for p in parts]} differ "
+                                   f"outside dimension {k}", e, ctx)
+            out = self.array_builtin(name, args, e, ctx)
+            if out is not None:
+                return out
             raise self.unsupported(f"built-in {name}()", e, ctx)
         if name in _ELEMENTWISE:
             if len(args) != 1:
@@ -637,10 +790,81 @@ class Evaluator:
         fcls = self.lib.lookup(e.func, ctx.cls, e.line, ctx.cls.file if ctx.cls else "")
         if isinstance(fcls, str) or fcls.kind != "function":
             raise self.err(f"'{name}' is not a function", e, ctx)
-        outs = self.call_function(fcls, e, ctx)
-        if not outs:
+        if not any("output" in (c.prefixes | self.fl.resolve_type(c.type_name, fcls,
+                                                                   c.line)[2])
+                   for c in fcls.components):
             raise self.err(f"function {name} has no output", e, ctx)
+        outs = self.call_function(fcls, e, ctx, first_only=True)
         return outs[0]
+
+    def array_builtin(self, name, args, e, ctx):
+        """ndims, scalar, vector, matrix, linspace, outerProduct, symmetric, skew (10.3);
+        None for other names."""
+        def arg(k, nd=None):
+            if len(args) <= k:
+                raise self.err(f"{name}() needs {k + 1} arguments", e, ctx)
+            v = self.value(args[k], ctx)
+            if nd is not None and (v.ndim if is_arr(v) else 0) != nd:
+                raise self.err(f"argument {k + 1} of {name}() must have {nd} dimensions, "
+                               f"not {v.ndim if is_arr(v) else 0}", e, ctx)
+            return v
+
+        def array(rows):
+            out = np.empty((len(rows), len(rows[0])), dtype=object)
+            for i, row in enumerate(rows):
+                for j, x in enumerate(row):
+                    out[i, j] = sp.sympify(x)
+            return out
+
+        if name == "ndims":
+            return sp.Integer(shape(arg(0)).__len__())
+        if name == "scalar":
+            v = arg(0)
+            if is_arr(v) and any(d != 1 for d in v.shape):
+                raise self.err(f"scalar() of an array of size {v.shape}", e, ctx)
+            return v.reshape(-1)[0] if is_arr(v) else v
+        if name == "vector":
+            v = arg(0)
+            if not is_arr(v):
+                return np.array([v], dtype=object)
+            if sum(d > 1 for d in v.shape) > 1:
+                raise self.err(f"vector() of an array of size {v.shape} (more than one "
+                               "dimension larger than 1)", e, ctx)
+            return v.reshape(-1).copy()
+        if name == "matrix":
+            v = arg(0)
+            if not is_arr(v):
+                return np.array([[v]], dtype=object)
+            if v.ndim == 1:
+                return v.reshape(-1, 1).copy()
+            if any(d != 1 for d in v.shape[2:]):
+                raise self.err(f"matrix() of an array of size {v.shape}", e, ctx)
+            return v.reshape(v.shape[:2]).copy()
+        if name == "linspace":
+            x1, x2 = self.scalar(args[0], ctx), self.scalar(args[1], ctx)
+            n = self.const_number(self.scalar(args[2], ctx), e, ctx)
+            if n != int(n) or n < 2:
+                raise self.err(f"linspace() needs n >= 2 points, not {n}", e, ctx)
+            n = int(n)
+            out = np.empty(n, dtype=object)
+            for k in range(n):
+                out[k] = x1 + (x2 - x1) * sp.Rational(k, n - 1)
+            return out
+        if name == "outerProduct":
+            a, b = arg(0, 1), arg(1, 1)
+            return array([[x * y for y in b] for x in a])
+        if name == "symmetric":
+            a = arg(0, 2)
+            if a.shape[0] != a.shape[1]:
+                raise self.err(f"symmetric() of a non-square matrix {a.shape}", e, ctx)
+            n = a.shape[0]
+            return array([[a[i, j] if i <= j else a[j, i] for j in range(n)] for i in range(n)])
+        if name == "skew":
+            x = arg(0, 1)
+            if x.shape != (3,):
+                raise self.err(f"skew() of a vector of size {x.shape[0]}, not 3", e, ctx)
+            return array([[0, -x[2], x[1]], [x[2], 0, -x[0]], [-x[1], x[0], 0]])
+        return None
 
     def time_derivative(self, x):
         x = sp.sympify(x)
@@ -664,6 +888,8 @@ class Evaluator:
         inputs that size its results or locals, these values: one C function per value)."""
         ins, outs, locs = [], [], []
         fctx = Ctx(None, fcls, {})
+        if getattr(fcls, "external", False):
+            raise self.unsupported("external function", node, ctx)
         # resolve inheritance of functions (rare): only direct components
         if fcls.extends:
             raise self.unsupported("function with extends", node, ctx)
@@ -780,6 +1006,9 @@ class Evaluator:
                 and (outs[0][2].mod is None or outs[0][2].mod.value is None)
                 and not self._recursive(fcls)):
             fd.inline_expr = fcls.algorithms[0][0].value
+        elif (not fcls.algorithms and len(outs) == 1 and not locs and outs[0][2].mod is not None
+              and outs[0][2].mod.value is not None and not self._recursive(fcls)):
+            fd.inline_expr = outs[0][2].mod.value      # output y = e, no algorithm
         else:
             stack.append((key, fd))
             try:
@@ -833,62 +1062,105 @@ class Evaluator:
             for name, dims in fd.locals:
                 n = int(np.prod(dims)) if dims else 1
                 self.code.append(f"    double L_{name}[{n}] = {{0}};")
-            for group in (outs, locs):
-                for name, dims_ast, comp in group:
-                    if comp.mod is not None and comp.mod.value is not None:
-                        self.assign_values(env[name].elements, self.value(comp.mod.value, ctx),
-                                           comp, ctx)
-            if len(fcls.algorithms) != 1:
-                raise self.unsupported("function without exactly one algorithm section",
-                                       fcls, ctx)
-            for st in fcls.algorithms[0]:
+            # 12.4.4: bindings of outputs and locals run first, each after the bindings of
+            # the variables it uses
+            bound = {name: comp for name, _, comp in outs + locs
+                     if comp.mod is not None and comp.mod.value is not None}
+            pending = dict(bound)
+            while pending:
+                ready = [n for n, comp in pending.items()
+                         if not {r.parts[0][0] for r in _refs(comp.mod.value)} & set(pending)]
+                if not ready:
+                    raise self.err("the bindings of " + ", ".join(pending) + " in "
+                                   f"{fcls.full_name} depend on each other",
+                                   next(iter(pending.values())), ctx)
+                for name in ready:
+                    comp = pending.pop(name)
+                    self.assign_values(env[name].elements, self.value(comp.mod.value, ctx),
+                                       comp, ctx)
+            if len(fcls.algorithms) > 1:
+                raise self.unsupported("function with several algorithm sections", fcls, ctx)
+            inputs = {name for name, _, _ in ins}
+            for st in _walk(fcls.algorithms):
+                targets = [] if not isinstance(st, A.Assign) else \
+                    st.target.elements if isinstance(st.target, A.Tuple) else [st.target]
+                for t in targets:
+                    if isinstance(t, A.Ref) and t.parts[0][0] in inputs:
+                        raise self.err(f"assignment to the input '{t.parts[0][0]}' of "
+                                       f"{fcls.full_name} (inputs are read-only, 12.2)", st,
+                                       ctx)
+            for st in (fcls.algorithms[0] if fcls.algorithms else []):
                 self.statement(st, ctx)
             fd.code = self.code
         finally:
             (self.mode, self.code, self.indent, self.reads, self.writes,
              self.no_event) = saved
 
-    def call_function(self, fcls, e, ctx):
-        """Evaluate a call; returns the list of output values."""
-        # positional then named arguments, in declaration order
+    def call_function(self, fcls, e, ctx, first_only=False):
+        """Evaluate a call; returns the list of output values (only the first when
+        ``first_only``: a call inside an expression)."""
+        # 12.4.1: slots for the inputs in declaration order, filled by the positional, then
+        # the named arguments, then the default values (which may use other inputs)
         inputs = [c for c in fcls.components
                   if "input" in (c.prefixes | self.fl.resolve_type(c.type_name, fcls,
                                                                     c.line)[2])]
-        args = [self.value(a, ctx) for a in e.args]
+        names = [c.name for c in inputs]
+        if len(e.args) > len(inputs):
+            raise self.err(f"{len(e.args)} arguments for {fcls.full_name}, which has "
+                           f"{len(inputs)} inputs", e, ctx)
+        slots = [None] * len(inputs)
+        for k, a in enumerate(e.args):
+            slots[k] = self.value(a, ctx)
         for kname, kexpr in e.kwargs.items():
-            pos = next((k for k, c in enumerate(inputs) if c.name == kname), None)
-            if pos is None:
+            if kname not in names:
                 raise self.err(f"function {fcls.full_name} has no input '{kname}'", e, ctx)
-            while len(args) <= pos:
-                args.append(None)
-            args[pos] = self.value(kexpr, ctx)
-        for k, c in enumerate(inputs):
-            if k >= len(args) or args[k] is None:
-                if c.mod is not None and c.mod.value is not None:
-                    val = self.value(c.mod.value, Ctx(None, fcls, {}))
-                    if k >= len(args):
-                        args.append(val)
-                    else:
-                        args[k] = val
-                else:
+            pos = names.index(kname)
+            if slots[pos] is not None:
+                raise self.err(f"argument '{kname}' of {fcls.full_name} is given twice", e, ctx)
+            slots[pos] = self.value(kexpr, ctx)
+        missing = [k for k, a in enumerate(slots) if a is None]
+        while missing:
+            progress = False
+            for k in list(missing):
+                c = inputs[k]
+                if c.mod is None or c.mod.value is None:
                     raise self.err(f"missing argument '{c.name}' for {fcls.full_name}", e, ctx)
+                deps = {r.parts[0][0] for r in _refs(c.mod.value)} & set(names)
+                if any(slots[names.index(d)] is None for d in deps):
+                    continue
+                env = {n: a for n, a in zip(names, slots) if a is not None}
+                slots[k] = self.value(c.mod.value, Ctx(None, fcls, env))
+                missing.remove(k)
+                progress = True
+            if not progress:
+                raise self.err(f"the default values of {', '.join(names[k] for k in missing)} "
+                               f"in {fcls.full_name} depend on each other", e, ctx)
+        args = slots
         declared = []
         for c in inputs:
             _, _, _, tdims = self.fl.resolve_type(c.type_name, fcls, c.line)
             declared.append(len(tdims + c.dims))
-        # vectorised call of a scalar function over array arguments
-        if any(is_arr(a) for a, nd in zip(args, declared) if nd == 0):
-            arr_args = [a for a, nd in zip(args, declared) if nd == 0 and is_arr(a)]
-            shp = arr_args[0].shape
-            out = np.empty(shp, dtype=object)
+        # 12.4.6: an argument with more dimensions than its input is a foreach argument;
+        # the function is applied to its elements (leading dimensions)
+        lead = [shape(a)[:len(shape(a)) - nd] for a, nd in zip(args, declared)
+                if len(shape(a)) > nd]
+        if lead:
+            if any(s != lead[0] for s in lead):
+                raise self.err(f"vectorised call of {fcls.full_name}: the array arguments "
+                               f"differ in size ({', '.join(map(str, lead))})", e, ctx)
+            shp = lead[0]
+            items = {}
             for idx in np.ndindex(*shp):
-                sub = [a[idx] if (is_arr(a) and nd == 0) else a for a, nd in zip(args, declared)]
-                r = self.call_scalarised(fcls, sub, e, ctx)
-                out[idx] = r[0]
+                sub = [a[idx] if len(shape(a)) > nd else a for a, nd in zip(args, declared)]
+                items[idx] = self.call_scalarised(fcls, sub, e, ctx, first_only=True)[0]
+            first = next(iter(items.values()), None)
+            out = np.empty(tuple(shp) + shape(first), dtype=object)
+            for idx, v in items.items():
+                out[idx] = v
             return [out]
-        return self.call_scalarised(fcls, args, e, ctx)
+        return self.call_scalarised(fcls, args, e, ctx, first_only)
 
-    def call_scalarised(self, fcls, args, e, ctx):
+    def call_scalarised(self, fcls, args, e, ctx, first_only=False):
         fd = self.function_def(fcls, [shape(a) for a in args], e, ctx, args)
         if fd.inline_expr is not None:
             env = {name: a for (name, _), a in zip(fd.inputs, args)}
@@ -898,9 +1170,9 @@ class Evaluator:
             finally:
                 self.mode = saved_mode
             return [val]
-        return self.hoist_call(fd, args, e, ctx)
+        return self.hoist_call(fd, args, e, ctx, first_only)
 
-    def hoist_call(self, fd, args, e, ctx):
+    def hoist_call(self, fd, args, e, ctx, first_only=False):
         """A call that cannot be inlined: run it as a C function before its use."""
         if self.quiet:
             raise self.unsupported(f"call of function {fd.name} evaluated when exporting (in "
@@ -925,11 +1197,22 @@ class Evaluator:
             writes = []
             for o in outs:
                 writes.extend(o.reshape(-1) if is_arr(o) else [o])
+            guard = self.current_guard()
+            if guard is not None:
+                reads |= {s for s in guard.free_symbols if s in self.fm.sym_info}
             self.fm.blocks.append(Block("call", reads, writes, call=(fd, args, outs),
-                                        file=ctx.cls.file, line=e.line))
+                                        file=ctx.cls.file, line=e.line, guard=guard))
             return outs
-        if self.mode == "func" and any(sfd is fd for _, sfd in self.__dict__.get("_fstack", ())):
-            return self.lazy_call(fd, args)
+        fail = "return 1;" if self.mode == "func" else \
+            f'return rt_fail_call(m, "function {fd.name} failed");'
+        recursive = self.mode == "func" and any(
+            sfd is fd for _, sfd in self.__dict__.get("_fstack", ()))
+        guard = getattr(self, "current_guard", lambda: None)()
+        if recursive or (first_only and self.mode in ("func", "alg", "when")
+                         and not fd.outputs[0][1] and guard is None):
+            # evaluated where it is used: right in if-expression branches and in
+            # while-conditions, which a call hoisted before the statement is not
+            return self.lazy_call(fd, args, fail, first_only)
         # algorithm / function / when: emit the call into temporaries
         pad = "    " * self.indent
         names_in, names_out = [], []
@@ -958,18 +1241,25 @@ class Evaluator:
             else:
                 outs.append(sp.Indexed(base, 0))
         fail = "return 1;" if self.mode == "func" else f'return rt_fail_call(m, "function {fd.name} failed");'
-        self.code.append(f"{pad}if ({fd.c_name}({', '.join(names_in + names_out)})) {fail}")
+        guard = self.current_guard() if self.mode != "when_eq" else None
+        call = f"{fd.c_name}({', '.join(names_in + names_out)})"
+        if guard is not None:
+            self.track_read(guard)
+            call = f"({self.printer.c(guard)}) && {call}"
+        self.code.append(f"{pad}if ({call}) {fail}")
         return outs
 
-    def lazy_call(self, fd, args):
-        """A recursive call inside the function being compiled: evaluated where its value
-        is used (a GNU C statement expression), so that a call in an untaken branch of an
-        if-expression is not made. The call runs at most once per evaluation of the
-        statement; its outputs are shared through temporaries declared before it."""
+    def lazy_call(self, fd, args, fail="return 1;", first_only=False):
+        """A call evaluated where its value is used (a GNU C statement expression): a call in
+        an untaken branch of an if-expression is not made (which recursion needs), and a call
+        in a while-condition is made at every test. For a scalar value (a scalar first output
+        used in an expression) the expression is self-contained; otherwise the call runs at
+        most once per evaluation of the statement, its outputs shared through temporaries
+        declared before it."""
         pad = "    " * self.indent
         self.tmp_counter += 1
         tag = self.tmp_counter
-        single = len(fd.outputs) == 1 and not fd.outputs[0][1]
+        single = (len(fd.outputs) == 1 or first_only) and not fd.outputs[0][1]
         done = f"_done{tag}"
         if not single:
             self.code.append(f"{pad}int {done} = 0;")
@@ -985,15 +1275,17 @@ class Evaluator:
             t = f"_out{tag}_{len(names_out)}"
             n = int(np.prod(dims)) if dims else 1
             if single:      # self-contained: also right in a while-condition
-                setup.append(f"double {t}[1];")
+                setup.append(f"double {t}[{n}];")
             else:
                 self.code.append(f"{pad}double {t}[{n}];")
             names_out.append(t)
-        call = f"if ({fd.c_name}({', '.join(names_in + names_out)})) return 1;"
+        call = f"if ({fd.c_name}({', '.join(names_in + names_out)})) {fail}"
         call = f"{' '.join(setup)} {call}" if single else \
             f"if (!{done}) {{ {' '.join(setup)} {call} {done} = 1; }}"
         outs = []
         for (name, dims), t in zip(fd.outputs, names_out):
+            if single and outs:
+                break           # an expression uses the first output only
             n = int(np.prod(dims)) if dims else 1
             elems = []
             for k in range(n):
@@ -1036,12 +1328,10 @@ class Evaluator:
         elif isinstance(eq, A.EqCall):
             name = eq.call.func.dotted
             if name == "assert":
-                if sink is not None and sink not in (self.fm.equations,
-                                                     self.fm.initial_equations):
-                    raise self.unsupported("assert inside an if-equation whose condition "
-                                           "changes during simulation", eq, ctx,
-                                           "use assert(not c or cond, ...)")
                 a = self.assertion(eq.call, ctx, eq)
+                guard = self.current_guard()
+                if guard is not None:         # inside if-branches: checked when taken
+                    a.cond = sp.Or(sp.Not(guard), a.cond)
                 a.initial = initial
                 self.fm.asserts.append(a)
                 return
@@ -1054,8 +1344,18 @@ class Evaluator:
     def tuple_equation(self, eq, ctx, target):
         if not isinstance(eq.rhs, A.Call):
             raise self.err("a parenthesised list needs a function call on the right", eq, ctx)
+        for el in eq.lhs.elements:
+            if el is not None and not isinstance(el, A.Ref):
+                raise self.err("the left side of (out1, out2, ...) = f(...) must list "
+                               "component references (section 12.4.3)", eq, ctx)
         fcls = self.lib.lookup(eq.rhs.func, ctx.cls, eq.line, ctx.cls.file)
+        if isinstance(fcls, str) or fcls.kind != "function":
+            raise self.err(f"'{eq.rhs.func.dotted}' is not a function", eq, ctx)
         outs = self.call_function(fcls, eq.rhs, ctx)
+        if len(eq.lhs.elements) > len(outs):
+            raise self.err(f"{len(eq.lhs.elements)} results received from "
+                           f"{fcls.full_name}, which has {len(outs)} outputs (section "
+                           "12.4.3)", eq, ctx)
         for el, val in zip(eq.lhs.elements, outs):
             if el is None:
                 continue
@@ -1076,12 +1376,13 @@ class Evaluator:
         for a in args:
             for x in (a.reshape(-1) if is_arr(a) else [a]):
                 reads |= {s for s in sp.sympify(x).free_symbols if s in self.fm.sym_info}
-        reads |= {s for s in sp.sympify(self.guard).free_symbols if s in self.fm.sym_info}
+        guard = self.current_guard()
+        reads |= {s for s in sp.sympify(guard).free_symbols if s in self.fm.sym_info}
         writes = []
         for o in outs:
             writes.extend(o.reshape(-1) if is_arr(o) else [o])
         self.fm.event_blocks.append(Block("call", reads, writes, call=(fd, args, outs),
-                                          file=ctx.cls.file, line=e.line, guard=self.guard))
+                                          file=ctx.cls.file, line=e.line, guard=guard))
         return outs
 
     def add_array_equation(self, lhs, rhs, file, line, ctx, initial, explicit=False,
@@ -1114,52 +1415,57 @@ class Evaluator:
 
     def if_equation(self, eq, ctx, initial, target):
         conds = [self.condition(c, ctx) for c, _ in eq.branches]
-        # conditions known at export time select a branch
-        if all(c in (sp.true, sp.false) for c in conds):
-            for c, (_, body) in zip(conds, eq.branches):
-                if c == sp.true:
-                    for sub in body:
-                        self.equation(sub, ctx, initial, sink=target)
-                    return
+        branches = [body for _, body in eq.branches]
+        # conditions known at export (literals, parameters, constants: evaluable, section
+        # 8.3.4) select a branch; the parameters they read become structural. The branches
+        # from the first condition that changes during simulation on stay conditional.
+        first = 0
+        while first < len(conds):
+            c = conds[first]
+            if c not in (sp.true, sp.false):
+                if self.quiet or not self.fl.evaluable(c):
+                    break
+                c = sp.true if self.fl.param_condition(c, ctx.cls.file, eq.line) else sp.false
+            if c == sp.true:
+                for sub in branches[first]:
+                    self.equation(sub, ctx, initial, sink=target)
+                return
+            first += 1
+        if first == len(conds):
             for sub in eq.else_:
                 self.equation(sub, ctx, initial, sink=target)
             return
+        conds, branches = conds[first:], branches[first:]
         bodies = []
-        for _, body in eq.branches:
+        gds = self.branch_guards(conds)
+        for body, g in zip(list(branches) + [eq.else_], gds):
             sink = []
             for sub in body:
-                self.equation(sub, ctx, initial, sink=sink)
+                self.guarded(g, self.equation, sub, ctx, initial, sink)
             bodies.append(sink)
-        sink = []
-        for sub in eq.else_:
-            self.equation(sub, ctx, initial, sink=sink)
-        bodies.append(sink)
         counts = {len(b) for b in bodies}
         if len(counts) != 1:
-            # branches of different size: the condition must be a parameter, fixed at export
-            vals = []
-            for c in conds:
-                try:
-                    vals.append(bool(self.fl.param_value(c, ctx.cls.file, eq.line)))
-                except (ModelError, TypeError):
-                    raise self.err("if-equation branches have different numbers of equations "
-                                   "and the condition changes during simulation", eq, ctx)
-            for val, body in zip(vals, bodies):
-                if val:
-                    target.extend(body)
-                    return
-            target.extend(bodies[-1])
-            return
+            raise self.err("if-equation branches have different numbers of equations "
+                           f"({', '.join(str(len(b)) for b in bodies)}) and the condition "
+                           "changes during simulation (section 8.3.4: only evaluable "
+                           "conditions, of parameters and constants, may select branches of "
+                           "different sizes)", eq, ctx)
         for k in range(counts.pop()):
             pieces = [(b[k].residual, c) for b, c in zip(bodies[:-1], conds)]
             pieces.append((bodies[-1][k].residual, True))
             lhs_same = all(b[k].explicit is not None and b[k].explicit == bodies[0][k].explicit
                            for b in bodies)
+            boolean = any(b[k].boolean for b in bodies)
             if lhs_same:
                 x = bodies[0][k].explicit
                 rhs = sp.Piecewise(*[(b[k].rhs, c) for b, c in zip(bodies[:-1], conds)],
                                    (bodies[-1][k].rhs, True))
-                target.append(Equation(x, rhs, ctx.cls.file, eq.line, explicit=x))
+                target.append(Equation(x, rhs, ctx.cls.file, eq.line, explicit=x,
+                                       boolean=boolean))
+            elif boolean:
+                raise self.unsupported("Boolean equations with different left-hand sides in "
+                                       "the branches of an if-equation whose condition "
+                                       "changes during simulation", eq, ctx)
             else:
                 target.append(Equation(sp.Piecewise(*pieces), sp.Integer(0), ctx.cls.file,
                                        eq.line))
@@ -1415,6 +1721,8 @@ class Evaluator:
         try:
             writes, reads = set(), set()
             for cond, body in w.branches:
+                # conditions are event-generating: evaluate them outside 'when' mode
+                self.mode, self.code, self.indent, self.reads, self.writes = saved
                 br = WhenBranch(self.when_triggers(cond, ctx, w), line=w.line)
                 self.mode, self.code, self.indent, self.reads, self.writes = \
                     "when", [], 2, set(), set()
@@ -1570,21 +1878,64 @@ class Evaluator:
             raise self.unsupported(type(st).__name__, st, ctx)
 
     def for_statement(self, st, ctx, k):
+        """A C loop (section 11.2.2). The range is evaluated once, before the loop: j:d:k
+        of Integer j, d, k loops over ints; a Real range over the Real values j + i*d,
+        i = 0..floor((k-j)/d); a vector whose elements are known at export over a table
+        of them. The step must be known at export."""
         name, rng = st.iterators[k]
+        self.tmp_counter += 1
+        n = self.tmp_counter
         if not isinstance(rng, A.Range):
-            raise self.unsupported("for-loop over an array (use a range a:b)", st, ctx)
+            vals = self.value(rng, ctx)
+            if not is_arr(vals) or vals.ndim != 1:
+                raise self.err("the range of a for-loop must be a vector", st, ctx)
+            vals = [sp.sympify(x) for x in vals]
+            if any(x in (sp.true, sp.false) or not x.is_number for x in vals):
+                raise self.unsupported("for-loop over a vector whose elements change at run "
+                                       "time", st, ctx, "use a range a:b")
+            integer = all(x.is_Integer for x in vals)
+            iv = sp.Symbol(f"i_{name}_{n}", integer=True) if integer else \
+                sp.Symbol(f"i_{name}_{n}", real=True)
+            ctype = "int" if integer else "double"
+            table = ", ".join(self.printer.c(x) for x in vals) or "0"
+            self.emit(f"for (int _k{n} = 0; _k{n} < {len(vals)}; _k{n}++) {{")
+            self.emit(f"    static const {ctype} _v{n}[] = {{{table}}};")
+            self.emit(f"    const {ctype} {iv.name} = _v{n}[_k{n}];")
+            self._for_body(st, ctx, k, name, iv)
+            return
         start = self.scalar(rng.start, ctx)
         step = self.scalar(rng.step, ctx) if rng.step is not None else sp.Integer(1)
         stop = self.scalar(rng.stop, ctx)
-        self.tmp_counter += 1
-        iv = sp.Symbol(f"i_{name}_{self.tmp_counter}", integer=True)
+        integer = all(self.integer_valued(x, ctx) for x in (start, step, stop))
         try:
-            stepv = int(self.const_number(step, st, ctx))
+            stepv = self.const_number(step, st, ctx)
         except ModelError:
             raise self.unsupported("for-loop step that changes at run time", st, ctx)
-        cmp = "<=" if stepv > 0 else ">="
-        self.emit(f"for (int {iv.name} = (int)({self.printer.c(start)}); {iv.name} {cmp} "
-                  f"(int)({self.printer.c(stop)}); {iv.name} += {stepv}) {{")
+        if stepv == 0:
+            raise self.err("for-loop range step is zero", st, ctx)
+        if integer:
+            iv = sp.Symbol(f"i_{name}_{n}", integer=True)
+            cmp = "<=" if stepv > 0 else ">="
+            self.emit(f"{{ const int _lo{n} = (int)({self.printer.c(start)}), "
+                      f"_hi{n} = (int)({self.printer.c(stop)});")
+            self.emit(f"for (int {iv.name} = _lo{n}; {iv.name} {cmp} _hi{n}; "
+                      f"{iv.name} += {int(stepv)}) {{")
+            self._for_body(st, ctx, k, name, iv)
+            self.emit("}")
+            return
+        iv = sp.Symbol(f"i_{name}_{n}", real=True)
+        if sp.sympify(start).is_number and sp.sympify(stop).is_number:
+            count = str(_range_count(float(start), stepv, float(stop)))
+        else:       # the same count as _range_count, at run time
+            count = (f"(int)floor((({self.printer.c(stop)}) - _lo{n}) / {float(stepv)!r} "
+                     "+ 1e-9)")
+        self.emit(f"{{ const double _lo{n} = {self.printer.c(start)};")
+        self.emit(f"for (int _k{n} = 0; _k{n} <= {count}; _k{n}++) {{")
+        self.emit(f"    const double {iv.name} = _lo{n} + _k{n} * {float(stepv)!r};")
+        self._for_body(st, ctx, k, name, iv)
+        self.emit("}")
+
+    def _for_body(self, st, ctx, k, name, iv):
         self.indent += 1
         c2 = ctx.with_env(**{name: iv})
         if k + 1 < len(st.iterators):

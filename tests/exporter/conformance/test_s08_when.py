@@ -153,3 +153,31 @@ def test_when_statements_in_order(cfmu, fmi_type):
     for k in range(10):
         assert at(r, 0.1 * k + 0.05, "n") == k + 1
         assert at(r, 0.1 * k + 0.05, "twice") == 2 * (k + 1)
+
+
+@BOTH
+def test_elsewhen_in_when_statements(cfmu, fmi_type):
+    r = simulate(cfmu(MO, "WhenEvents.ElseWhenStatements"), ["level", "area"], stop=1.0,
+                 dt=0.05, fmi_type=fmi_type)
+    # level: 3 on [0.15, 0.3), -1 on [0.3, 0.55), 3 on [0.55, 0.85), -1 after
+    def area(t):
+        pieces = [(0.15, 0.3, 3), (0.3, 0.55, -1), (0.55, 0.85, 3), (0.85, 10, -1)]
+        return sum(v * max(0.0, min(t, b) - a) for a, b, v in pieces)
+    for t in (0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0):
+        assert at(r, t, "area") == pytest.approx(area(t), abs=1e-7), t
+    assert at(r, 0.4, "level") == -1 and at(r, 0.6, "level") == 3
+
+
+@BOTH
+def test_assert_in_if_equation_only_in_its_branch(cfmu, fmi_type):
+    r = simulate(cfmu(MO, "WhenEvents.AssertInIfEquation"), ["x"], stop=1.0, dt=0.1,
+                 fmi_type=fmi_type)
+    assert r["time"][-1] == pytest.approx(1.0)
+
+
+@BOTH
+def test_if_expression_evaluates_only_the_branch_taken(cfmu, fmi_type):
+    r = simulate(cfmu(MO, "WhenEvents.IfExpressionBranch"), ["y", "z"], stop=1.0, dt=0.1,
+                 fmi_type=fmi_type)
+    np.testing.assert_allclose(r["y"], 2 * r["time"], atol=1e-12)
+    np.testing.assert_allclose(r["z"], r["time"], atol=1e-12)

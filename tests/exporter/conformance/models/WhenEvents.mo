@@ -181,4 +181,43 @@ package WhenEvents "Section 8.3.5 and 8.5 of the Modelica Language Specification
     end when;
     annotation(experiment(StopTime = 1));
   end WhenAlgorithmOrder;
+  model ElseWhenStatements "elsewhen in a when-statement, vector conditions in both branches"
+    discrete Real level(start = 0);
+    Real area(start = 0, fixed = true);
+  algorithm
+    when {time >= 0.15, time >= 0.55} then
+      level := 3;
+    elsewhen {time >= 0.3, time >= 0.85} then
+      level := -1;
+    end when;
+  equation
+    der(area) = level;
+    annotation(experiment(StopTime = 1));
+  end ElseWhenStatements;
+
+  model AssertInIfEquation "an assert inside an if-equation is checked only in its branch"
+    Real x = time;
+  equation
+    if time < 0.5 then
+      assert(x < 0.6, "checked before 0.5 only");
+    else
+      assert(x >= 0.4, "checked from 0.5 on");
+    end if;
+    annotation(experiment(StopTime = 1));
+  end AssertInIfEquation;
+
+  function mustNotRun "called only in a branch that is never taken"
+    input Real u;
+    output Real y;
+  algorithm
+    assert(false, "a branch that is not taken was evaluated");
+    y := u;
+  end mustNotRun;
+
+  model IfExpressionBranch "an if-expression evaluates the branch it takes (section 3.6.5)"
+    parameter Boolean useF = false;
+    Real y = if useF then mustNotRun(time) else 2*time;
+    Real z = if time > 2 then mustNotRun(time) else time;
+    annotation(experiment(StopTime = 1));
+  end IfExpressionBranch;
 end WhenEvents;
