@@ -261,8 +261,10 @@ class CodeGen:
         # pre(v) during initialization: the start values (section 8.6)
         self.w(f"    memcpy(pre, r, {max(fm.n_slots, 1)} * sizeof(double));")
         # relations start from their actual values, found by evaluating twice
-        self.w("    for (int it = 0; it < 20; it++) {")
+        self.w("    for (int it = 0; ; it++) {")
         self.w("        if (it > 0 && !update_relations(m)) break;")
+        self.w("        if (it == 20) return rt_fail(m, \"relations did not settle during "
+               "initialization (chattering)\");")
         self.w("        {")
         self.out.extend("    " + l for l in body_init)
         self.w("        }")
