@@ -631,6 +631,13 @@ class Evaluator:
         if storage is None:
             raise self.unsupported("run-time subscript of an array expression", subs[0], ctx)
         strides = [int(np.prod(storage.dims[k + 1:])) for k in range(len(storage.dims))]
+        # a subscript known only at run time is checked where it is evaluated
+        for k, i in enumerate(idx):
+            if isinstance(i, tuple):
+                self.track_read(i[1])
+                what = var.name if var is not None else \
+                    str(storage.base.label).removeprefix("L_")
+                idx[k] = ("rt", self._checked_index(i[1], arr.shape[k], subs[k], ctx, what))
         axes = [i if isinstance(i, list) else [i] for i in idx]
         out_shape = [len(i) for i in idx if isinstance(i, list)]
         elems = []
@@ -649,6 +656,25 @@ class Evaluator:
             for s in var.symbols.reshape(-1):
                 self.reads.add(s)
         return out.reshape(out_shape) if out_shape else out[0]
+
+    def _checked_index(self, val, n, node, ctx, what):
+        """The run-time subscript ``val`` (1-based) of a dimension of size ``n`` in C code: a
+        GNU C statement expression that fails the function or the model evaluation with
+        file:line when the value is outside 1..n (10.5; reading past the array would
+        silently give another variable's value)."""
+        if self.mode not in ("func", "alg", "when") or self.code is None:
+            return val
+        where = f"{ctx.cls.file if ctx and ctx.cls else self.fm.file}:{getattr(node, 'line', 0)}"
+        where = where.replace("\\", "/").replace('"', "'")
+        msg = f"subscript of {what} out of range 1..{n} ({where})"
+        fail = (f'{{ fn_error = "{msg}"; return 1; }}' if self.mode == "func"
+                else f'return rt_fail(m, "{msg}");')
+        self.tmp_counter += 1
+        sym = sp.Symbol(f"_sub{self.tmp_counter}", integer=True)
+        k = f"_k{self.tmp_counter}"
+        self.printer.extra[sym] = (f"({{ int {k} = (int)({self.printer.c(val)}); "
+                                   f"if ({k} < 1 || {k} > {n}) {fail} {k}; }})")
+        return sym
 
     def _structural_index(self, val, node, ctx):
         """A subscript made only of parameters and constants is evaluated at export (the
