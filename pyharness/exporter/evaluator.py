@@ -469,8 +469,8 @@ class Evaluator:
     def lexical_constant(self, e, ctx):
         """A constant found by lexical lookup (section 5.3): ``c`` declared (or inherited)
         in an enclosing class, or ``P.Q.c`` in a class ``P`` found in one. Only constants
-        may be referred to this way (5.3.1)."""
-        scope = ctx.cls
+        may be referred to this way (5.3.1); ``.P.c`` is looked up from the top (5.3.3)."""
+        scope = self.lib.root if e.global_ else ctx.cls
         name0 = e.parts[0][0]
         while scope is not None:
             comp, owner = self._class_component(scope, name0, e, ctx)
@@ -1440,14 +1440,14 @@ class Evaluator:
                     self.equation(sub, c2, initial, sink=target)
 
     def if_equation(self, eq, ctx, initial, target):
-        conds = [self.condition(c, ctx) for c, _ in eq.branches]
         branches = [body for _, body in eq.branches]
         # conditions known at export (literals, parameters, constants: evaluable, section
         # 8.3.4) select a branch; the parameters they read become structural. The branches
         # from the first condition that changes during simulation on stay conditional.
-        first = 0
-        while first < len(conds):
-            c = conds[first]
+        # Conditions are evaluated in order, and not after one that holds.
+        first, c = 0, None
+        while first < len(branches):
+            c = self.condition(eq.branches[first][0], ctx)
             if c not in (sp.true, sp.false):
                 if self.quiet or not self.fl.evaluable(c):
                     break
@@ -1457,11 +1457,12 @@ class Evaluator:
                     self.equation(sub, ctx, initial, sink=target)
                 return
             first += 1
-        if first == len(conds):
+        if first == len(branches):
             for sub in eq.else_:
                 self.equation(sub, ctx, initial, sink=target)
             return
-        conds, branches = conds[first:], branches[first:]
+        conds = [c] + [self.condition(cond, ctx) for cond, _ in eq.branches[first + 1:]]
+        branches = branches[first:]
         bodies = []
         gds = self.branch_guards(conds)
         for body, g in zip(list(branches) + [eq.else_], gds):

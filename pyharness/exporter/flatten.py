@@ -88,6 +88,7 @@ class Flattener:
         self.eq_sources = []        # (eq AST, ctx, initial?)
         self.alg_sources = []       # (statements, ctx, initial?)
         self.connects = []          # (a Ref, b Ref, ctx)
+        self._declarations = {}     # (id(instance), name) -> (Component, type, Mod, protected)
 
     # ------------------------------------------------------------ instantiate
     def run(self) -> FlatModel:
@@ -106,7 +107,25 @@ class Flattener:
                                            if stmts else 0, "use initial equation")
             ev.model_algorithm(stmts, ctx)
         self.binding_equations(ev)
+        if all(v.hidden or v.size == 0 for v in self.fm.vars):
+            self.independent_variable()
         return self.fm
+
+    def independent_variable(self):
+        """A model without variables (only asserts, say) still needs one ScalarVariable in
+        modelDescription.xml (FMI 2.0 schema): it declares the independent variable, time
+        (causality "independent", section 2.2.7), kept equal to the time in its slot so
+        that fmi2GetReal reads it."""
+        v = FlatVar("_time", "Real", (), "continuous", "independent",
+                    description="independent variable", file=self.cls.file,
+                    line=self.cls.line, top_level=True)
+        self.fm.add_var(v)      # its symbol is not the symbol of time itself
+        del self.fm.var_by_name[v.name]
+        v.name = "time"
+        self.fm.var_by_name[v.name] = v
+        sym = v.symbols.item()
+        self.fm.equations.append(Equation(sym, TIME, v.file, v.line, explicit=sym,
+                                          label="independent variable"))
 
     def experiment_annotation(self, cls):
         out = {}
@@ -124,24 +143,81 @@ class Flattener:
                                              "number", cls.file, sub.line)
         return out
 
-    def resolve_type(self, type_ref, scope_cls, line):
-        """Follow short class definitions; return (base, mod, prefixes, dims, cls-or-None)."""
+    def resolve_type(self, type_ref, scope_cls, line, inst=None):
+        """Follow short class definitions; return (base, mod, prefixes, dims).
+
+        ``inst``: the instance the declaration belongs to. The modifier of a short class
+        is resolved where the short class is written (4.5.1: ``model Load = Resistor(R =
+        R)`` inside model A sets R from A): in the instance of its enclosing class when
+        that is ``inst`` or one of its parents, else among constants."""
         t = self.lib.lookup(type_ref, scope_cls, line, scope_cls.file if scope_cls else "")
         mods, prefixes, dims = None, set(), []
         chain = 0
-        while not isinstance(t, str) and t.short_base is not None:
-            ctx = Ctx(None, t)
-            mods = merge(mods, to_mod(t.short_mod, ctx))
-            prefixes |= t.short_prefixes
-            dims = list(t.short_dims) + dims
-            kind = t.kind
-            t = self.lib.lookup(t.short_base, t.parent, t.line, t.file)
+        while not isinstance(t, str):
+            if t.short_base is not None:
+                ctx = Ctx(self._instance_of(inst, t.parent), t)
+                mods = merge(mods, to_mod(t.short_mod, ctx))
+                prefixes |= t.short_prefixes
+                # type M = R3[2] with type R3 = Real[3] is Real[2, 3] (section 10.1)
+                dims = dims + list(t.short_dims)
+                t = self.lib.lookup(t.short_base, t.parent, t.line, t.file)
+            elif self._type_extension(t) is not None:
+                # 'connector C extends Real(...); end C;' is a type like 'C = Real(...)'
+                ext = self._type_extension(t)
+                mods = merge(mods, to_mod(ext.mod, Ctx(self._instance_of(inst, t), t)))
+                t = self.lib.lookup(ext.name, t, ext.line, t.file, extends_of=t)
+            else:
+                break
             chain += 1
             if chain > 50:
                 raise ModelError("cyclic short class definition", line=line)
-            if not isinstance(t, str) and t.short_base is None and kind == "connector":
-                pass
         return t, mods, prefixes, dims
+
+    def _type_extension(self, t):
+        """The extends-clause of a class whose only content is one public extends of a
+        type (Real, Integer, Boolean or a class ending in one, section 4.5.1 'Combining Base
+        Classes and Other Elements'), else None."""
+        if t.short_base is not None or len(t.extends) != 1 or t.components or \
+                t.equations or t.initial_equations or t.algorithms or t.initial_algorithms \
+                or getattr(t.extends[0], "protected", False):
+            return None
+        c, seen = t, set()
+        while not isinstance(c, str) and id(c) not in seen:
+            seen.add(id(c))
+            if c.short_base is not None:
+                ref, scope, ext_of = c.short_base, c.parent, None
+            elif len(c.extends) == 1 and not c.components:
+                ref, scope, ext_of = c.extends[0].name, c, c
+            else:
+                return None
+            try:
+                c = self.lib.lookup(ref, scope, 0, c.file, extends_of=ext_of)
+            except ModelError:
+                return None
+        return t.extends[0] if isinstance(c, str) else None
+
+    def _instance_of(self, inst, cls):
+        """The instance among ``inst`` and its parents whose class is ``cls`` or extends it."""
+        while inst is not None:
+            if inst.cls is not None and self._inherits(inst.cls, cls, set()):
+                return inst
+            inst = inst.parent
+        return None
+
+    def _inherits(self, cls, base, seen):
+        if cls is base:
+            return True
+        if id(cls) in seen:
+            return False
+        seen.add(id(cls))
+        for ext in cls.extends:
+            try:
+                b = self.lib.lookup(ext.name, cls, ext.line, cls.file, extends_of=cls)
+            except ModelError:
+                continue
+            if not isinstance(b, str) and self._inherits(b, base, seen):
+                return True
+        return False
 
     def instantiate_into(self, inst: Instance, cls, mods: Optional[Mod], is_top=False,
                          _depth=0):
@@ -149,16 +225,25 @@ class Flattener:
             raise ModelError("extends nesting too deep (cycle?)", cls.file, cls.line)
         if cls.short_base is not None:
             base, smod, _, sdims = self.resolve_type(A.Ref([(cls.name, [])]), cls.parent,
-                                                     cls.line)
+                                                     cls.line, inst)
             if isinstance(base, str):
                 raise ModelError(f"{cls.name} is a type, not a model", cls.file, cls.line)
-            return self.instantiate_into(inst, base, merge(mods, smod), is_top, _depth + 1)
+            if sdims:
+                raise UnsupportedConstruct(f"array class {cls.name} (an array of components)",
+                                           cls.file, cls.line)
+            before = set(inst.members)
+            self.instantiate_into(inst, base, merge(mods, smod), is_top, _depth + 1)
+            self.check_modifier_targets(smod, set(inst.members) - before, base, cls.file)
+            return
         for ext in cls.extends:
-            base = self.lib.lookup(ext.name, cls, ext.line, cls.file)
+            base = self.lib.lookup(ext.name, cls, ext.line, cls.file, extends_of=cls)
             if isinstance(base, str):
                 raise UnsupportedConstruct(f"extends {base}", cls.file, ext.line)
             emod = to_mod(ext.mod, Ctx(inst, cls))
+            before = set(inst.members)
             self.instantiate_into(inst, base, merge(mods, emod), is_top, _depth + 1)
+            # extends A(x = 1): x is an element of A (7.2)
+            self.check_modifier_targets(emod, set(inst.members) - before, base, cls.file)
         ctx = Ctx(inst, cls)
         for comp in cls.components:
             cmods = merge(mods.subs.get(comp.name) if mods else None, to_mod(comp.mod, ctx))
@@ -171,13 +256,25 @@ class Flattener:
             self.alg_sources.append((stmts, ctx, False))
         for stmts in cls.initial_algorithms:
             self.alg_sources.append((stmts, ctx, True))
-        if mods:
-            for k in mods.subs:
-                if k not in inst.members and k not in _ATTRS and cls is inst.cls:
-                    close = _close(k, inst.members)
-                    raise ModelError(f"modifier for unknown element '{k}' of {cls.full_name}"
-                                     + (f" (did you mean {close}?)" if close else ""),
-                                     cls.file, mods.subs[k].line or cls.line)
+        if cls is inst.cls:
+            self.check_modifier_targets(mods, set(inst.members), cls, cls.file)
+
+    def check_modifier_targets(self, mod, members, cls, file):
+        """Every element a modification of ``cls`` names must be one of its elements
+        ``members`` (7.2); a modification of a local class, ``A(B(x = 4))`` with B a class
+        of A, is valid Modelica not translated (it would otherwise be lost)."""
+        if mod is None:
+            return
+        for k, m in mod.subs.items():
+            if k in members or k in _ATTRS:
+                continue
+            if self.lib.member_class(cls, k) is not None:
+                raise UnsupportedConstruct(f"modification of the class {k} declared in "
+                                           f"{cls.full_name}", file, m.line or cls.line)
+            close = _close(k, members)
+            raise ModelError(f"modifier for unknown element '{k}' of {cls.full_name}"
+                             + (f" (did you mean {close}?)" if close else ""),
+                             file, m.line or cls.line)
 
     def collect_equation(self, eq, ctx, initial):
         if isinstance(eq, A.EqConnect):
@@ -190,21 +287,32 @@ class Flattener:
             self.eq_sources.append((eq, ctx, initial))
 
     def component(self, inst, cls, comp, cmods, is_top):
-        if comp.name in inst.members:
-            raise ModelError(f"duplicate element '{comp.name}'", cls.file, comp.line)
         path = f"{inst.path}.{comp.name}" if inst.path else comp.name
-        base, tmods, tprefixes, tdims = self.resolve_type(comp.type_name, cls, comp.line)
+        base, tmods, tprefixes, tdims = self.resolve_type(comp.type_name, cls, comp.line,
+                                                          inst)
+        decl = (comp, base, cmods, comp.name in cls.protected_names)
+        if comp.name in inst.members:
+            # 7.1: an element inherited twice (or inherited and declared) is kept once when
+            # the declarations are identical; otherwise the model is incorrect
+            if _same_declaration(self._declarations.get((id(inst), comp.name)), decl):
+                return
+            raise ModelError(f"duplicate element '{comp.name}' (two declarations that are not "
+                             "identical, section 7.1)", cls.file, comp.line)
+        self._declarations[(id(inst), comp.name)] = decl
         prefixes = comp.prefixes | tprefixes
-        dims_ast = tdims + comp.dims
+        dims_ast = comp.dims + tdims      # R3 b[1] with R3 = Real[3]: b is 1x3 (10.1)
         ctx = Ctx(inst, cls)
         dims = tuple(self.eval_int(d, ctx, cls.file, comp.line) for d in dims_ast)
         if isinstance(base, str):
             if base == "String":
                 raise UnsupportedConstruct("String variable", cls.file, comp.line)
             mods = merge(cmods, tmods)
+            # Integer and Boolean variables are discrete-time whatever their prefix (3.8.4):
+            # 'discrete Integer n = e' is solved from its equation like 'Integer n = e' (the
+            # analysis makes every variable assigned in a when-clause discrete)
             variability = ("constant" if "constant" in prefixes else
                            "parameter" if "parameter" in prefixes else
-                           "discrete" if "discrete" in prefixes else
+                           "discrete" if "discrete" in prefixes and base == "Real" else
                            "continuous")
             causality = ("input" if "input" in prefixes else
                          "output" if "output" in prefixes else "local")
@@ -228,7 +336,9 @@ class Flattener:
                                        comp.line, "declare the components one by one")
         child = Instance(comp.name, base, inst, path)
         inst.members[comp.name] = child
-        self.instantiate_into(child, base, cmods)
+        # the modifiers of short class definitions (class B = A(x = 3)) apply below the
+        # component's own (outer over inner, 7.2.4)
+        self.instantiate_into(child, base, merge(cmods, tmods))
         # inputs/outputs of a top-level connector component act like top-level vars
         if is_top and base.kind == "connector":
             for m in _walk_vars(child):
@@ -243,6 +353,40 @@ class Flattener:
 
     def param_value(self, expr, file, line):
         """Value of an expression of parameters, using their bindings (for sizes)."""
+        expr = self.substitute_params(expr, file, line)
+        if expr in (sp.true, sp.false):      # a Boolean parameter: 1 or 0, as stored
+            return float(expr == sp.true)
+        try:
+            return float(expr)
+        except TypeError:
+            raise ModelError(f"cannot evaluate '{expr}' when flattening", file, line)
+
+    def param_condition(self, expr, file, line):
+        """True/False of a Boolean expression of parameters and constants (an evaluable
+        condition, section 8.3.4): its parameters become structural."""
+        expr = self.substitute_params(expr, file, line)
+        if expr in (sp.true, sp.false):
+            return expr == sp.true
+        raise ModelError(f"cannot evaluate the condition '{expr}' when flattening", file, line)
+
+    def evaluable(self, expr):
+        """Whether ``expr`` depends only on parameters and constants with values known at
+        export (not on variables, time, events, or parameters computed by initial
+        equations)."""
+        expr = sp.sympify(expr)
+        if isinstance(expr, bool) or expr in (sp.true, sp.false):
+            return True
+        for s in expr.free_symbols:
+            if s not in self.fm.sym_info:
+                return False
+            v, _ = self.fm.sym_info[s]
+            if v.variability not in ("parameter", "constant") or _fixed_false(v):
+                return False
+        return not expr.atoms(sp.Indexed)
+
+    def substitute_params(self, expr, file, line):
+        """``expr`` with every parameter and constant replaced by its value (recursively);
+        those parameters become structural."""
         expr = sp.sympify(expr)
         for _ in range(50):
             syms = [s for s in expr.free_symbols if s in self.fm.sym_info]
@@ -253,18 +397,19 @@ class Flattener:
                 v, k = self.fm.sym_info[s]
                 if v.variability not in ("parameter", "constant"):
                     raise ModelError(f"array size depends on the variable {v.name}", file, line)
+                if _fixed_false(v):
+                    raise ModelError(f"parameter {v.name} (fixed = false) is computed at "
+                                     "initialization and cannot be used when the model is "
+                                     "exported", file, line)
                 self.fm.structural_params.add(v.name)
                 subs[s] = self.binding_value(v, k)
             expr = expr.subs(subs)
-        try:
-            return float(expr)
-        except TypeError:
-            raise ModelError(f"cannot evaluate '{expr}' when flattening", file, line)
+        return expr
 
     def binding_value(self, v, k):
         src = v.binding or v.attrs.get("start")
         if src is None:
-            return 0
+            return sp.false if v.type == "Boolean" else sp.Integer(0)
         val = Evaluator(self, quiet=True).value(*src)
         arr = np.asarray(val, dtype=object)
         return arr.reshape(-1)[k] if arr.ndim else arr.item()
@@ -365,6 +510,46 @@ class Flattener:
             else:
                 raise UnsupportedConstruct("hierarchical connector", ctx.cls.file, ref.line)
         return out
+
+
+def _same_ast(a, b):
+    """Structural equality of AST values, ignoring line numbers."""
+    if type(a) is not type(b):
+        return False
+    if isinstance(a, A.ClassDef):
+        return a is b
+    if isinstance(a, A.Node):
+        return all(_same_ast(getattr(a, f), getattr(b, f))
+                   for f in a.__dataclass_fields__ if f != "line")
+    if isinstance(a, (list, tuple)):
+        return len(a) == len(b) and all(_same_ast(x, y) for x, y in zip(a, b))
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(_same_ast(a[k], b[k]) for k in a)
+    return a == b
+
+
+def _same_mod(a, b):
+    if a is None or b is None:
+        return a is b
+    return (_same_ast(a.value[0] if a.value else None, b.value[0] if b.value else None)
+            and a.each == b.each and a.final == b.final and a.subs.keys() == b.subs.keys()
+            and all(_same_mod(a.subs[k], b.subs[k]) for k in a.subs))
+
+
+def _same_declaration(a, b):
+    """Two declarations of one name are identical: same type, prefixes, dimensions,
+    modifiers and protection (7.1)."""
+    if a is None or b is None:
+        return False
+    (ca, ta, ma, pa), (cb, tb, mb, pb) = a, b
+    return (ta is tb or (isinstance(ta, str) and ta == tb)) and pa == pb and \
+        _same_ast(ca.dims, cb.dims) and ca.prefixes == cb.prefixes and _same_mod(ma, mb) and \
+        _same_ast(ca.type_name, cb.type_name)
+
+
+def _fixed_false(v):
+    f = v.attrs.get("fixed")
+    return f is not None and isinstance(f[0], A.Bool) and not f[0].value
 
 
 def _walk_vars(inst):

@@ -130,6 +130,8 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
                 caus, var_, initial = "input", ("continuous" if v.type == "Real" and
                                                 s not in disc else "discrete"), None
                 start = values[vr]
+            elif v.causality == "independent":       # time, in a model without variables
+                caus, var_, initial = "independent", "continuous", None
             else:
                 caus = "output" if (v.causality == "output" and v.top_level) else "local"
                 var_ = "discrete" if (s in disc or v.type != "Real") else "continuous"

@@ -9,12 +9,35 @@ from __future__ import annotations
 from pathlib import Path
 
 from . import ast as A
-from .errors import ModelError, ModelicaSyntaxError
+from .errors import ModelError, ModelicaSyntaxError, UnsupportedConstruct
 from .parser import parse_file
 
 __all__ = ["Library", "BUILTIN_TYPES"]
 
 BUILTIN_TYPES = {"Real", "Integer", "Boolean", "String"}
+
+# functions and operators of the language (chapter 3, 10 and 16 of the specification): a
+# call of one that the exporter does not translate is refused as unsupported, not as unknown
+BUILTIN_FUNCTIONS = {
+    "abs", "sign", "sqrt", "div", "mod", "rem", "ceil", "floor", "integer", "sin", "cos",
+    "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp", "log", "log10",
+    "der", "delay", "cardinality", "homotopy", "semiLinear", "inStream", "actualStream",
+    "spatialDistribution", "getInstanceName", "initial", "terminal", "noEvent", "smooth",
+    "sample", "pre", "edge", "change", "reinit", "assert", "terminate", "ndims", "size",
+    "scalar", "vector", "matrix", "identity", "diagonal", "zeros", "ones", "fill",
+    "linspace", "min", "max", "sum", "product", "transpose", "outerProduct", "symmetric",
+    "cross", "skew", "cat", "array", "String", "Integer", "Clock", "previous", "hold",
+    "subSample", "superSample", "shiftSample", "backSample", "noClock", "interval",
+    "firstTick", "transition", "initialState", "activeState", "ticksInState",
+    "timeInState",
+}
+
+
+class UnsupportedName(UnsupportedConstruct, ModelError):
+    """A name that is no class of the loaded files but valid Modelica the exporter does not
+    translate (a built-in function, a function called through a component). It is reported
+    as an unsupported construct; code that only probes for a class sees a failed lookup
+    (a ModelError)."""
 
 
 class Library:
@@ -99,40 +122,78 @@ class Library:
             c = nxt
         return c
 
-    def member_class(self, cls, name, _seen=None):
-        """A class named ``name`` declared in ``cls`` or inherited by it."""
+    def member_class(self, cls, name, _seen=None, _notes=None):
+        """A class named ``name`` declared in ``cls`` or inherited by it.
+
+        The base classes of ``cls`` are looked up from ``cls`` itself, among its local
+        classes and then in the enclosing scopes (section 7.1; an extends-clause cannot
+        influence the lookup of another extends-clause of the same class). A base class
+        that cannot be found contributes nothing here (``_notes`` records it); the error is
+        reported where the class is instantiated."""
         if name in cls.classes:
             return cls.classes[name]
-        _seen = _seen or set()
+        _seen = _seen if _seen is not None else set()
         if id(cls) in _seen:
             return None
         _seen.add(id(cls))
         for ext in cls.extends:
-            base = self.lookup(ext.name, cls.parent, ext.line, cls.file)
-            if base is not None and not isinstance(base, str):
-                found = self.member_class(base, name, _seen)
+            try:
+                base = self.lookup(ext.name, cls, ext.line, cls.file, extends_of=cls)
+            except ModelError:
+                if _notes is not None:
+                    _notes.append(f"base class {ext.name.dotted} of {cls.full_name} not found")
+                continue
+            if not isinstance(base, str):
+                found = self.member_class(base, name, _seen, _notes)
                 if found is not None:
                     return found
         return None
 
-    def lookup(self, ref: A.Ref, scope, line=0, file=""):
-        """Resolve a class name seen in ``scope``: returns a ClassDef or a builtin type name."""
+    def lookup(self, ref: A.Ref, scope, line=0, file="", extends_of=None):
+        """Resolve a class name seen in ``scope``: returns a ClassDef or a builtin type name.
+
+        The first identifier is looked up in ``scope`` and then in its enclosing classes
+        (section 5.3.1), the others inside the class found (5.3.2). ``extends_of``: the
+        class whose extends-clause names ``ref``; its own base classes are not searched."""
         first = ref.parts[0][0]
         if len(ref.parts) == 1 and first in BUILTIN_TYPES:
             return first
+        line = line or ref.line
         c = self.root if ref.global_ else scope
-        found = None
+        found, notes, component = None, [], None
         while c is not None:
-            found = self.member_class(c, first)
+            if c is extends_of:
+                found = c.classes.get(first)
+            else:
+                found = self.member_class(c, first, _notes=notes)
             if found is not None:
                 break
-            c = c.parent
+            if component is None and any(comp.name == first for comp in c.components):
+                component = c
+            c = None if ref.global_ else c.parent
         if found is None:
-            raise ModelError(f"unknown class '{ref.dotted}'", file, line or ref.line)
+            if component is not None and len(ref.parts) > 1:
+                raise UnsupportedName(f"function called through a component "
+                                      f"('{ref.dotted}': '{first}' is a component of "
+                                      f"{component.full_name})", file, line,
+                                      "call the function by its class name")
+            if len(ref.parts) == 1 and first in BUILTIN_FUNCTIONS:
+                raise UnsupportedName(f"built-in {first}()", file, line)
+            where = scope.full_name if scope is not None and scope.full_name else \
+                "the loaded files"
+            msg = f"unknown class '{ref.dotted}': no class '{first}' in {where}"
+            if scope is not None and scope.parent is not None and not ref.global_:
+                msg += " or its enclosing classes"
+            if notes:
+                msg += f" ({'; '.join(dict.fromkeys(notes))})"
+            raise ModelError(msg, file, line)
         for part, _ in ref.parts[1:]:
-            nxt = self.member_class(found, part)
+            notes = []
+            nxt = self.member_class(found, part, _notes=notes)
             if nxt is None:
-                raise ModelError(f"unknown class '{ref.dotted}' (no '{part}' in "
-                                 f"{found.full_name})", file, line or ref.line)
+                msg = f"unknown class '{ref.dotted}': no class '{part}' in {found.full_name}"
+                if notes:
+                    msg += f" ({'; '.join(dict.fromkeys(notes))})"
+                raise ModelError(msg, file, line)
             found = nxt
         return found

@@ -179,7 +179,7 @@ class Parser:
             while self.at_kw("input", "output", "flow", "stream", "parameter",
                              "constant", "discrete"):
                 sp.add(self.advance().text)
-            cls.short_base = self.component_ref()
+            cls.short_base = self.type_specifier()
             cls.short_prefixes = sp
             if self.at("["):
                 cls.short_dims = self.array_subscripts()
@@ -253,7 +253,7 @@ class Parser:
             self.unsupported("replaceable")
         if self.at_kw("extends"):
             self.advance()
-            name = self.component_ref()
+            name = self.type_specifier()
             mod = self.class_modification() if self.at("(") else None
             if self.at_kw("annotation"):
                 self.annotation()
@@ -274,7 +274,7 @@ class Parser:
             prefixes.add(self.advance().text)
         if "stream" in prefixes:
             self.unsupported("stream connector")
-        type_name = self.component_ref()
+        type_name = self.type_specifier()
         type_dims = self.array_subscripts() if self.at("[") else []
         while True:
             cline = self.tok.line
@@ -284,7 +284,9 @@ class Parser:
             if self.at_kw("if"):
                 self.unsupported("conditional component", "use a parameter set to zero instead")
             desc, ann = self.comment()
-            comp = A.Component(type_name, name, type_dims + dims, mod, set(prefixes), desc,
+            # Real[3, 2] x[4, 5] has type Real[4, 5, 3, 2]: the component's own dimensions
+            # come first (section 10.1)
+            comp = A.Component(type_name, name, dims + type_dims, mod, set(prefixes), desc,
                                ann, type_dims=type_dims, line=cline)
             cls.components.append(comp)
             if protected:
@@ -340,8 +342,10 @@ class Parser:
         parts = []
         while self.tok.kind == "string":
             parts.append(_unescape(self.advance().text))
-            if not self.accept("+"):
+            # "a" + "b" is one string; "a" + String(x) is an expression (the '+' stays)
+            if not (self.at("+") and self.peek().kind == "string"):
                 break
+            self.advance()
         return "".join(parts)
 
     def annotation(self):
@@ -667,10 +671,16 @@ class Parser:
                 return self.function_call(ref)
             return ref
         if self.at("("):
+            # output-expression-list: ( [expression] { , [expression] } ); an empty place
+            # discards a function output, (a, , c) = f(x) (section 12.4.3)
             self.advance()
-            elems = [self.expression()]
-            while self.accept(","):
-                elems.append(self.expression())
+            elems = []
+            while True:
+                elems.append(None if self.at(",") or self.at(")") else self.expression())
+                if not self.accept(","):
+                    break
+            if len(elems) == 1 and elems[0] is None:
+                self.error("unexpected ')' in expression")
             self.expect(")")
             if len(elems) == 1:
                 return elems[0]
@@ -731,6 +741,17 @@ class Parser:
                     break
         self.expect(")")
         return A.Call(func, args, kwargs, line=line)
+
+    def type_specifier(self):
+        """``[.] name``: a class name, without subscripts (those of ``Real[2] x`` belong to
+        the declaration)."""
+        line = self.tok.line
+        glob = bool(self.accept("."))
+        parts = [(self.expect_ident(), [])]
+        while self.at(".") and self.peek().kind == "ident":
+            self.advance()
+            parts.append((self.expect_ident(), []))
+        return A.Ref(parts, glob, line=line)
 
     def component_ref(self):
         line = self.tok.line

@@ -1,0 +1,110 @@
+package Statements "Conformance models for chapter 11 (statements: for-loops) and ranges (10.4.2.1)"
+
+  model RealRange "11.2.2: for r in 1.0 : 1.5 : 5.5 loop -- r takes 1.0, 2.5, 4.0, 5.5"
+    Real s;
+    Real c;
+    Real v[4];
+    Integer k;
+  algorithm
+    s := 0;
+    c := 0;
+    k := 0;
+    v := zeros(4);
+    for r in 1.0:1.5:5.5 loop
+      s := s + r;
+      c := c + 1;
+      k := k + 1;
+      v[k] := r*(1 + time);
+    end for;
+  end RealRange;
+
+  model RealRangeChangingStop "the range of a for-statement need not be a parameter expression"
+    Real s;
+    Integer n;
+  algorithm
+    s := 0;
+    n := 0;
+    for r in 0.25:0.5:2 + time loop
+      s := s + r;
+      n := n + 1;
+    end for;
+  end RealRangeChangingStop;
+
+  model IntegerRanges
+    Integer m;
+    Integer e;
+    Integer k;
+    Integer n;
+  algorithm
+    m := 0;
+    for i in 10:-3:1 loop // 10, 7, 4, 1
+      m := m + i;
+    end for;
+    e := 0;
+    for i in 5:1 loop // empty
+      e := e + 1;
+    end for;
+    n := 3;
+    k := 0;
+    for i in 1:n loop // the range is evaluated once, before the loop
+      n := n + 1;
+      k := k + 1;
+    end for;
+  end IntegerRanges;
+
+  model VectorRanges "11.2.2: for i in {1, 3, 6, 7} loop -- i takes 1, 3, 6, 7"
+    Real s;
+    Real w;
+  algorithm
+    s := 0;
+    for i in {1, 3, 6, 7} loop
+      s := s + i;
+    end for;
+    w := 0;
+    for x in {0.5, 1.5} loop
+      w := w + x*time;
+    end for;
+  end VectorRanges;
+
+  function realSum "the sum of a, a + 0.5, ... up to b"
+    input Real a;
+    input Real b;
+    output Real y;
+  algorithm
+    y := 0;
+    for r in a:0.5:b loop
+      y := y + r;
+    end for;
+  end realSum;
+
+  model FunctionRealRange
+    Real y1 = realSum(1, 3);
+    Real y2 = realSum(0.25, 2 + time);
+  end FunctionRealRange;
+
+  model ChangingStep "a step known only at run time is not translated"
+    Real s;
+    Real d = 1 + time;
+  algorithm
+    s := 0;
+    for r in 0:d:3 loop // changing step
+      s := s + r;
+    end for;
+  end ChangingStep;
+
+  // ----------------------------------------- 10.4.2.1 ranges in equations
+  model RangeValues
+    Real w[4] = 1.0:1.5:5.5 "Real: 1.0, 2.5, 4.0, 5.5";
+    Real u[3] = {r*time for r in 0.5:0.5:1.5};
+    Integer iv[4] = 10:-3:1;
+    Real e[0] = 3.0:1.0:2.0 "empty";
+  end RangeValues;
+
+  model RealRangeSubscript "10.5: subscripts are Integer; 1.0:3.0 is a Real vector"
+    Real x[3];
+  equation
+    for r in 1.0:3.0 loop
+      x[r] = r; // Real subscript
+    end for;
+  end RealRangeSubscript;
+end Statements;
