@@ -158,6 +158,7 @@ class Component(Node):
 class Extends(Node):
     name: Ref
     mod: Optional[Modification]
+    protected: bool = False     # under a 'protected' heading: inherited elements are protected
 
 
 @dataclass

@@ -16,6 +16,7 @@ import numpy as np
 import sympy as sp
 
 from . import ast as A
+from . import semantics
 from .errors import ModelError, UnsupportedConstruct
 from .evaluator import Evaluator
 from .flatmodel import (INITIAL, PRE_BASE, R_BASE, TIME, Block, Equation, FlatModel,  # noqa: F401
@@ -47,7 +48,10 @@ def merge(outer: Optional[Mod], inner: Optional[Mod]) -> Optional[Mod]:
     if inner is None:
         return outer
     if inner.final and outer.value is not None:
-        raise ModelError("final element modified", line=outer.line)
+        ctx = outer.value[1]
+        raise ModelError("final element modified (MLS 7.2.6 Final Element Modification "
+                         "Prevention)", ctx.cls.file if ctx is not None and ctx.cls else None,
+                         outer.line)
     out = Mod(outer.value if outer.value is not None else inner.value, dict(inner.subs),
               outer.each or inner.each, outer.final or inner.final, outer.line or inner.line)
     for k, m in outer.subs.items():
@@ -67,7 +71,22 @@ def to_mod(m: Optional[A.Modification], ctx) -> Optional[Mod]:
         for name in reversed(arg.name[1:]):
             sub = Mod(subs={name: sub}, line=arg.line)
         key = arg.name[0]
-        out.subs[key] = merge(sub, out.subs.get(key))
+        out.subs[key] = _single(out.subs[key], sub, key, ctx) if key in out.subs else sub
+    return out
+
+
+def _single(a: Mod, b: Mod, name, ctx) -> Mod:
+    """Two arguments of one modification that start with the same name, merged: they shall
+    not modify the same element or attribute (7.2.4), e.g. ``a(x = 1, x = 2)`` or
+    ``a(b.c = 1, b(c = 2))``."""
+    if a.value is not None and b.value is not None:
+        raise ModelError(f"'{name}' is modified twice in one modification (MLS 7.2.4 Single "
+                         "Modification)", ctx.cls.file if ctx is not None and ctx.cls else None,
+                         b.line or a.line)
+    out = Mod(a.value if a.value is not None else b.value, dict(a.subs), a.each or b.each,
+              a.final or b.final, a.line or b.line)
+    for k, m in b.subs.items():
+        out.subs[k] = _single(out.subs[k], m, f"{name}.{k}", ctx) if k in out.subs else m
     return out
 
 
@@ -95,6 +114,7 @@ class Flattener:
         top = Instance("", self.cls, None, "")
         self.top = top
         self.instantiate_into(top, self.cls, None, is_top=True)
+        semantics.check(self)
         self.fm.experiment = self.experiment_annotation(self.cls)
         ev = Evaluator(self)
         self.evaluator = ev
@@ -303,6 +323,7 @@ class Flattener:
         dims_ast = comp.dims + tdims      # R3 b[1] with R3 = Real[3]: b is 1x3 (10.1)
         ctx = Ctx(inst, cls)
         dims = tuple(self.eval_int(d, ctx, cls.file, comp.line) for d in dims_ast)
+        semantics.check_dims(dims, cls.file, comp.line)
         if isinstance(base, str):
             if base == "String":
                 raise UnsupportedConstruct("String variable", cls.file, comp.line)

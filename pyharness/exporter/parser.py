@@ -12,7 +12,7 @@ import re
 from pathlib import Path
 
 from . import ast as A
-from .errors import ModelicaSyntaxError, UnsupportedConstruct
+from .errors import ModelError, ModelicaSyntaxError, UnsupportedConstruct
 
 __all__ = ["parse_file", "parse_string"]
 
@@ -164,12 +164,13 @@ class Parser:
                           "package", "function"):
             self.error(f"expected a class definition but found '{self.tok.text}'")
         kind = self.advance().text
-        if kind == "record":
-            self.unsupported("record", "use parameters or arrays instead")
+        record_line = self.tok.line
         if self.at_kw("extends"):
             self.unsupported("'class extends'")
         name = self.expect_ident()
         cls = A.ClassDef(name=name, kind=kind, prefixes=prefixes, file=self.file, line=line)
+        if kind == "record" and self.at("="):
+            self.unsupported("record", "use parameters or arrays instead")
         if self.accept("="):
             if self.at_kw("enumeration"):
                 self.unsupported("enumeration type", "use Integer parameters")
@@ -193,7 +194,32 @@ class Parser:
         end_name = self.expect_ident()
         if end_name != name:
             self.error(f"class '{name}' is closed by 'end {end_name}'")
+        if kind == "record":
+            self.record_restrictions(cls, record_line)
         return cls
+
+    def record_restrictions(self, cls, line):
+        """Records are not translated; one that breaks the rules of a record (4.7) is refused
+        as an error before that."""
+        why = "(MLS 4.7 Specialized Classes)"
+        sections = cls.equations + cls.initial_equations + [
+            s for part in (cls.algorithms, cls.initial_algorithms) for stmts in part for s in stmts]
+        if sections or cls.algorithms or cls.initial_algorithms:
+            raise ModelError(f"record {cls.name} has an equation or algorithm section: a record "
+                             f"may only have public declarations {why}", self.file,
+                             sections[0].line if sections else cls.line)
+        if cls.protected_names:
+            comp = next((c for c in cls.components if c.name in cls.protected_names), None)
+            raise ModelError(f"record {cls.name} has a protected section: a record may only "
+                             f"have public declarations {why}", self.file,
+                             comp.line if comp else cls.line)
+        for comp in cls.components:
+            bad = sorted(comp.prefixes & {"input", "output", "flow", "stream"})
+            if bad:
+                raise ModelError(f"record {cls.name}: the element {comp.name} has the prefix "
+                                 f"'{bad[0]}', which record elements shall not have {why}",
+                                 self.file, comp.line)
+        raise UnsupportedConstruct("record", self.file, line, "use parameters or arrays instead")
 
     def composition(self, cls):
         protected = False
@@ -257,14 +283,19 @@ class Parser:
             mod = self.class_modification() if self.at("(") else None
             if self.at_kw("annotation"):
                 self.annotation()
-            cls.extends.append(A.Extends(name, mod, line=line))
+            cls.extends.append(A.Extends(name, mod, protected=protected, line=line))
             return
         if self.at_kw("class", "model", "record", "block", "connector", "type", "package",
                       "function", "encapsulated", "partial", "expandable", "pure",
                       "impure", "operator"):
             sub = self.class_definition()
             sub.parent = cls
+            if sub.name in cls.classes:
+                raise ModelError(f"class {sub.name} is declared twice in {cls.name} (MLS 4.2 "
+                                 "Double Declaration not Allowed)", self.file, sub.line)
             cls.classes[sub.name] = sub
+            if protected:
+                cls.protected_names.add(sub.name)
             return
         prefixes = set()
         if final:
