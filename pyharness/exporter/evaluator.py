@@ -926,7 +926,7 @@ class Evaluator:
                                        comp, fctx)
             prefixes = comp.prefixes | tpref
             role = "in" if "input" in prefixes else "out" if "output" in prefixes else "local"
-            dims_ast = tdims + comp.dims
+            dims_ast = comp.dims + tdims        # C[n] x[m] is x[m, n] (section 10.1)
             entry = [comp.name, dims_ast, comp]
             (ins if role == "in" else outs if role == "out" else locs).append(entry)
         if len(arg_shapes) > len(ins):
@@ -1844,6 +1844,10 @@ class Evaluator:
                                    st, ctx)
                 fcls = self.lib.lookup(st.value.func, ctx.cls, st.line, ctx.cls.file)
                 outs = self.call_function(fcls, st.value, ctx)
+                if len(st.target.elements) > len(outs):
+                    raise self.err(f"{len(st.target.elements)} receivers for the "
+                                   f"{len(outs)} outputs of {fcls.full_name} (section 12.4.3)",
+                                   st, ctx)
                 for el, val in zip(st.target.elements, outs):
                     if el is not None:
                         self.assign_values(self.lvalue(el, ctx), val, st, ctx)

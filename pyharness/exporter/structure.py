@@ -91,6 +91,13 @@ def classify(fm: FlatModel):
         if v.variability == "continuous":
             v.variability = "discrete"
     for v in fm.vars:
+        # a variable declared discrete that no when-clause assigns is given by an ordinary
+        # equation: solved like any unknown (it can only change at events)
+        if (v.variability == "discrete" and not v.hidden and
+                not any(s in discrete for s in v.symbols.reshape(-1))):
+            v.variability = "continuous"
+            discrete.update(v.symbols.reshape(-1))
+    for v in fm.vars:
         if v.variability == "discrete" or (v.type != "Real" and
                                            v.variability not in ("parameter", "constant")):
             discrete.update(v.symbols.reshape(-1))
@@ -448,7 +455,8 @@ class Analyser:
             for e in eqs:
                 r = e.residual
                 u = [x for x in r.free_symbols if x in unk]
-                if len(u) != 2 or any(x in self.protected for x in u):
+                if (len(u) != 2 or any(x in self.protected for x in u)
+                        or any(fm.sym_info[x][0].type != "Real" for x in u)):
                     kept.append(e)
                     continue
                 x, y = sorted(u, key=lambda q: q.name)

@@ -156,10 +156,6 @@ def test_integer_and_boolean_arrays_with_bindings(cfmu, fmi_type):
     assert mv["p[3,2]"].causality == "parameter" and int(mv["p[3,2]"].start) == 6
 
 
-@pytest.mark.xfail(strict=True, reason="structure.py eliminate_scaled_pairs treats 'y = x' "
-                   "between Integer unknowns as a Real pair a*x + b*y = 0, rewrites x's "
-                   "binding to 'y = 6' without its explicit form, and solve_step then refuses "
-                   "the Integer y; restricting the pair elimination to Real unknowns fixes it")
 @BOTH
 def test_integer_computed_from_an_integer_array(cfmu, fmi_type):
     r = run(cfmu, "IntegerArrayUse", ["y"], fmi_type)

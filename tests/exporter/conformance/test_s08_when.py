@@ -181,3 +181,11 @@ def test_if_expression_evaluates_only_the_branch_taken(cfmu, fmi_type):
                  fmi_type=fmi_type)
     np.testing.assert_allclose(r["y"], 2 * r["time"], atol=1e-12)
     np.testing.assert_allclose(r["z"], r["time"], atol=1e-12)
+
+
+@BOTH
+def test_discrete_real_given_by_an_equation(cfmu, fmi_type):
+    r = simulate(cfmu(MO, "WhenEvents.DiscreteByEquation"), ["n", "twice"], stop=1.0,
+                 dt=0.05, fmi_type=fmi_type)
+    for k in range(4):
+        assert at(r, 0.25 * k + 0.1, "twice") == 2 * (k + 1)

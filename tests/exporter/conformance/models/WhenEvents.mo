@@ -220,4 +220,14 @@ package WhenEvents "Section 8.3.5 and 8.5 of the Modelica Language Specification
     Real z = if time > 2 then mustNotRun(time) else time;
     annotation(experiment(StopTime = 1));
   end IfExpressionBranch;
+  model DiscreteByEquation "a variable declared discrete that no when-clause assigns is given by
+    its equation and changes only at events (section 4.4.2.2)"
+    Integer n(start = 0);
+    discrete Real twice = 2*n;
+  equation
+    when sample(0, 0.25) then
+      n = pre(n) + 1;
+    end when;
+    annotation(experiment(StopTime = 1));
+  end DiscreteByEquation;
 end WhenEvents;
