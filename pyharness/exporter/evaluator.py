@@ -367,14 +367,45 @@ class Evaluator:
                     raise ValueError("division by an array")
                 return elementwise(lambda x: x / b, a) if is_arr(a) else a / b
             if op == "^":
+                if is_arr(a) and not is_arr(b):
+                    return self.matrix_power(a, b, e, ctx)
                 if is_arr(a) or is_arr(b):
-                    raise ValueError("'^' of an array (matrix power is not supported)")
+                    raise ValueError("'^' of an array needs a square matrix and an Integer "
+                                     "exponent (section 10.6.8); use '.^' elementwise")
                 if a == 0 and b == 0:
                     return sp.Integer(1)
                 return a ** b
         except ValueError as exc:
             raise self.err(str(exc), e, ctx)
         raise self.unsupported(f"operator {op}", e, ctx)
+
+    def matrix_power(self, a, k, node, ctx):
+        """A^k of a square matrix for an Integer k >= 0 known at export (section 10.6.8)."""
+        if a.ndim != 2 or a.shape[0] != a.shape[1]:
+            raise self.err(f"'^' of a non-square array of size {a.shape} (section 10.6.8)",
+                           node, ctx)
+        k = sp.sympify(k)
+        if not k.is_Integer:
+            try:
+                kv = self.const_number(k, node, ctx)
+            except ModelError:
+                raise self.unsupported("matrix power with an exponent known only at run "
+                                       "time", node, ctx)
+            if kv != int(kv):
+                raise self.err("the exponent of a matrix power must be an Integer "
+                               "(section 10.6.8)", node, ctx)
+            k = int(kv)
+        k = int(k)
+        if k < 0:
+            raise self.err("the exponent of a matrix power must be >= 0 (section 10.6.8)",
+                           node, ctx)
+        n = a.shape[0]
+        out = np.full((n, n), sp.Integer(0), dtype=object)
+        for i in range(n):
+            out[i, i] = sp.Integer(1)
+        for _ in range(k):
+            out = np.dot(out, a)
+        return out
 
     def relation(self, op, a, b, node, ctx):
         if is_arr(a) or is_arr(b):

@@ -414,9 +414,6 @@ def test_size_mismatch_is_an_error(tmp_path):
     refused(tmp_path, "SizeMismatch", "// sizes differ", ModelError, "differ")
 
 
-@pytest.mark.xfail(strict=True, reason="_v_BinOp reports the matrix power A^3 (10.6.8, valid "
-                   "Modelica) as a ModelError instead of translating it or refusing it as "
-                   "an unsupported construct")
 def test_matrix_power_translated_or_refused(tmp_path):
     try:
         export(MO, "Arrays.MatrixPower", tmp_path)
