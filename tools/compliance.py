@@ -399,12 +399,15 @@ def _where(exc):
 
 def _build_child(conn, mo, cls, out, log_path, memory_mb):
     _child_setup(log_path, memory_mb)
-    from pyharness.exporter import ExportError, build_fmu
+    from pyharness.exporter import ExportError, UnsupportedConstruct, build_fmu
     try:
         p = build_fmu(mo, cls, out)
         res = {"ok": True, "fmu": str(p)}
     except ExportError as e:
-        res = {"ok": False, "export_error": True, "error_class": type(e).__name__,
+        # a subclass of UnsupportedConstruct is a clean refusal too
+        res = {"ok": False, "export_error": True,
+               "error_class": ("UnsupportedConstruct" if isinstance(e, UnsupportedConstruct)
+                               else type(e).__name__),
                "message": _export_message(e), "where": _where(e)}
     except BaseException as e:      # an internal error of the exporter
         res = {"ok": False, "export_error": False, "error_class": type(e).__name__,

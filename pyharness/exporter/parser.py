@@ -822,7 +822,7 @@ def parse_file(path) -> A.StoredDefinition:
     """Parse one ``.mo`` file."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")    # a byte order mark is allowed
     except OSError as exc:
         raise ModelicaSyntaxError(f"cannot read file: {exc.strerror}", str(path)) from exc
     return parse_string(text, str(path))

@@ -202,3 +202,13 @@ def test_independent_time_is_read_by_get_real(cfmu):
         assert f.getReal([vr]) == [pytest.approx(0.75)]
         f.terminate()
         f.freeInstance()
+
+
+def test_file_with_a_byte_order_mark(tmp_path):
+    """Section 13.4: files are UTF-8; a leading byte order mark is not part of the text."""
+    from pyharness.exporter import build_fmu
+    mo = tmp_path / "Bom.mo"
+    mo.write_bytes("\ufeffmodel Bom\n  Real x = 2*time;\nend Bom;\n".encode("utf-8"))
+    path = build_fmu(mo, "Bom", tmp_path / "out")
+    r = simulate(str(path), ["x"], stop=1.0, dt=0.5)
+    np.testing.assert_allclose(r["x"], 2 * r["time"], atol=1e-12)
