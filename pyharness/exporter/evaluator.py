@@ -120,6 +120,7 @@ class Evaluator:
         self.cur_func = None
         self.guard = None           # when_eq mode: the firing condition of the branch
         self.guards = []            # conditions of the if-branches being evaluated
+        self.loop_depth = 0         # for/while statements around the current statement
 
     # ================================================================ errors
     def err(self, msg, node, ctx):
@@ -417,7 +418,9 @@ class Evaluator:
         direct = fn(a, b)
         if direct in (sp.true, sp.false) or self.quiet:
             return direct
-        iter_syms = {s for s in direct.free_symbols if s.name.startswith("i_")}
+        # loop variables and run-time subscripts exist only inside the algorithm's C code
+        iter_syms = {s for s in direct.free_symbols if s.name.startswith(("i_", "_sub"))}
+        iter_syms |= {i for i in direct.atoms(sp.Indexed) if not i.indices[0].is_number}
         if self.no_event or self.mode in ("func", "when", "when_eq") or iter_syms:
             return direct
         # parameters only: no event needed
@@ -1112,6 +1115,13 @@ class Evaluator:
         return LocalVar(name, dims, elems, Storage(base, 0, dims))
 
     def compile_function(self, fd, fcls, ins, outs, locs, env):
+        saved_depth, self.loop_depth = self.loop_depth, 0
+        try:
+            return self._compile_function(fd, fcls, ins, outs, locs, env)
+        finally:
+            self.loop_depth = saved_depth
+
+    def _compile_function(self, fd, fcls, ins, outs, locs, env):
         saved = (self.mode, self.code, self.indent, self.reads, self.writes, self.no_event)
         self.mode, self.code, self.indent, self.reads, self.writes = "func", [], 1, None, None
         ctx = Ctx(None, fcls, dict(env))
@@ -1910,11 +1920,17 @@ class Evaluator:
             self.track_read(cond)
             self.emit(f"while ({self.printer.c(cond)}) {{")
             self.indent += 1
-            for s in st.body:
-                self.statement(s, ctx)
+            self.loop_depth += 1
+            try:
+                for s in st.body:
+                    self.statement(s, ctx)
+            finally:
+                self.loop_depth -= 1
             self.indent -= 1
             self.emit("}")
         elif isinstance(st, A.Break):
+            if not self.loop_depth:
+                raise self.err("break outside a for- or while-loop (section 11.2.4)", st, ctx)
             self.emit("break;")
         elif isinstance(st, A.Return):
             if self.mode != "func":
@@ -1940,6 +1956,13 @@ class Evaluator:
             raise self.unsupported(type(st).__name__, st, ctx)
 
     def for_statement(self, st, ctx, k):
+        self.loop_depth += 1
+        try:
+            return self._for_statement(st, ctx, k)
+        finally:
+            self.loop_depth -= 1
+
+    def _for_statement(self, st, ctx, k):
         """A C loop (section 11.2.2). The range is evaluated once, before the loop: j:d:k
         of Integer j, d, k loops over ints; a Real range over the Real values j + i*d,
         i = 0..floor((k-j)/d); a vector whose elements are known at export over a table
