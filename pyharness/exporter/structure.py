@@ -530,8 +530,15 @@ class Analyser:
             _augment(i, self.adj, match_v, set(), set(), self.active)
         matched_eqs = set(match_v.values())
         if n_eq < n_unknown:
-            free = sorted(s.name for s in self.vars if self.active(s) and s not in match_v)
-            detail = "no equation determines " + ", ".join(free[:10]) + \
+            free = sorted((s for s in self.vars if self.active(s) and s not in match_v),
+                          key=lambda s: s.name)
+
+            def declared(s):        # where the undetermined variable is declared
+                v = self.fm.sym_info[s][0] if s in self.fm.sym_info else None
+                if v is None or not v.line:
+                    return s.name
+                return f"{s.name} (declared at {v.file.rsplit('/', 1)[-1]}:{v.line})"
+            detail = "no equation determines " + ", ".join(declared(s) for s in free[:10]) + \
                 (" ..." if len(free) > 10 else "")
         else:
             extra = [self.eqs[i] for i in nodes if not isinstance(i, tuple)

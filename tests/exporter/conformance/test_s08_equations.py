@@ -213,8 +213,6 @@ def test_too_few_equations(tmp_path):
     assert "missing equations" in msg and "y" in msg, msg
 
 
-@pytest.mark.xfail(strict=True, reason="structure.py: the 'missing equations' error names the "
-                   "undetermined variable y but not the file:line of its declaration")
 def test_too_few_equations_names_the_declaration(tmp_path):
     with pytest.raises(ModelError) as exc:
         export(MO, "Equations.TooFewEquations", tmp_path)
