@@ -87,6 +87,31 @@ def simulate(path, names, stop=1.0, dt=0.01, fmi_type="ModelExchange", **kw):
     return {n: np.asarray(r[n], dtype=float) for n in r.dtype.names}
 
 
+def line_in(mo, text):
+    """The line of models/<mo> that contains `text`, which must occur once (refusals name it)."""
+    lines = (MODELS / mo).read_text().splitlines()
+    hits = [k for k, line in enumerate(lines, 1) if text in line]
+    assert len(hits) == 1, (text, hits)
+    return hits[0]
+
+
+def assert_refused(tmp_path, mo, cls, marker, kind, what=None, sep=":"):
+    """Exporting `cls` raises `kind` naming models/<mo> at the line holding `marker` as
+    `<mo>:<line><sep>` (and `what`, if given); returns the message."""
+    with pytest.raises(kind) as exc:
+        export(mo, cls, tmp_path)
+    msg = str(exc.value)
+    assert f"{mo}:{line_in(mo, marker)}{sep}" in msg, msg
+    if what is not None:
+        assert what in msg, msg
+    return msg
+
+
+def vals(r, t, name, n):
+    """The elements name[1..n] at time t, as an array."""
+    return np.array([at(r, t, f"{name}[{i}]") for i in range(1, n + 1)])
+
+
 def at(res, t, name):
     """Value of `name` at the last output row with time == t (after any event there)."""
     idx = np.where(np.isclose(res["time"], t, rtol=0, atol=1e-9))[0]

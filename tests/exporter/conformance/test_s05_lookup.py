@@ -5,7 +5,7 @@ a lookup that fails names what is missing; valid Modelica that is not translated
 as an unsupported construct. References: closed forms and the rules' text."""
 import pytest
 
-from conformance_helpers import BOTH, MODELS, at, export, simulate
+from conformance_helpers import BOTH, assert_refused, at, line_in, simulate
 from pyharness.exporter.errors import ModelError, UnsupportedConstruct
 
 MO = "Lookup.mo"
@@ -13,18 +13,11 @@ T = [0.0, 0.5, 1.0]
 
 
 def line_of(text):
-    lines = (MODELS / MO).read_text().splitlines()
-    hits = [k for k, line in enumerate(lines, 1) if text in line]
-    assert len(hits) == 1, (text, hits)
-    return hits[0]
+    return line_in(MO, text)
 
 
 def refused(tmp_path, cls, marker, kind):
-    with pytest.raises(kind) as exc:
-        export(MO, f"Lookup.{cls}", tmp_path)
-    msg = str(exc.value)
-    assert f"{MO}:{line_of(marker)}:" in msg, msg
-    return msg
+    return assert_refused(tmp_path, MO, f"Lookup.{cls}", marker, kind)
 
 
 @BOTH

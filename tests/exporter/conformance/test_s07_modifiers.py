@@ -6,17 +6,14 @@ modifier over the short class it extends; 7.2.6 final; the 7.2.4 example of clas
 from base classes. References: the values the rules select, y = x*time."""
 import pytest
 
-from conformance_helpers import BOTH, MODELS, at, export, simulate
+from conformance_helpers import BOTH, at, export, line_in, simulate
 from pyharness.exporter.errors import ModelError, UnsupportedConstruct
 
 MO = "Modifiers.mo"
 
 
 def line_of(text):
-    lines = (MODELS / MO).read_text().splitlines()
-    hits = [k for k, line in enumerate(lines, 1) if text in line]
-    assert len(hits) == 1, (text, hits)
-    return hits[0]
+    return line_in(MO, text)
 
 
 EXPECTED = {"b1": 3, "c1": 5, "b2": 7, "c2": 9, "d": 3, "e": 4, "h1.a": 2, "h2.a": 8}

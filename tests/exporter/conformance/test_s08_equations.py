@@ -6,7 +6,7 @@ balanced models. References: closed forms written by hand, NumPy (linalg.solve, 
 import numpy as np
 import pytest
 
-from conformance_helpers import BOTH, MODELS, at, export, simulate
+from conformance_helpers import BOTH, MODELS, assert_refused, at, export, line_in, simulate, vals
 from pyharness.exporter.errors import ModelError, UnsupportedConstruct
 
 MO = "Equations.mo"
@@ -14,10 +14,7 @@ T = [0.0, 0.25, 0.5, 0.75, 1.0]
 
 
 def line_of(text, mo=MO):
-    lines = (MODELS / mo).read_text().splitlines()
-    hits = [k for k, line in enumerate(lines, 1) if text in line]
-    assert len(hits) == 1, (text, hits)
-    return hits[0]
+    return line_in(mo, text)
 
 
 def run(cfmu, cls, names, fmi_type, stop=1.0, dt=0.25, **kw):
@@ -25,18 +22,11 @@ def run(cfmu, cls, names, fmi_type, stop=1.0, dt=0.25, **kw):
                     **kw)
 
 
-def vals(r, t, name, n):
-    return np.array([at(r, t, f"{name}[{i}]") for i in range(1, n + 1)])
-
 
 def refused(tmp_path, cls, marker, kind=UnsupportedConstruct, what="unsupported construct",
             mo=MO):
-    with pytest.raises(kind) as exc:
-        export(mo, f"Equations.{cls}" if mo == MO else cls, tmp_path)
-    msg = str(exc.value)
-    assert f"{mo}:{line_of(marker, mo)}" in msg, msg
-    assert what in msg, msg
-    return msg
+    return assert_refused(tmp_path, mo, f"Equations.{cls}" if mo == MO else cls, marker, kind,
+                          what, sep="")
 
 
 # --------------------------------------------------- 8.3.1 simple equality equations

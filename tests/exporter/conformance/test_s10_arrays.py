@@ -6,7 +6,7 @@ and closed forms written by hand."""
 import numpy as np
 import pytest
 
-from conformance_helpers import BOTH, MODELS, at, export, simulate
+from conformance_helpers import BOTH, MODELS, assert_refused, at, export, line_in, simulate, vals
 from pyharness.exporter.errors import ModelError, UnsupportedConstruct
 
 MO = "Arrays.mo"
@@ -14,20 +14,13 @@ T = [0.0, 0.25, 0.5, 0.75, 1.0]
 
 
 def line_of(text, mo=MO):
-    """The line of models/<mo> that contains `text` (refusals must name it)."""
-    lines = (MODELS / mo).read_text().splitlines()
-    hits = [k for k, line in enumerate(lines, 1) if text in line]
-    assert len(hits) == 1, (text, hits)
-    return hits[0]
+    return line_in(mo, text)
 
 
 def run(cfmu, cls, names, fmi_type, stop=1.0, dt=0.25, **kw):
     return simulate(cfmu(MO, f"Arrays.{cls}"), names, stop=stop, dt=dt, fmi_type=fmi_type,
                     **kw)
 
-
-def vals(r, t, name, n):
-    return np.array([at(r, t, f"{name}[{i}]") for i in range(1, n + 1)])
 
 
 def mat(r, t, name, n, m):
@@ -36,12 +29,7 @@ def mat(r, t, name, n, m):
 
 
 def refused(tmp_path, cls, marker, kind=UnsupportedConstruct, what="unsupported construct"):
-    with pytest.raises(kind) as exc:
-        export(MO, f"Arrays.{cls}", tmp_path)
-    msg = str(exc.value)
-    assert f"{MO}:{line_of(marker)}:" in msg, msg
-    assert what in msg, msg
-    return msg
+    return assert_refused(tmp_path, MO, f"Arrays.{cls}", marker, kind, what)
 
 
 # ------------------------------------------------- 10.5: subscripts from parameters

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from conformance_helpers import BOTH, MODELS, at, export, simulate
+from conformance_helpers import BOTH, at, export, line_in, simulate
 from pyharness.exporter.errors import ModelError, UnsupportedConstruct
 
 MO = "Statements.mo"
@@ -17,10 +17,7 @@ T = [0.0, 0.25, 0.5, 0.75, 1.0]
 
 
 def line_of(text):
-    lines = (MODELS / MO).read_text().splitlines()
-    hits = [k for k, line in enumerate(lines, 1) if text in line]
-    assert len(hits) == 1, (text, hits)
-    return hits[0]
+    return line_in(MO, text)
 
 
 def run(cfmu, cls, names, fmi_type):

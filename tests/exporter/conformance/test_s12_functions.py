@@ -10,7 +10,7 @@ from math import factorial
 import numpy as np
 import pytest
 
-from conformance_helpers import BOTH, MODELS, at, export, simulate
+from conformance_helpers import BOTH, assert_refused, at, line_in, simulate
 from pyharness.exporter.errors import ModelError, UnsupportedConstruct
 
 MO = "Functions.mo"
@@ -18,11 +18,7 @@ T = [0.0, 0.25, 0.5, 0.75, 1.0]
 
 
 def line_of(text, mo=MO):
-    """The line of models/<mo> that contains `text` (refusals must name it)."""
-    lines = (MODELS / mo).read_text().splitlines()
-    hits = [k for k, line in enumerate(lines, 1) if text in line]
-    assert len(hits) == 1, (text, hits)
-    return hits[0]
+    return line_in(mo, text)
 
 
 def run(cfmu, cls, names, fmi_type, stop=1.0, dt=0.25, **kw):
@@ -31,12 +27,7 @@ def run(cfmu, cls, names, fmi_type, stop=1.0, dt=0.25, **kw):
 
 
 def refused(tmp_path, cls, marker, kind=UnsupportedConstruct, what="unsupported construct"):
-    with pytest.raises(kind) as exc:
-        export(MO, f"Functions.{cls}", tmp_path)
-    msg = str(exc.value)
-    assert f"{MO}:{line_of(marker)}:" in msg, msg
-    assert what in msg, msg
-    return msg
+    return assert_refused(tmp_path, MO, f"Functions.{cls}", marker, kind, what)
 
 
 # ------------------------------------------------ 12.2: sizes given by Integer inputs

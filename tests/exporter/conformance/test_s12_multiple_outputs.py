@@ -5,7 +5,7 @@ function_name(...)'; 'a function with n results needs m <= n receiving variables
 holds component references. Reference: three(u) = (u, 2u, 3u)."""
 import pytest
 
-from conformance_helpers import BOTH, MODELS, at, export, simulate
+from conformance_helpers import BOTH, at, export, line_in, simulate
 from pyharness.exporter.errors import ModelError
 
 MO = "MultipleOutputs.mo"
@@ -13,10 +13,7 @@ T = [0.0, 0.5, 1.0]
 
 
 def line_of(text):
-    lines = (MODELS / MO).read_text().splitlines()
-    hits = [k for k, line in enumerate(lines, 1) if text in line]
-    assert len(hits) == 1, (text, hits)
-    return hits[0]
+    return line_in(MO, text)
 
 
 @BOTH
