@@ -588,53 +588,63 @@ def _parameter_values(cfg, sets):
 
 # ------------------------------------------------------------------ master
 
-def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, write=False,
-              fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None):
-    """Run a co-simulation with a fixed communication step.
+@dataclass
+class RunPlan:
+    """A checked co-simulation run: what every engine needs before instantiating an FMU.
+
+    Attributes
+    ----------
+    step, stop_time : float
+        Communication step and end time [s] (the configuration's or the overrides).
+    method : str
+    record_every : int
+        Record every this many steps (``output_interval / step``).
+    n_steps : int
+        Whole steps of ``step``; ``n_total`` adds a last shorter one to reach ``stop_time``.
+    n_total : int
+    infos : dict of str to FMUInfo
+    resolved : list of (str, variable, str, variable)
+        The connections: source FMU and variable, destination FMU and variable.
+    values : dict of str to dict
+        FMU name -> parameter values to set.
+    origin : dict of str to dict
+        FMU name -> parameter -> where its value comes from.
+    signals : list of (str, str, variable)
+        Result column, FMU name, variable.
+    """
+
+    step: float
+    stop_time: float
+    method: str
+    record_every: int
+    n_steps: int
+    n_total: int
+    infos: dict
+    resolved: list
+    values: dict
+    origin: dict
+    signals: list
+
+
+def plan_run(cfg, *, step=None, method=None, stop_time=None, scenario_dir=None,
+             overrides=None):
+    """Check a configuration and its overrides against its FMUs.
 
     Parameters
     ----------
-    config : CosimConfig or str or path-like
-        A configuration, or a file (path or stem in ``cosim/``).
-    step : float, optional
-        Communication step [s]; overrides the configuration's.
-    method : {"gauss-seidel", "jacobi"}, optional
-        Overrides the configuration's.
-    stop_time : float, optional
-        [s]; overrides the configuration's.
-    out_dir : path-like, optional
-        Where ``NAME.csv`` and ``NAME.json`` go when ``write``; default ``results/``.
-    write : bool
-        Write the result through :func:`pyharness.runner.write_results`.
-    fmu_dir, cosim_dir : path-like, optional
-        Folders of the FMUs and of the configuration files.
-    scenario_dir : path-like, optional
-        Folder holding ``parameter_sets.toml``; default ``scenarios/``.
-    overrides : mapping, optional
-        ``"fmu.parameter"`` -> value, applied after the configuration's values.
+    cfg : CosimConfig
+    step, method, stop_time, scenario_dir, overrides
+        As in :func:`run_cosim`.
 
     Returns
     -------
-    Result
-        ``time`` = the recorded communication points; one signal per
-        configured column; ``metadata`` describes the FMUs, parameters,
-        connections and master settings.
+    RunPlan
 
     Raises
     ------
-    CosimConfigError
-        Bad configuration, unknown or misdirected connection, unknown
-        signal or parameter, out-of-range value (before any FMU steps).
-    NotCoSimulationError
-        An FMU without a Co-Simulation interface.
-    CosimStepError
-        An FMU call failed during initialization or a step (FMU, time, log).
-    FMUNotFoundError
-        An FMU file is missing.
+    CosimConfigError, NotCoSimulationError, FMUNotFoundError
+        As :func:`run_cosim`, before any FMU is instantiated.
     """
-    if not isinstance(config, CosimConfig):
-        config = load_config(config, cosim_dir=cosim_dir, fmu_dir=fmu_dir)
-    cfg = config
     h = float(step if step is not None else cfg.step)
     t_stop = float(stop_time if stop_time is not None else cfg.stop_time)
     meth = method or cfg.method
@@ -685,12 +695,10 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
             continue
         values[fmu][var], origin[fmu][var] = v, "override"
 
-    signals_by_fmu = {n: [] for n in cfg.fmus}
     sig_targets = []
     for col, ref in cfg.signals.items():
         r = _resolve_ref(ref, infos, problems, "signal")
         if r is not None:
-            signals_by_fmu[r[0]].append(r[1].name)
             sig_targets.append((col, r[0], r[1]))
     for name, info in infos.items():
         for p in check_run(info, values[name], []):
@@ -701,6 +709,117 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
                                 f"'{fed[name + '.' + k]}') and set as a parameter")
     if problems:
         raise CosimConfigError(problems, source=cfg.name)
+
+    n_steps = int(math.floor((t_stop - cfg.start_time) / h + 1e-9))
+    # a last, shorter step reaches stop_time when it is not a multiple of the step
+    last_short = (t_stop - (cfg.start_time + n_steps * h)) > 1e-9 * max(1.0, t_stop)
+    return RunPlan(h, t_stop, meth, record_every, n_steps,
+                   n_steps + (1 if last_short else 0), infos, resolved, values, origin,
+                   sig_targets)
+
+
+def run_metadata(cfg, plan, master, *, n_samples, wall, logs):
+    """The ``metadata`` of a co-simulation result (every engine writes the same keys).
+
+    Parameters
+    ----------
+    cfg : CosimConfig
+    plan : RunPlan
+    master : dict
+        Engine-specific settings, merged into ``metadata["master"]``.
+    n_samples : int
+    wall : float
+        Wall time of the run [s].
+    logs : dict of str to list
+        FMU name -> last log messages.
+    """
+    all_params = {}
+    for name, info in plan.infos.items():
+        for v in info.variables.values():
+            if v.causality == "parameter":
+                all_params[f"{name}.{v.name}"] = plan.values[name].get(v.name, _default(v))
+    return {
+        "scenario": cfg.name,
+        "kind": "co-simulation",
+        "description": cfg.description,
+        "config_file": str(cfg.path) if cfg.path else None,
+        "fmus": {name: {"file": info.path.name, "sha256": info.sha256,
+                        "exporter": info.generation_tool,
+                        "model_name": info.model_description.modelName,
+                        "guid": info.model_description.guid,
+                        "fmi_version": info.model_description.fmiVersion}
+                 for name, info in plan.infos.items()},
+        "master": {"step": plan.step, "start_time": cfg.start_time,
+                   "stop_time": plan.stop_time, "n_steps": plan.n_total,
+                   "record_every": plan.record_every,
+                   "relative_tolerance": cfg.relative_tolerance, **master},
+        "connections": [list(c) for c in cfg.connections],
+        "parameters": all_params,
+        "parameter_origin": {f"{n}.{k}": o for n, org in plan.origin.items()
+                             for k, o in org.items()},
+        "signals": {col: ref for col, ref in cfg.signals.items()},
+        "units": {col: _unit(var) for col, _, var in plan.signals},
+        "n_samples": int(n_samples),
+        "versions": _versions(),
+        "wall_time_s": wall,
+        "timestamp_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+        "fmu_log": logs,
+        "metrics": None,
+    }
+
+
+def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, write=False,
+              fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None):
+    """Run a co-simulation with a fixed communication step.
+
+    Parameters
+    ----------
+    config : CosimConfig or str or path-like
+        A configuration, or a file (path or stem in ``cosim/``).
+    step : float, optional
+        Communication step [s]; overrides the configuration's.
+    method : {"gauss-seidel", "jacobi"}, optional
+        Overrides the configuration's.
+    stop_time : float, optional
+        [s]; overrides the configuration's.
+    out_dir : path-like, optional
+        Where ``NAME.csv`` and ``NAME.json`` go when ``write``; default ``results/``.
+    write : bool
+        Write the result through :func:`pyharness.runner.write_results`.
+    fmu_dir, cosim_dir : path-like, optional
+        Folders of the FMUs and of the configuration files.
+    scenario_dir : path-like, optional
+        Folder holding ``parameter_sets.toml``; default ``scenarios/``.
+    overrides : mapping, optional
+        ``"fmu.parameter"`` -> value, applied after the configuration's values.
+
+    Returns
+    -------
+    Result
+        ``time`` = the recorded communication points; one signal per
+        configured column; ``metadata`` describes the FMUs, parameters,
+        connections and master settings.
+
+    Raises
+    ------
+    CosimConfigError
+        Bad configuration, unknown or misdirected connection, unknown
+        signal or parameter, out-of-range value (before any FMU steps).
+    NotCoSimulationError
+        An FMU without a Co-Simulation interface.
+    CosimStepError
+        An FMU call failed during initialization or a step (FMU, time, log).
+    FMUNotFoundError
+        An FMU file is missing.
+    """
+    if not isinstance(config, CosimConfig):
+        config = load_config(config, cosim_dir=cosim_dir, fmu_dir=fmu_dir)
+    cfg = config
+    plan = plan_run(cfg, step=step, method=method, stop_time=stop_time,
+                    scenario_dir=scenario_dir, overrides=overrides)
+    h, t_stop, meth, record_every = plan.step, plan.stop_time, plan.method, plan.record_every
+    infos, resolved, values = plan.infos, plan.resolved, plan.values
+    sig_targets = plan.signals
 
     # --- wiring
     slaves = {n: _Slave(n, infos[n]) for n in cfg.fmus}
@@ -721,10 +840,7 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
         sl.rec_vrs.append(var.valueReference)
     order = [slaves[n] for n in cfg.order]
 
-    n_steps = int(math.floor((t_stop - cfg.start_time) / h + 1e-9))
-    # a last, shorter step reaches stop_time when it is not a multiple of the step
-    last_short = (t_stop - (cfg.start_time + n_steps * h)) > 1e-9 * max(1.0, t_stop)
-    n_total = n_steps + (1 if last_short else 0)
+    n_steps, n_total = plan.n_steps, plan.n_total
     n_rec = n_total // record_every + 1 + (1 if n_total % record_every else 0)
     t_rec = np.empty(n_rec)
     data = np.empty((n_rec, len(rec)))
@@ -825,41 +941,10 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
 
     t_arr = t_rec[:k_rec].copy()
     signals = {col: data[:k_rec, j].copy() for j, (col, _, _) in enumerate(rec)}
-    all_params = {}
-    for name, info in infos.items():
-        for v in info.variables.values():
-            if v.causality == "parameter":
-                all_params[f"{name}.{v.name}"] = values[name].get(v.name, _default(v))
-    meta = {
-        "scenario": cfg.name,
-        "kind": "co-simulation",
-        "description": cfg.description,
-        "config_file": str(cfg.path) if cfg.path else None,
-        "fmus": {name: {"file": info.path.name, "sha256": info.sha256,
-                        "exporter": info.generation_tool,
-                        "model_name": info.model_description.modelName,
-                        "guid": info.model_description.guid,
-                        "fmi_version": info.model_description.fmiVersion}
-                 for name, info in infos.items()},
-        "master": {"method": meth, "order": list(cfg.order), "step": h,
-                   "start_time": cfg.start_time, "stop_time": t_stop,
-                   "n_steps": n_total, "record_every": record_every,
-                   "init_sweeps": init_sweeps,
-                   "relative_tolerance": cfg.relative_tolerance,
-                   "hold": "zero-order hold of every input over a step"},
-        "connections": [list(c) for c in cfg.connections],
-        "parameters": all_params,
-        "parameter_origin": {f"{n}.{k}": o for n, org in origin.items()
-                             for k, o in org.items()},
-        "signals": {col: ref for col, ref in cfg.signals.items()},
-        "units": {col: _unit(var) for col, _, var in sig_targets},
-        "n_samples": int(len(t_arr)),
-        "versions": _versions(),
-        "wall_time_s": wall,
-        "timestamp_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
-        "fmu_log": logs,
-        "metrics": None,
-    }
+    meta = run_metadata(cfg, plan, {"engine": "builtin", "method": meth,
+                                    "order": list(cfg.order), "init_sweeps": init_sweeps,
+                                    "hold": "zero-order hold of every input over a step"},
+                        n_samples=len(t_arr), wall=wall, logs=logs)
     result = Result(cfg.name, t_arr, signals, meta)
     if write:
         write_results(result, out_dir or _sc.REPO_ROOT / "results")
