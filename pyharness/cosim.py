@@ -925,6 +925,11 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
                     sl.read_outputs()
             t = cfg.start_time + (k + 1) * h if k < n_steps else t_stop
             if (k + 1) % record_every == 0 or k + 1 == n_total:
+                # propagate first, so that an output with direct feedthrough is recorded
+                # with the inputs it will hold over the next step (as ecos records it)
+                for sl in order:
+                    current[0] = sl
+                    sl.write_inputs()
                 current[0] = None
                 record(t)
     except CosimConfigError:

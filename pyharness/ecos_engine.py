@@ -1,0 +1,199 @@
+"""Run a co-simulation configuration on ecos, an FMI co-simulation engine written in C++.
+
+ecos (PyPI ``ecospy``, github.com/Ecos-platform/ecos) steps every FMU with one fixed
+communication step and copies each connected output to its input after every step: the
+Jacobi order of :mod:`pyharness.cosim`. With ``processes=True`` every FMU runs in a process
+of its own (ecos's ``proxyfmu``), as a crash-isolated or remote model would.
+
+:func:`run_ecos` takes the same configuration, overrides and checks as
+:func:`pyharness.cosim.run_cosim` (:func:`~pyharness.cosim.plan_run`) and returns the same
+:class:`~pyharness.runner.Result` (same columns, same metadata keys; ``master.engine`` is
+``"ecos"``). What ecos does not do, the project's master keeps: the Gauss-Seidel order, the
+initialization sweeps between FMUs in initialization mode, the convergence study.
+
+Two things of the ``ecospy`` wheel are handled here: its ``libecosc.so`` needs
+``libtbb.so.12``, which the ``tbb`` wheel installs in the environment's ``lib/`` (loaded
+before ``ecospy``), and its ``ecos``/``proxyfmu`` executables ship without the execute bit
+(set when the files are ours to change, else a clear error).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import sys
+import time as _time
+from pathlib import Path
+
+import numpy as np
+
+from .cosim import CosimConfig, CosimStepError, load_config, plan_run, run_metadata
+from .runner import Result, write_results
+from .scenarios import ScenarioError
+from . import scenarios as _sc
+
+__all__ = ["EcosUnavailableError", "run_ecos", "load_ecospy"]
+
+
+class EcosUnavailableError(ScenarioError):
+    """ecospy (or its TBB runtime, or its proxy executable) cannot be loaded."""
+
+
+_ECOSPY = None
+
+
+def load_ecospy():
+    """Import ``ecospy`` with its runtime in place; the module.
+
+    Raises
+    ------
+    EcosUnavailableError
+        ``ecospy`` or ``libtbb.so.12`` not installed, or the wheel's executables cannot be
+        made executable.
+    """
+    global _ECOSPY
+    if _ECOSPY is not None:
+        return _ECOSPY
+    if sys.platform.startswith("linux"):
+        for lib in (Path(sys.prefix) / "lib" / "libtbb.so.12",
+                    Path(sys.base_prefix) / "lib" / "libtbb.so.12"):
+            if lib.is_file():
+                ctypes.CDLL(str(lib), mode=ctypes.RTLD_GLOBAL)
+                break
+    try:
+        import ecospy
+    except (ImportError, OSError) as exc:
+        raise EcosUnavailableError(
+            f"the ecos engine needs the packages ecospy and tbb of requirements.txt "
+            f"({exc})") from None
+    bins = Path(ecospy.__file__).parent / "binaries"
+    for name in ("ecos", "proxyfmu"):
+        exe = bins / name
+        if exe.is_file() and not os.access(exe, os.X_OK):
+            try:
+                exe.chmod(exe.stat().st_mode | 0o111)
+            except OSError as exc:
+                raise EcosUnavailableError(f"{exe} is not executable and cannot be made so "
+                                           f"({exc}); run chmod +x on it") from None
+    ecospy.EcosLib.set_log_level("warn")  # its info lines would flood the console
+    _ECOSPY = ecospy
+    return ecospy
+
+
+def _last_error(ecospy):
+    try:
+        return ecospy.EcosLib.get_last_error()
+    except Exception:  # the library's own error reporting failed: say nothing more
+        return ""
+
+
+def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None,
+             write=False, fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None):
+    """Run a co-simulation on ecos.
+
+    Parameters
+    ----------
+    config : CosimConfig or str or path-like
+        As in :func:`pyharness.cosim.run_cosim`.
+    step, stop_time : float, optional
+        Override the configuration's communication step and end time [s].
+    processes : bool
+        Run every FMU in a process of its own (ecos's proxyfmu).
+    out_dir, write, fmu_dir, cosim_dir, scenario_dir, overrides
+        As in :func:`pyharness.cosim.run_cosim`.
+
+    Returns
+    -------
+    Result
+        The recorded communication points and signals; ``metadata["master"]`` has
+        ``engine = "ecos"``, ``method = "jacobi"`` and ``processes``.
+
+    Raises
+    ------
+    CosimConfigError
+        As :func:`pyharness.cosim.run_cosim` (before any FMU is loaded).
+    CosimStepError
+        ecos failed to load, initialize or step the system.
+    EcosUnavailableError
+        ecospy is not installed.
+    """
+    if not isinstance(config, CosimConfig):
+        config = load_config(config, cosim_dir=cosim_dir, fmu_dir=fmu_dir)
+    cfg = config
+    plan = plan_run(cfg, step=step, method="jacobi", stop_time=stop_time,
+                    scenario_dir=scenario_dir, overrides=overrides)
+    if plan.n_total != plan.n_steps:
+        from .cosim import CosimConfigError
+        raise CosimConfigError(f"stop_time {plan.stop_time:g} s is not a multiple of the "
+                               f"step {plan.step:g} s; ecos steps with one fixed step only",
+                               source=cfg.name)
+    ecospy = load_ecospy()
+
+    def fail(where, t, exc=None):
+        msg = f"{where}: {exc or ''} {_last_error(ecospy)}".strip()
+        return CosimStepError(cfg.name, "ecos", t, plan.stop_time, msg, [])
+
+    ss = ecospy.EcosSimulationStructure()
+    sim = None
+    t0 = _time.perf_counter()
+    try:
+        for name, spec in cfg.fmus.items():
+            uri = str(Path(spec.path).resolve())
+            if processes:
+                uri = f"proxyfmu://localhost?file={uri}"
+            ss.add_model(name, uri)
+        for sname, svar, dname, dvar in plan.resolved:
+            ss.make_real_connection(f"{sname}::{svar.name}", f"{dname}::{dvar.name}")
+        params = {}
+        for name, vals in plan.values.items():
+            for k, v in vals.items():
+                var = plan.infos[name].variables[k]
+                params[f"{name}::{k}"] = (bool(v) if var.type == "Boolean" else
+                                          int(v) if var.type in ("Integer", "Enumeration")
+                                          else float(v))
+        if params:
+            ss.add_parameter_set("config", params)
+        sim = ecospy.EcosSimulation(structure=ss, step_size=plan.step)
+        sim.init(start_time=cfg.start_time, parameter_set="config" if params else None)
+    except Exception as exc:  # ecospy raises plain Exception with the engine's last error
+        if sim is not None:
+            sim.free()
+        ss.free()
+        raise fail("loading the system", cfg.start_time, exc) from exc
+
+    ids = [(f"{fname}::{var.name}", var.type) for _col, fname, var in plan.signals]
+    getters = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool,
+               "Enumeration": sim.get_integer}
+    read = [(i, getters.get(t, sim.get_real)) for i, t in ids]
+    n_rec = plan.n_total // plan.record_every + 1
+    t_rec = np.empty(n_rec)
+    data = np.empty((n_rec, len(read)))
+    t = cfg.start_time
+    k_rec = 0
+    try:
+        t_rec[0] = t
+        data[0] = [g(i) for i, g in read]
+        k_rec = 1
+        for k in range(plan.n_total):
+            t = sim.step(1)
+            if (k + 1) % plan.record_every == 0:
+                t_rec[k_rec] = cfg.start_time + (k + 1) * plan.step
+                data[k_rec] = [g(i) for i, g in read]
+                k_rec += 1
+        sim.terminate()
+    except Exception as exc:  # as above
+        raise fail("stepping", t, exc) from exc
+    finally:
+        sim.free()
+        ss.free()
+    wall = _time.perf_counter() - t0
+    signals = {col: data[:k_rec, j].copy() for j, (col, _, _) in enumerate(plan.signals)}
+    meta = run_metadata(cfg, plan, {"engine": "ecos", "method": "jacobi",
+                                    "processes": bool(processes),
+                                    "ecos_version": repr(ecospy.EcosLib.version()),
+                                    "engine_time_s": float(t)},
+                        n_samples=k_rec, wall=wall, logs={})
+    result = Result(cfg.name, t_rec[:k_rec].copy(), signals, meta)
+    if write:
+        write_results(result, out_dir or _sc.REPO_ROOT / "results")
+    return result
