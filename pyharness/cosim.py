@@ -56,6 +56,7 @@ import math
 import shutil
 import time as _time
 import tomllib
+import zipfile
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
@@ -1036,6 +1037,13 @@ class CosimCommand:
         p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
         p.add_argument("--cosim-dir", default=None,
                        help="folder of the configuration files (default cosim/)")
+        p.add_argument("--engine", choices=("builtin", "ecos"), default="builtin",
+                       help="builtin: the project's master (Gauss-Seidel or Jacobi, "
+                            "initialization sweeps); ecos: the ecos engine (Jacobi)")
+        p.add_argument("--processes", action="store_true",
+                       help="with --engine ecos: every FMU in a process of its own")
+        p.add_argument("--export-ssp", metavar="FILE.ssp", default=None,
+                       help="write the system as an SSP 1.0 archive instead of running it")
 
     @staticmethod
     def run(args):
@@ -1050,12 +1058,39 @@ class CosimCommand:
         int
             Exit code 0.
         """
-        r = run_cosim(args.config, step=args.step, method=args.method,
-                      stop_time=args.stop_time, out_dir=args.out, write=True,
-                      fmu_dir=args.fmu_dir, cosim_dir=args.cosim_dir,
-                      overrides=_parse_overrides(args.sets))
+        if args.export_ssp is not None:
+            from .ssp import write_ssp
+            if args.sets or args.step or args.method or args.stop_time:
+                raise CosimConfigError("--export-ssp writes the configuration as it is; "
+                                       "--set, --step, --method and --stop-time do not "
+                                       "apply", source=str(args.config))
+            path = write_ssp(args.config, args.export_ssp, fmu_dir=args.fmu_dir,
+                             cosim_dir=args.cosim_dir)
+            with zipfile.ZipFile(path) as z:
+                n = len(z.namelist())
+            print(f"{args.config}: SSP 1.0 archive -> {path} ({n} files)")
+            return 0
+        if args.engine == "ecos":
+            if args.method not in (None, "jacobi"):
+                raise CosimConfigError("ecos couples the FMUs in Jacobi order only; "
+                                       "use --engine builtin for gauss-seidel",
+                                       source=str(args.config))
+            from .ecos_engine import run_ecos
+            r = run_ecos(args.config, step=args.step, stop_time=args.stop_time,
+                         processes=args.processes, out_dir=args.out, write=True,
+                         fmu_dir=args.fmu_dir, cosim_dir=args.cosim_dir,
+                         overrides=_parse_overrides(args.sets))
+        else:
+            if args.processes:
+                raise CosimConfigError("--processes needs --engine ecos",
+                                       source=str(args.config))
+            r = run_cosim(args.config, step=args.step, method=args.method,
+                          stop_time=args.stop_time, out_dir=args.out, write=True,
+                          fmu_dir=args.fmu_dir, cosim_dir=args.cosim_dir,
+                          overrides=_parse_overrides(args.sets))
         m = r.metadata["master"]
-        print(f"{r.scenario}: {m['n_steps']} steps of {m['step']:g} s ({m['method']}) to "
+        print(f"{r.scenario}: {m['n_steps']} steps of {m['step']:g} s ({m['engine']}, "
+              f"{m['method']}{', one process per FMU' if m.get('processes') else ''}) to "
               f"t = {r.time[-1]:g} s in {r.metadata['wall_time_s']:.2f} s -> "
               f"{r.csv_path}, {r.json_path}")
         return 0

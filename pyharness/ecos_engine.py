@@ -11,6 +11,12 @@ of its own (ecos's ``proxyfmu``), as a crash-isolated or remote model would.
 ``"ecos"``). What ecos does not do, the project's master keeps: the Gauss-Seidel order, the
 initialization sweeps between FMUs in initialization mode, the convergence study.
 
+ecos calls ``fmi2SetupExperiment`` without a stop time, while the project's master passes
+the run's: an FMU whose solver shortens its last internal step to land on the stop time then
+gives values at the last communication point that differ at the level of its tolerance
+(measured on ``arm_pd`` stopped at 0.5 s, in the middle of a move: 3e-7 N.m on tau1, 4e-8 of
+its range); elsewhere the two engines agree to round-off.
+
 Two things of the ``ecospy`` wheel are handled here: its ``libecosc.so`` needs
 ``libtbb.so.12``, which the ``tbb`` wheel installs in the environment's ``lib/`` (loaded
 before ``ecospy``), and its ``ecos``/``proxyfmu`` executables ship without the execute bit

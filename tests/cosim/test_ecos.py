@@ -18,12 +18,18 @@ from cosim_helpers import check_first_order, convergence_study
 STOP = 2.0
 
 
-def _max_rel_diff(a, b):
-    """max over signals of max |a - b| / range(b)."""
+def _max_rel_diff(a, b, last=False):
+    """max over signals of max |a - b| / range(b), before the last point (or at it).
+
+    ecos does not pass the stop time to fmi2SetupExperiment and the project's master does;
+    the FMU's solver then ends its last internal step differently, so the values at the
+    stop time differ at the level of the solver tolerance (pyharness/ecos_engine.py).
+    """
     worst = {}
     for k in b.signals:
         span = max(np.ptp(b.signals[k]), 1e-12)
-        worst[k] = float(np.max(np.abs(a.signals[k] - b.signals[k])) / span)
+        d = np.abs(a.signals[k] - b.signals[k])
+        worst[k] = float((d[-1] if last else np.max(d[:-1])) / span)
     return worst
 
 
@@ -38,6 +44,8 @@ def test_ecos_equals_builtin_jacobi(config, processes):
     assert set(e.signals) == set(b.signals)
     worst = _max_rel_diff(e, b)
     assert max(worst.values()) < 1e-9, worst
+    at_stop = _max_rel_diff(e, b, last=True)
+    assert max(at_stop.values()) < 1e-6, at_stop
     # the run moved: a comparison of two flat lines would prove nothing
     assert np.ptp(b["qm1"]) > 0.5
 
@@ -85,3 +93,26 @@ def test_ecos_refuses_a_stop_time_off_the_step():
 def test_ecos_refuses_a_negative_step():
     with pytest.raises(CosimConfigError, match="step .* must be a positive number"):
         run_ecos("arm_pd", step=-1e-3, stop_time=0.01)
+
+
+def test_cli_engine_ecos_writes_the_same_result(tmp_path, capsys):
+    from pyharness.cli import main
+    from pyharness.regression import read_csv
+    import json
+    assert main(["cosim", "arm_pd", "--engine", "ecos", "--stop-time", "1.0",
+                 "--out", str(tmp_path)]) == 0
+    assert "(ecos, jacobi)" in capsys.readouterr().out
+    t, got = read_csv(tmp_path / "arm_pd.csv")
+    meta = json.loads((tmp_path / "arm_pd.json").read_text())
+    ref = run_cosim("arm_pd", method="jacobi", stop_time=1.0)
+    assert meta["master"]["engine"] == "ecos"
+    assert np.allclose(t, ref.time, rtol=0, atol=1e-12)
+    for k in ref.signals:
+        # before the stop time (see _max_rel_diff)
+        assert np.max(np.abs(got[k] - ref[k])[:-1]) <= 1e-9 * max(np.ptp(ref[k]), 1e-12), k
+
+
+def test_cli_refuses_gauss_seidel_on_ecos(capsys):
+    from pyharness.cli import main
+    assert main(["cosim", "arm_pd", "--engine", "ecos", "--method", "gauss-seidel"]) != 0
+    assert "Jacobi order only" in capsys.readouterr().err
