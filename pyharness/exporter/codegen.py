@@ -53,6 +53,10 @@ class CodeGen:
         self.w(f"const unsigned int model_deriv_vr[] = {{{dvr}}};")
         self.w(f"const char *model_guid = {_cstr(self.guid)};")
         self.w(f"const char *model_identifier = {_cstr(self.identifier)};")
+        # the tolerance of fmi2SetupExperiment when the importer defines none: the model's
+        # experiment(Tolerance = ...), as written in its DefaultExperiment (FMI 2.0 2.1.6)
+        self.w(f"const double model_default_tolerance = "
+               f"{float(fm.experiment.get('Tolerance', 1e-6))!r};")
         self.w("")
         self.w("static int rt_fail(ModelData *m, const char *msg) {")
         self.w("    snprintf(m->error, sizeof m->error, \"t = %.17g: %s\", m->time, msg);")

@@ -95,3 +95,40 @@ def test_dc_motor_cs_large_steps_stiff(fmu):
     cs = simulate(p, ["w"], stop=0.5, dt=0.1, fmi_type="CoSimulation")
     ref = _motor_ref(cs["time"])
     np.testing.assert_allclose(cs["w"], ref.y[1], atol=1e-4*18.37)
+
+
+def _cs_run(path, tolerance, names, stop=0.5, h=1e-3):
+    """fmpy's FMU2Slave with fmi2SetupExperiment(tolerance) (None: toleranceDefined false)."""
+    import shutil
+    from fmpy.fmi2 import FMU2Slave
+    md = fmpy.read_model_description(str(path))
+    d = fmpy.extract(str(path))
+    try:
+        s = FMU2Slave(guid=md.guid, unzipDirectory=d,
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="x")
+        s.instantiate()
+        s.setupExperiment(tolerance=tolerance, startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        vr = {v.name: v.valueReference for v in md.modelVariables}
+        out = []
+        for k in range(int(round(stop / h))):
+            s.doStep(k * h, h)
+            out.append(s.getReal([vr[n] for n in names]))
+        s.terminate()
+        s.freeInstance()
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+    return np.array(out)
+
+
+def test_undefined_tolerance_is_the_default_experiments(fmu):
+    """FMI 2.0 section 2.1.6: with toleranceDefined = false the FMU picks its own tolerance;
+    it is the model's experiment(Tolerance = 1e-7) of its DefaultExperiment, not a fixed one
+    (so an importer that passes none, like ecos, gets what fmpy gets from the DefaultExperiment)."""
+    path = fmu("DCMotor.mo", "DCMotor")
+    none = _cs_run(path, None, ["w", "i"])
+    same = _cs_run(path, 1e-7, ["w", "i"])
+    other = _cs_run(path, 1e-4, ["w", "i"])
+    assert np.array_equal(none, same)
+    assert np.max(np.abs(none - other)) > 0   # the tolerance does reach the solver

@@ -25,6 +25,7 @@ const unsigned int model_state_vr[] = { I, W, PHI };
 const unsigned int model_deriv_vr[] = { DER_I, DER_W, DER_PHI };
 const char *model_guid = "{4a7e0c11-5b2d-4c3e-9f10-4a12e55b0001}";
 const char *model_identifier = "HarnessMotor";
+const double model_default_tolerance = 1e-6;
 
 void model_set_start_values(ModelData *m)
 {

@@ -183,7 +183,7 @@ static void reset_data(Instance *c)
     m->error[0] = '\0';
     model_set_start_values(m);
     c->start_time = 0.0;
-    c->rtol = 1e-6;
+    c->rtol = model_default_tolerance;
     c->dirty = 1;
     c->set_since_step = 0;
     c->terminated = 0;
@@ -297,7 +297,7 @@ fmi2Status fmi2SetupExperiment(fmi2Component comp, fmi2Boolean toleranceDefined,
 {
     Instance *c = (Instance *)comp;
     if (bad_state(c, "fmi2SetupExperiment", ST_INSTANTIATED)) return fmi2Error;
-    c->rtol = (toleranceDefined && tolerance > 0.0) ? tolerance : 1e-6;
+    c->rtol = (toleranceDefined && tolerance > 0.0) ? tolerance : model_default_tolerance;
     /* the solver may step past a communication point (dense output), never past this */
     c->it.t_stop = stopTimeDefined ? stopTime : 1e300;
     if (c->type == fmi2CoSimulation) rt_integrator_set_tolerance(&c->it, c->rtol);

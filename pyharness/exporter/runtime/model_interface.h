@@ -36,6 +36,7 @@ extern const unsigned int model_state_vr[];  /* [n_states] value reference of ea
 extern const unsigned int model_deriv_vr[];  /* [n_states] value reference of der(state)      */
 extern const char *model_guid;
 extern const char *model_identifier;
+extern const double model_default_tolerance; /* DefaultExperiment tolerance (rtol when the importer defines none) */
 
 /* ---- functions provided by the generated code; return 0 on success ---- */
 

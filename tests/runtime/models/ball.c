@@ -15,6 +15,7 @@ const unsigned int model_state_vr[] = { H, V };
 const unsigned int model_deriv_vr[] = { DER_H, DER_V };
 const char *model_guid = "{0b1c2d3e-4f50-4a6b-8c7d-ba11ba11ba11}";
 const char *model_identifier = "BouncingBall";
+const double model_default_tolerance = 1e-6;
 
 void model_set_start_values(ModelData *m)
 {

@@ -17,6 +17,7 @@ const unsigned int model_state_vr[] = { X };
 const unsigned int model_deriv_vr[] = { DER_X };
 const char *model_guid = "{c0a7e500-1111-4222-8333-5a3p1ec10c00}";
 const char *model_identifier = "SampleCounter";
+const double model_default_tolerance = 1e-6;
 
 void model_set_start_values(ModelData *m)
 {

@@ -18,6 +18,7 @@ const unsigned int model_state_vr[] = { I, W, THETA };
 const unsigned int model_deriv_vr[] = { DER_I, DER_W, DER_THETA };
 const char *model_guid = "{6a0d3c1e-0b7e-4d55-9a61-dcm0t0r00001}";
 const char *model_identifier = "DCMotor";
+const double model_default_tolerance = 1e-6;
 
 void model_set_start_values(ModelData *m)
 {

@@ -16,6 +16,7 @@ const unsigned int model_state_vr[] = { X };
 const unsigned int model_deriv_vr[] = { DER_X };
 const char *model_guid = "{d1v0d1v0-0000-4000-8000-000000000000}";
 const char *model_identifier = "DivZero";
+const double model_default_tolerance = 1e-6;
 
 void model_set_start_values(ModelData *m) { m->r[X] = 1.0; }
 
