@@ -158,8 +158,8 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
              f'generationTool={quoteattr(TOOL_NAME)} variableNamingConvention="structured" '
              f'numberOfEventIndicators="{len(fm.relations)}">',
              f'  <ModelExchange modelIdentifier="{identifier}" '
-             'canNotUseMemoryManagementFunctions="false" canGetAndSetFMUstate="false" '
-             'canSerializeFMUstate="false" providesDirectionalDerivative="false">',
+             'canNotUseMemoryManagementFunctions="false" canGetAndSetFMUstate="true" '
+             'canSerializeFMUstate="true" providesDirectionalDerivative="false">',
              '    <SourceFiles>',
              *[f'      <File name="{n}"/>' for n in ["model.c"] + RUNTIME_SOURCES],
              '    </SourceFiles>',
@@ -167,8 +167,8 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
              f'  <CoSimulation modelIdentifier="{identifier}" '
              'canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" '
              'maxOutputDerivativeOrder="0" canRunAsynchronuously="false" '
-             'canNotUseMemoryManagementFunctions="false" canGetAndSetFMUstate="false" '
-             'canSerializeFMUstate="false" providesDirectionalDerivative="false">',
+             'canNotUseMemoryManagementFunctions="false" canGetAndSetFMUstate="true" '
+             'canSerializeFMUstate="true" providesDirectionalDerivative="false">',
              '    <SourceFiles>',
              *[f'      <File name="{n}"/>' for n in ["model.c"] + RUNTIME_SOURCES],
              '    </SourceFiles>',

@@ -492,46 +492,221 @@ static fmi2Status unsupported(fmi2Component comp, const char *fn)
     return fmi2Error;
 }
 
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s)
+/* ---- FMU state: get/set, serialization ---------------------------------
+ * A state is one block: a header (magic, model GUID, sizes) and the bytes of
+ * everything that evolves: the instance's scalars (mode, flags, tolerance, times),
+ * the model data (time, values, pre-values, relations, sample clocks, ME event
+ * indicators) and the Co-Simulation solver (integrator.c).  Restoring it makes the
+ * instance continue exactly as from the moment it was taken; the serialized form is
+ * the same block, readable by any instance of the same FMU binary. */
+
+#define STATE_MAGIC "ArmFMUs1"
+
+typedef struct {
+    char magic[8];
+    char guid[64];
+    size_t size;           /* of the whole block */
+    size_t n_vars, n_states, n_relations, n_samples, solver_bytes;
+    int type;
+} StateHeader;
+
+typedef struct {
+    size_t size;
+    unsigned char bytes[];  /* StateHeader, then the state */
+} FMUState;
+
+static size_t state_size(const Instance *c)
 {
-    (void)s;
-    return unsupported(c, "fmi2GetFMUstate");
+    size_t nv = model_n_vars ? model_n_vars : 1, nr = model_n_relations ? model_n_relations : 1;
+    size_t ns = model_n_samples ? model_n_samples : 1;
+    return sizeof(StateHeader) + sizeof(Instance) + 2 * nv * sizeof(double)
+           + 2 * nr * sizeof(int) + ns * sizeof(double) + nr * sizeof(double)
+           + rt_integrator_state_size(&c->it);
 }
 
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s)
+static void state_write(const Instance *c, unsigned char *p)
 {
-    (void)s;
-    return unsupported(c, "fmi2SetFMUstate");
+    size_t nv = model_n_vars ? model_n_vars : 1, nr = model_n_relations ? model_n_relations : 1;
+    size_t ns = model_n_samples ? model_n_samples : 1;
+    StateHeader h;
+    memset(&h, 0, sizeof h);
+    memcpy(h.magic, STATE_MAGIC, 8);
+    strncpy(h.guid, model_guid, sizeof h.guid - 1);
+    h.size = state_size(c);
+    h.n_vars = model_n_vars;
+    h.n_states = model_n_states;
+    h.n_relations = model_n_relations;
+    h.n_samples = model_n_samples;
+    h.solver_bytes = rt_integrator_state_size(&c->it);
+    h.type = (int)c->type;
+    memcpy(p, &h, sizeof h);                         p += sizeof h;
+    memcpy(p, c, sizeof *c);                         p += sizeof *c;
+    memcpy(p, c->m.r, nv * sizeof(double));          p += nv * sizeof(double);
+    memcpy(p, c->m.pre, nv * sizeof(double));        p += nv * sizeof(double);
+    memcpy(p, c->m.rel, nr * sizeof(int));           p += nr * sizeof(int);
+    memcpy(p, c->m.rel_pre, nr * sizeof(int));       p += nr * sizeof(int);
+    memcpy(p, c->m.sample_next, ns * sizeof(double)); p += ns * sizeof(double);
+    memcpy(p, c->z, nr * sizeof(double));            p += nr * sizeof(double);
+    rt_integrator_state_write(&c->it, &p);
 }
 
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s)
+/* 0, or 1 with the reason in why */
+static int state_check(const Instance *c, const unsigned char *bytes, size_t size,
+                       const char **why)
 {
-    if (!s || !*s) return fmi2OK;   /* nothing was ever handed out */
-    return unsupported(c, "fmi2FreeFMUstate");
+    StateHeader h;
+    if (size < sizeof h) { *why = "too short to be a state of this FMU"; return 1; }
+    memcpy(&h, bytes, sizeof h);
+    if (memcmp(h.magic, STATE_MAGIC, 8) != 0) { *why = "not a state of this FMU"; return 1; }
+    if (strncmp(h.guid, model_guid, sizeof h.guid - 1) != 0) {
+        *why = "a state of another model (GUID differs)";
+        return 1;
+    }
+    if (h.type != (int)c->type) {
+        *why = "a state of the other FMU type (Model Exchange / Co-Simulation)";
+        return 1;
+    }
+    if (h.size != size || h.size != state_size(c) || h.n_vars != model_n_vars ||
+        h.n_states != model_n_states || h.n_relations != model_n_relations ||
+        h.n_samples != model_n_samples ||
+        h.solver_bytes != rt_integrator_state_size(&c->it)) {
+        *why = "sizes do not match this FMU";
+        return 1;
+    }
+    return 0;
 }
 
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t *size)
+static void state_read(Instance *c, const unsigned char *p)
 {
-    (void)s;
-    (void)size;
-    return unsupported(c, "fmi2SerializedFMUstateSize");
+    size_t nv = model_n_vars ? model_n_vars : 1, nr = model_n_relations ? model_n_relations : 1;
+    size_t ns = model_n_samples ? model_n_samples : 1;
+    Instance saved;
+    p += sizeof(StateHeader);
+    memcpy(&saved, p, sizeof saved);                 p += sizeof saved;
+    /* what evolves comes from the state; storage, callbacks, name and logging stay */
+    c->m.time = saved.m.time;
+    c->m.initializing = saved.m.initializing;
+    c->m.event_mode = saved.m.event_mode;
+    memcpy(c->m.error, saved.m.error, sizeof c->m.error);
+    c->state = saved.state;
+    c->dirty = saved.dirty;
+    c->set_since_step = saved.set_since_step;
+    c->terminated = saved.terminated;
+    c->rtol = saved.rtol;
+    c->start_time = saved.start_time;
+    c->me_next_time = saved.me_next_time;
+    c->last_warning = NULL;
+    memcpy(c->m.r, p, nv * sizeof(double));          p += nv * sizeof(double);
+    memcpy(c->m.pre, p, nv * sizeof(double));        p += nv * sizeof(double);
+    memcpy(c->m.rel, p, nr * sizeof(int));           p += nr * sizeof(int);
+    memcpy(c->m.rel_pre, p, nr * sizeof(int));       p += nr * sizeof(int);
+    memcpy(c->m.sample_next, p, ns * sizeof(double)); p += ns * sizeof(double);
+    memcpy(c->z, p, nr * sizeof(double));            p += nr * sizeof(double);
+    rt_integrator_state_read(&c->it, &p);
 }
 
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte b[], size_t size)
+static FMUState *state_alloc(Instance *c, size_t size)
 {
-    (void)s;
-    (void)b;
-    (void)size;
-    return unsupported(c, "fmi2SerializeFMUstate");
+    FMUState *st = (FMUState *)mem_alloc(c, 1, sizeof(FMUState) + size);
+    if (st) st->size = size;
+    return st;
 }
 
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte b[], size_t size,
+fmi2Status fmi2GetFMUstate(fmi2Component comp, fmi2FMUstate *s)
+{
+    Instance *c = (Instance *)comp;
+    if (bad_state(c, "fmi2GetFMUstate", ST_ANY)) return fmi2Error;
+    if (!s) {
+        logmsg(c, fmi2Error, "logStatusError", "fmi2GetFMUstate: FMUstate pointer is NULL");
+        return fmi2Error;
+    }
+    size_t size = state_size(c);
+    FMUState *st = (FMUState *)*s;
+    if (st && st->size != size) {       /* not one of ours: do not write into it */
+        logmsg(c, fmi2Error, "logStatusError",
+               "fmi2GetFMUstate: the FMUstate to overwrite is not a state of this FMU");
+        return fmi2Error;
+    }
+    if (!st) st = state_alloc(c, size);
+    if (!st) return fail(c, "fmi2GetFMUstate", "out of memory");
+    state_write(c, st->bytes);
+    *s = (fmi2FMUstate)st;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetFMUstate(fmi2Component comp, fmi2FMUstate s)
+{
+    Instance *c = (Instance *)comp;
+    if (bad_state(c, "fmi2SetFMUstate", ST_ANY)) return fmi2Error;
+    const char *why = "FMUstate is NULL";
+    FMUState *st = (FMUState *)s;
+    if (!st || state_check(c, st->bytes, st->size, &why)) {
+        logmsg(c, fmi2Error, "logStatusError", "fmi2SetFMUstate: %s", why);
+        return fmi2Error;
+    }
+    state_read(c, st->bytes);
+    return fmi2OK;
+}
+
+fmi2Status fmi2FreeFMUstate(fmi2Component comp, fmi2FMUstate *s)
+{
+    Instance *c = (Instance *)comp;
+    if (bad_state(c, "fmi2FreeFMUstate", ST_ANY)) return fmi2Error;
+    if (!s || !*s) return fmi2OK;
+    c->cb.freeMemory(*s);
+    *s = NULL;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component comp, fmi2FMUstate s, size_t *size)
+{
+    Instance *c = (Instance *)comp;
+    if (bad_state(c, "fmi2SerializedFMUstateSize", ST_ANY)) return fmi2Error;
+    FMUState *st = (FMUState *)s;
+    if (!st || !size) {
+        logmsg(c, fmi2Error, "logStatusError", "fmi2SerializedFMUstateSize: NULL argument");
+        return fmi2Error;
+    }
+    *size = st->size;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SerializeFMUstate(fmi2Component comp, fmi2FMUstate s, fmi2Byte b[], size_t size)
+{
+    Instance *c = (Instance *)comp;
+    if (bad_state(c, "fmi2SerializeFMUstate", ST_ANY)) return fmi2Error;
+    FMUState *st = (FMUState *)s;
+    if (!st || !b || size < st->size) {
+        logmsg(c, fmi2Error, "logStatusError",
+               "fmi2SerializeFMUstate: NULL argument or buffer of %zu bytes for a state of "
+               "%zu", size, st ? st->size : (size_t)0);
+        return fmi2Error;
+    }
+    memcpy(b, st->bytes, st->size);
+    return fmi2OK;
+}
+
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte b[], size_t size,
                                    fmi2FMUstate *s)
 {
-    (void)b;
-    (void)size;
-    (void)s;
-    return unsupported(c, "fmi2DeSerializeFMUstate");
+    Instance *c = (Instance *)comp;
+    if (bad_state(c, "fmi2DeSerializeFMUstate", ST_ANY)) return fmi2Error;
+    const char *why = "NULL argument";
+    if (!b || !s || state_check(c, (const unsigned char *)b, size, &why)) {
+        logmsg(c, fmi2Error, "logStatusError", "fmi2DeSerializeFMUstate: %s", why);
+        return fmi2Error;
+    }
+    FMUState *st = (FMUState *)*s;
+    if (st && st->size != size) {
+        logmsg(c, fmi2Error, "logStatusError",
+               "fmi2DeSerializeFMUstate: the FMUstate to overwrite is not a state of this FMU");
+        return fmi2Error;
+    }
+    if (!st) st = state_alloc(c, size);
+    if (!st) return fail(c, "fmi2DeSerializeFMUstate", "out of memory");
+    memcpy(st->bytes, b, size);
+    *s = (fmi2FMUstate)st;
+    return fmi2OK;
 }
 
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,

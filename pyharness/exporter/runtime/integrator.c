@@ -30,6 +30,7 @@
 #include <float.h>
 #include <stdio.h>
 #include <string.h>
+#include <stddef.h>
 #include "integrator.h"
 
 #define RT_EVENT_ITER_MAX 100
@@ -85,7 +86,8 @@ int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
     it->next_time = 1e300;
     it->t_stop = 1e300;
 
-    size_t nd = (21 + NSTAGE) * n + 10 * nz + 2 * n * n + 2;
+    size_t nd = (22 + NSTAGE) * n + 10 * nz + 2 * n * n + 2;
+    it->nblock = nd;
     it->block = (double *)alloc(nd, sizeof(double));
     it->piv = (int *)alloc(n + 1, sizeof(int));
     it->zvar = (int *)alloc(nz + 1, sizeof(int));
@@ -98,6 +100,7 @@ int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
     it->f0 = p;   p += n;  it->f1 = p;   p += n;  it->f2 = p;  p += n;
     it->k1 = p;   p += n;  it->k2 = p;   p += n;  it->k3 = p;  p += n;  it->k4 = p; p += n;
     it->yprev = p; p += n; it->fprev = p; p += n;
+    it->yev = p;  p += n;
     it->kst = p; p += NSTAGE * n;
     it->dfdt = p; p += n;  it->ytmp = p; p += n;  it->ftmp = p; p += n;
     it->yhi = p;  p += n;  it->ymid = p; p += n;
@@ -120,6 +123,48 @@ void rt_integrator_free(RtIntegrator *it, rt_free_fn dealloc)
     it->zvar = NULL;
 }
 
+size_t rt_integrator_state_size(const RtIntegrator *it)
+{
+    if (!it->block) return 0;
+    return sizeof *it + it->nblock * sizeof(double) + (it->n + 1 + it->nz + 1) * sizeof(int);
+}
+
+void rt_integrator_state_write(const RtIntegrator *it, unsigned char **p)
+{
+    if (!it->block) return;
+    memcpy(*p, it, sizeof *it);                       *p += sizeof *it;
+    memcpy(*p, it->block, it->nblock * sizeof(double)); *p += it->nblock * sizeof(double);
+    memcpy(*p, it->piv, (it->n + 1) * sizeof(int));   *p += (it->n + 1) * sizeof(int);
+    memcpy(*p, it->zvar, (it->nz + 1) * sizeof(int)); *p += (it->nz + 1) * sizeof(int);
+}
+
+void rt_integrator_state_read(RtIntegrator *it, const unsigned char **p)
+{
+    if (!it->block) return;
+    RtIntegrator saved;
+    memcpy(&saved, *p, sizeof saved);                 *p += sizeof saved;
+    /* the scalars come from the state; the storage stays this integrator's, and the
+     * pointers into it keep their offsets from its start */
+    double *block = it->block;
+    int *piv = it->piv, *zvar = it->zvar;
+    double **ptrs[] = {&it->y, &it->ynew, &it->f0, &it->f1, &it->f2, &it->k1, &it->k2,
+                       &it->k3, &it->k4, &it->kst, &it->dfdt, &it->ytmp, &it->ftmp,
+                       &it->yprev, &it->fprev, &it->yev, &it->J, &it->W, &it->za, &it->zb,
+                       &it->zlo, &it->zhi, &it->zmid, &it->yhi, &it->ymid, &it->zs,
+                       &it->zref, &it->zcurv};
+    size_t nptr = sizeof ptrs / sizeof ptrs[0];
+    ptrdiff_t off[sizeof ptrs / sizeof ptrs[0]];
+    for (size_t i = 0; i < nptr; i++) off[i] = *ptrs[i] - block;
+    *it = saved;
+    it->block = block;
+    it->piv = piv;
+    it->zvar = zvar;
+    for (size_t i = 0; i < nptr; i++) *ptrs[i] = block + off[i];
+    memcpy(it->block, *p, it->nblock * sizeof(double)); *p += it->nblock * sizeof(double);
+    memcpy(it->piv, *p, (it->n + 1) * sizeof(int));   *p += (it->n + 1) * sizeof(int);
+    memcpy(it->zvar, *p, (it->nz + 1) * sizeof(int)); *p += (it->nz + 1) * sizeof(int);
+}
+
 void rt_integrator_set_tolerance(RtIntegrator *it, double rtol)
 {
     if (!(rtol > 0.0) || !isfinite(rtol)) rtol = 1e-6;
@@ -131,7 +176,9 @@ void rt_integrator_set_tolerance(RtIntegrator *it, double rtol)
 void rt_integrator_restart(RtIntegrator *it)
 {
     it->h = 0.0;
+    it->h_scale = 0.0;
     it->ahead = 0;
+    it->ev_pending = 0;
 }
 
 int rt_event_iteration(ModelData *m, int *terminate, double *next_time,
@@ -469,7 +516,9 @@ static int restart_after_event(RtIntegrator *it, ModelData *m, double t)
     if (rhs(it, m, t, it->y, it->f0)) return 1;
     model_zero_crossings(m, it->za);
     note_indicators(it, it->za);
+    double h_before = it->h;
     rt_integrator_restart(it);
+    it->h_scale = h_before;
     return 0;
 }
 
@@ -514,7 +563,25 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
     long steps = 0;
     int n_near_events = 0;
     double t_last_event = -HUGE_VAL;
-    if (it->ahead) {
+    if (it->ahead && it->ev_pending) {
+        /* a state event located past the previous communication point */
+        if (t_end < it->t_event) {
+            /* this communication point also comes before it: the same interpolant */
+            dense(it, it->yprev, it->y, it->t_prev, it->t_int - it->t_prev, t_end, it->ytmp);
+            if (rhs(it, m, t_end, it->ytmp, it->ftmp)) return 1;
+            it->t_reached = t_end;
+            return 0;
+        }
+        it->ev_pending = 0;
+        it->ahead = 0;
+        t = it->t_event;
+        memcpy(it->y, it->yev, n * sizeof(double));
+        it->t_reached = t;
+        it->n_state_events++;
+        if (handle_event(it, m, t)) return 1;
+        if (it->terminated) return 0;
+        t = m->time;
+    } else if (it->ahead) {
         /* the last step already passed the previous communication point */
         t = it->t_int;
         fresh = 0;
@@ -584,7 +651,11 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
                          RT_MAX_STEPS_PER_CALL, it->h, t);
                 return 1;
             }
-            if (!(it->h > 0.0)) it->h = initial_step(it, it->y, it->f0, t_end - t);
+            if (!(it->h > 0.0)) {
+                double span = it->h_scale > 0.0 ? it->h_scale : t_end - t;
+                it->h = initial_step(it, it->y, it->f0, span);
+                it->h_scale = 0.0;
+            }
             if (it->h < hmin) it->h = hmin;
             h = it->h;
             /* the indicators' curvature bounds the step (not the proposal) */
@@ -715,17 +786,18 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
             double tev;
             if (locate_event(it, m, t, h, tlo, thi, &tev)) return 1;
             if (tev > t_end) {
-                /* the crossing lies past the communication point: stop there on the
-                 * interpolant; the next doStep finds the crossing again */
-                dense(it, it->y, it->ynew, t, h, t_end, it->ymid);
-                memcpy(it->y, it->ymid, n * sizeof(double));
-                t = t_end;
-                it->t_reached = t;
-                if (rhs(it, m, t, it->y, it->f0)) return 1;
-                model_zero_crossings(m, it->za);
-                note_indicators(it, it->za);
-                need_jac = 1;
-                fresh = 1;
+                /* the crossing lies past the communication point: deliver t_end on
+                 * this step's interpolant (below) and keep the located crossing for
+                 * the doStep that reaches it (ev_pending); re-integrating from t_end
+                 * would make the solution depend on the communication grid */
+                memcpy(it->yev, it->yhi, n * sizeof(double));
+                it->t_event = tev;
+                it->ev_pending = 1;
+                memcpy(it->yprev, it->y, n * sizeof(double));
+                memcpy(it->fprev, it->f0, n * sizeof(double));
+                it->t_prev = t;
+                memcpy(it->y, it->ynew, n * sizeof(double));
+                t = tnew;
                 break;
             }
             t = tev;

@@ -27,6 +27,9 @@ typedef struct RtIntegrator {
     double rtol;        /* relative tolerance                          */
     double atol;        /* absolute tolerance, rtol * nominal (= 1)    */
     double h;           /* step proposal kept across calls; 0 = choose a new one */
+    double h_scale;     /* after an event: the step size before it, the cap of the new
+                         * initial step (not the distance to the communication point,
+                         * which would make the solution depend on the importer's grid) */
     double next_time;   /* next time event reported by model_event_update */
     int    terminated;  /* set when the model called terminate()       */
     double t_reached;   /* last time with an accepted, consistent solution */
@@ -36,6 +39,12 @@ typedef struct RtIntegrator {
      * the point itself is interpolated and the next doStep continues from t_int */
     int    ahead;       /* 1: y, f0, za hold the solution at t_int > m->time       */
     double t_int, t_prev;
+    /* a state event located inside the last step but past the communication point:
+     * the step's interpolant serves the communication points before it, and the next
+     * doStep that reaches it handles it at t_event from yev, so the solution does not
+     * depend on where the importer's communication points fall */
+    int    ev_pending;
+    double t_event;
 
     /* event indicators between step ends: a varying indicator is sampled on the
      * continuous extension at s = 1/4, 1/2, 3/4 of each step, so a step cannot
@@ -51,10 +60,12 @@ typedef struct RtIntegrator {
     long n_steps, n_rejected, n_rhs, n_jac, n_state_events, n_time_events;
     long n_zrejected;   /* steps rejected because the indicators were not resolved */
 
-    /* work storage (one allocation) */
+    /* work storage (one allocation of nblock doubles) */
+    size_t nblock;
     double *block;
     double *y, *ynew, *f0, *f1, *f2, *k1, *k2, *k3, *k4, *kst, *dfdt, *ytmp, *ftmp;
     double *yprev, *fprev;   /* start of the last accepted step */
+    double *yev;             /* [n] the state at t_event (ev_pending) */
     double *J, *W;
     double *za, *zb, *zlo, *zhi, *zmid, *yhi, *ymid;
     int    *piv;
@@ -66,6 +77,14 @@ int  rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
                         rt_alloc_fn alloc);
 void rt_integrator_free(RtIntegrator *it, rt_free_fn dealloc);
 void rt_integrator_set_tolerance(RtIntegrator *it, double rtol);
+
+/* FMU state (fmi2GetFMUstate and serialization): the bytes of the whole solver state
+ * (step-size history, dense output, pending event, indicator history, work storage),
+ * written to and read from *p, which advances.  A state is read back only into an
+ * integrator of the same model (same n, nz). */
+size_t rt_integrator_state_size(const RtIntegrator *it);
+void   rt_integrator_state_write(const RtIntegrator *it, unsigned char **p);
+void   rt_integrator_state_read(RtIntegrator *it, const unsigned char **p);
 
 /* Forget the step-size history and any solution computed past the current
  * time (after an event, a reset, or inputs set by the importer). */
