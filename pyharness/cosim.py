@@ -11,13 +11,28 @@ is held constant over the next step (zero-order hold). Two orders are offered:
     outputs at ``t`` of the others.
 ``"jacobi"``
     Every FMU sees the outputs at ``t``; the steps are independent.
+``"iterative"``
+    Each communication step is repeated until the coupled values agree: the FMUs' states
+    are saved at ``t`` (``fmi2GetFMUstate``), every FMU steps with its inputs held at a
+    guess ``u``, the outputs ``y(t + h)`` that feed them are read, and while
+    ``|y - u| > iteration_tolerance * (1 + |u|)`` the states are restored and the step is
+    repeated with the next guess (fixed-point iteration with Aitken's dynamic relaxation,
+    as in partitioned fluid-structure coupling). The accepted step holds each input at the
+    value its source has at the end of the step, so an algebraic loop across FMUs (an
+    output that depends directly on an input fed by the other FMU's directly dependent
+    output) is solved at every communication point instead of delayed by a step. Needs
+    FMUs that can save and restore their state (``canGetAndSetFMUstate``). The tolerance
+    must stay above the noise of the FMUs' own solutions: a repeated step with inputs
+    changed by 1e-8 may take another number of internal solver steps (measured on
+    ``cosim/arm_ctc_measured.toml``: 1e-10 is reached at the FMUs' tolerance 1e-6, where
+    a 1 ms step is one internal step, but not at 1e-8).
 
 Both are first-order accurate in ``h`` (the held input differs from the
 exact one by O(h)), so halving the step roughly halves the coupling error.
-Neither iterates a step: an algebraic loop across FMUs (an output that
-depends directly on an input fed by the other FMU's directly dependent
+The first two do not iterate a step: an algebraic loop across FMUs (an output
+that depends directly on an input fed by the other FMU's directly dependent
 output) is evaluated with a one-step delay and can make the coupling
-unstable; keep such loops inside one FMU.
+unstable; use ``"iterative"`` or keep such loops inside one FMU.
 
 Initialization: every FMU is instantiated, its parameters are set, and
 ``init_iterations`` sweeps of output -> input copies are made in
@@ -34,8 +49,9 @@ Top level: ``description`` (str), ``start_time`` (s, default 0),
 names, default the order of ``[fmus.*]``), ``init_iterations`` (int >= 1,
 default 3), ``relative_tolerance`` (passed to every FMU's
 ``fmi2SetupExperiment``), ``output_interval`` (s, a multiple of ``step``;
-default every step), ``connections`` (list of ``["fmu.output",
-"fmu.input"]`` pairs), ``signals`` (list of ``"fmu.variable"``, or a table
+default every step), ``max_iterations`` (int >= 1, default 50) and
+``iteration_tolerance`` (default 1e-10) of the ``"iterative"`` method,
+``connections`` (list of ``["fmu.output", "fmu.input"]`` pairs), ``signals`` (list of ``"fmu.variable"``, or a table
 ``column = "fmu.variable"``).
 
 ``[fmus.NAME]``: ``fmu`` (file stem in ``fmus/``, or a path ending in
@@ -51,6 +67,7 @@ quantities) before any FMU is instantiated.
 
 from __future__ import annotations
 
+import ctypes
 import difflib
 import math
 import shutil
@@ -84,7 +101,7 @@ __all__ = [
     "cosimulate",
 ]
 
-METHODS = ("gauss-seidel", "jacobi")
+METHODS = ("gauss-seidel", "jacobi", "iterative")
 """Coupling orders the master offers."""
 
 DEFAULT_COSIM_DIR = _sc.REPO_ROOT / "cosim"
@@ -100,6 +117,11 @@ class CosimConfigError(ScenarioError):
 
 class NotCoSimulationError(CosimConfigError):
     """An FMU of the co-simulation has no Co-Simulation interface (or is not FMI 2.0)."""
+
+
+class _NotConverged(RuntimeError):
+    """The iterative method's repetitions of a step did not make the coupled values agree
+    (reported as a CosimStepError naming the time)."""
 
 
 class CosimStepError(SimulationError):
@@ -173,6 +195,11 @@ class CosimConfig:
     relative_tolerance : float or None
     output_interval : float or None
         [s]; ``None`` records every step.
+    max_iterations : int
+        ``"iterative"``: new guesses of a step's coupled values (Newton updates) before
+        the run fails; the passes that build a Jacobian are not counted.
+    iteration_tolerance : float
+        ``"iterative"``: relative agreement of the coupled values that accepts a step.
     description : str
     path : Path or None
         The configuration file, if read from one.
@@ -192,11 +219,13 @@ class CosimConfig:
     output_interval: float | None = None
     description: str = ""
     path: Path | None = None
+    max_iterations: int = 50
+    iteration_tolerance: float = 1e-10
 
 
 _TOP_KEYS = {"name", "description", "start_time", "stop_time", "step", "method", "order",
              "init_iterations", "relative_tolerance", "output_interval", "fmus",
-             "connections", "signals"}
+             "connections", "signals", "max_iterations", "iteration_tolerance"}
 _FMU_KEYS = {"fmu", "parameters", "parameter_sets"}
 
 
@@ -250,7 +279,8 @@ def config_from_data(data, *, name="cosim", base_dir=None, fmu_dir=None, path=No
     for key, required, positive in (("stop_time", True, True), ("step", True, True),
                                     ("start_time", False, False),
                                     ("relative_tolerance", False, True),
-                                    ("output_interval", False, True)):
+                                    ("output_interval", False, True),
+                                    ("iteration_tolerance", False, True)):
         _sc._check_number(data, key, problems, required=required, positive=positive,
                           nonnegative=not positive)
     method = data.get("method", "gauss-seidel")
@@ -259,6 +289,9 @@ def config_from_data(data, *, name="cosim", base_dir=None, fmu_dir=None, path=No
     init_it = data.get("init_iterations", 3)
     if not isinstance(init_it, int) or isinstance(init_it, bool) or init_it < 1:
         problems.append(f"key 'init_iterations' = {init_it!r}: expected an integer >= 1")
+    max_it = data.get("max_iterations", 50)
+    if not isinstance(max_it, int) or isinstance(max_it, bool) or max_it < 1:
+        problems.append(f"key 'max_iterations' = {max_it!r}: expected an integer >= 1")
 
     fmus = {}
     raw_fmus = data.get("fmus")
@@ -329,7 +362,8 @@ def config_from_data(data, *, name="cosim", base_dir=None, fmu_dir=None, path=No
                       output_interval=(float(data["output_interval"])
                                        if "output_interval" in data else None),
                       description=data.get("description", ""),
-                      path=Path(path) if path else None)
+                      path=Path(path) if path else None, max_iterations=max_it,
+                      iteration_tolerance=float(data.get("iteration_tolerance", 1e-10)))
     _check_times(cfg)
     return cfg
 
@@ -680,6 +714,11 @@ def plan_run(cfg, *, step=None, method=None, stop_time=None, scenario_dir=None,
             raise NotCoSimulationError(f"FMU '{name}' ({spec.path.name}) has no "
                                        f"Co-Simulation interface (Model Exchange only); "
                                        f"export it with CS", source=cfg.name)
+        if meth == "iterative" and not md.coSimulation.canGetAndSetFMUstate:
+            raise NotCoSimulationError(f"FMU '{name}' ({spec.path.name}) cannot save and "
+                                       f"restore its state (canGetAndSetFMUstate); the "
+                                       f"iterative method repeats steps from a saved state",
+                                       source=cfg.name)
         infos[name] = info
     cproblems, resolved, fed = _check_connections(cfg, infos)
     problems += cproblems
@@ -873,6 +912,132 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
             sl.read_outputs()
         return change
 
+    # "iterative": the connections as one vector u (destination slave, index in its
+    # inputs, source slave, index in its outputs)
+    links = [(d, j, src, i) for d in order for j, (src, i) in enumerate(d.in_src)]
+    in_index = {sl.name: [n for n, (d, _j, _s, _i) in enumerate(links) if d is sl]
+                for sl in order}
+    iterations = []
+    saved = {}
+    newton = {"A": None, "jacobians": 0}
+
+    def step_iteratively(t, hk):
+        """One communication step repeated until the held inputs u equal their sources'
+        values g(u) at its end; the number of passes.
+
+        Newton's method on g(u) - u = 0 with a Jacobian of g by finite differences (one
+        pass per input), kept across steps and recomputed only when a pass does not
+        shrink the difference tenfold: the coupling is nearly linear over a step, so a
+        step usually takes two passes.
+        """
+        from fmpy.fmi2 import fmi2FMUstate
+        for sl in order:
+            current[0] = sl
+            st = saved.setdefault(sl.name, fmi2FMUstate())
+            sl.fmu.fmi2GetFMUstate(sl.fmu.component, ctypes.byref(st))
+
+        def restore():
+            for sl in order:
+                current[0] = sl
+                sl.fmu.fmi2SetFMUstate(sl.fmu.component, saved[sl.name])
+
+        def g_of(u):
+            for sl in order:
+                if sl.in_vrs:
+                    current[0] = sl
+                    sl.fmu.setReal(sl.in_vrs, [float(u[n]) for n in in_index[sl.name]])
+            for sl in order:
+                current[0] = sl
+                sl.fmu.doStep(t, hk)
+            for sl in order:
+                current[0] = sl
+                sl.read_outputs()
+            return np.array([src.out_values[i] for _d, _j, src, i in links])
+
+        def converged(u, r):
+            return bool(np.all(np.abs(r) <= cfg.iteration_tolerance * (1.0 + np.abs(u))))
+
+        u = np.array([src.out_values[i] for _d, _j, src, i in links])
+        g = g_of(u)
+        r = g - u
+        passes, updates = 1, 0
+        while not converged(u, r):
+            if updates >= cfg.max_iterations:
+                worst = float(np.max(np.abs(r) / (1.0 + np.abs(u))))
+                raise _NotConverged(
+                    f"the coupled values did not agree after {updates} new guesses "
+                    f"({passes} passes of the step) "
+                    f"(largest relative difference {worst:.3g} > iteration_tolerance "
+                    f"{cfg.iteration_tolerance:g}); the FMUs' results may not be smooth "
+                    f"in their inputs at this level (their solvers' internal steps): raise "
+                    f"iteration_tolerance or max_iterations")
+            if newton["A"] is None:
+                cols = []
+                for j in range(len(u)):
+                    restore()
+                    du = 1e-6 * (1.0 + abs(u[j]))
+                    up = u.copy()
+                    up[j] += du
+                    cols.append((g_of(up) - g) / du)
+                    passes += 1
+                newton["A"] = np.column_stack(cols) - np.eye(len(u))
+                newton["jacobians"] += 1
+            restore()
+            try:
+                u_new = u - np.linalg.solve(newton["A"], r)
+            except np.linalg.LinAlgError:
+                u_new = g                      # singular: one fixed-point pass
+            g = g_of(u_new)
+            passes += 1
+            updates += 1
+            r_new = g - u_new
+            if np.max(np.abs(r_new)) > 0.1 * np.max(np.abs(r)):
+                newton["A"] = None             # slow: a fresh Jacobian next time
+            u, r = u_new, r_new
+        for sl in order:   # the inputs hold what the sources give
+            sl._last_in = [float(u[n]) for n in in_index[sl.name]]
+        return passes
+
+    def solve_at_start():
+        """The coupled values at the start time, where an algebraic loop across FMUs is
+        solved by Newton's method on the outputs read after setting the inputs (no step
+        is taken); the number of evaluations."""
+        def g_of(u):
+            for sl in order:
+                if sl.in_vrs:
+                    current[0] = sl
+                    sl.fmu.setReal(sl.in_vrs, [float(u[n]) for n in in_index[sl.name]])
+            for sl in order:
+                current[0] = sl
+                sl.read_outputs()
+            return np.array([src.out_values[i] for _d, _j, src, i in links])
+        u = np.array([src.out_values[i] for _d, _j, src, i in links])
+        g = g_of(u)
+        evals = 1
+        for k in range(cfg.max_iterations + 1):
+            r = g - u
+            if np.all(np.abs(r) <= cfg.iteration_tolerance * (1.0 + np.abs(u))):
+                break
+            if k == cfg.max_iterations:
+                worst = float(np.max(np.abs(r) / (1.0 + np.abs(u))))
+                raise _NotConverged(f"the coupled values at the start time did not agree "
+                                    f"after {k} Newton steps (largest relative difference "
+                                    f"{worst:.3g} > iteration_tolerance "
+                                    f"{cfg.iteration_tolerance:g})")
+            cols = []
+            for j in range(len(u)):
+                du = 1e-6 * (1.0 + abs(u[j]))
+                up = u.copy()
+                up[j] += du
+                cols.append((g_of(up) - g) / du)
+            evals += len(u)
+            u = u - np.linalg.solve(np.column_stack(cols) - np.eye(len(u)), r)
+            g = g_of(u)
+            evals += 1
+        for sl in order:
+            sl._last_in = [float(u[n]) for n in in_index[sl.name]]
+        return evals
+
     router = _LogRouter()
     t0 = _time.perf_counter()
     init_sweeps = 0
@@ -902,13 +1067,17 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
             init_sweeps += 1
             if sweep() <= 1e-12:
                 break
+        if meth == "iterative":
+            init_sweeps += solve_at_start()
         record(cfg.start_time)
 
         t = cfg.start_time
         for k in range(n_total):
             hk = h if k < n_steps else t_stop - t
             current[1] = t
-            if meth == "jacobi":
+            if meth == "iterative":
+                iterations.append(step_iteratively(t, hk))
+            elif meth == "jacobi":
                 for sl in order:
                     current[0] = sl
                     sl.write_inputs()
@@ -940,6 +1109,14 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
         for sl in slaves.values():
             sl.close()
         raise err from exc
+    finally:
+        for sl in order:
+            if sl.name in saved and sl.fmu is not None:
+                try:
+                    sl.fmu.fmi2FreeFMUstate(sl.fmu.component, ctypes.byref(saved[sl.name]))
+                except Exception:  # freeing after a failed step may be refused; close anyway
+                    pass
+        saved.clear()
     wall = _time.perf_counter() - t0
     logs = {sl.name: sl.log.messages[-50:] for sl in slaves.values()}
     for sl in slaves.values():
@@ -947,9 +1124,17 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
 
     t_arr = t_rec[:k_rec].copy()
     signals = {col: data[:k_rec, j].copy() for j, (col, _, _) in enumerate(rec)}
-    meta = run_metadata(cfg, plan, {"engine": "builtin", "method": meth,
-                                    "order": list(cfg.order), "init_sweeps": init_sweeps,
-                                    "hold": "zero-order hold of every input over a step"},
+    master = {"engine": "builtin", "method": meth, "order": list(cfg.order),
+              "init_sweeps": init_sweeps,
+              "hold": "zero-order hold of every input over a step"}
+    if meth == "iterative":
+        master.update(hold="each input held at its source's value at the end of the step",
+                      max_iterations=cfg.max_iterations,
+                      iteration_tolerance=cfg.iteration_tolerance,
+                      passes_mean=float(np.mean(iterations)) if iterations else 0.0,
+                      passes_max=int(max(iterations)) if iterations else 0,
+                      jacobians=newton["jacobians"])
+    meta = run_metadata(cfg, plan, master,
                         n_samples=len(t_arr), wall=wall, logs=logs)
     result = Result(cfg.name, t_arr, signals, meta)
     if write:
