@@ -9,5 +9,5 @@ partial model BenchInterface
   output Real M[n, n] "Inertia matrix M(q)";
   output Real tau_g[n] "Gravity load g(q)";
   output Real T[4, 4] "End-effector pose for q";
-  output Real q_swing[n] "Joint coordinates of the freely swinging robot";
+  output Real q_swing[n] "Joint coordinates of the bench's robot (free swing, or driven by the bench's torques)";
 end BenchInterface;
