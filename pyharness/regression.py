@@ -692,6 +692,10 @@ _PARAM_RE = re.compile(
     r"^\s*parameter\s+[\w.]+\s+(\w+)\s*=\s*([-+0-9.eE]+|true|false)\s*(?:\"|;)", re.M)
 
 
+_ARRAY_PARAM_RE = re.compile(
+    r"^\s*parameter\s+[\w.]+\s+(\w+)\[[^\]]*\]\s*=\s*\{([-+0-9.eE,\s]+)\}\s*(?:\"|;)", re.M)
+
+
 def _model_class(scenario) -> str:
     # FMU file stems are the class names with dots replaced by underscores
     cls = scenario.fmu.replace("_", ".")
@@ -723,8 +727,13 @@ def modelica_defaults(cls: str):
     if not p.is_file():
         raise ReferenceRouteError(f"no Modelica file {p} for class {cls}")
     out = {}
-    for name, value in _PARAM_RE.findall(p.read_text()):
+    text = p.read_text()
+    for name, value in _PARAM_RE.findall(text):
         out[name] = value == "true" if value in ("true", "false") else float(value)
+    # vectors of literal numbers, as FMU variable names: name[1], name[2], ...
+    for name, values in _ARRAY_PARAM_RE.findall(text):
+        for i, value in enumerate(values.split(","), start=1):
+            out[f"{name}[{i}]"] = float(value)
     return out
 
 
@@ -788,6 +797,8 @@ def reference_scipy(scenario, params, t):
     from .reference.trajectory import PickAndPlace
 
     p = params
+    if _model_class(scenario).startswith(_MANIPULATOR_SCENARIOS):
+        return _reference_manipulator(scenario, p, t)
     cls = _model_class(scenario).rsplit(".", 1)[-1]
     motor = MotorParams(R=p["plant_R"], L=p["plant_L"], Kb=p["plant_K"], Km=p["plant_K"],
                         Jm=p["plant_Jm"], Bm=p["plant_Bm"])
@@ -864,6 +875,42 @@ def reference_scipy(scenario, params, t):
     # model's tau_k output is the arm's own M qdd + h, so the disturbance comes off.
     out["tau1"] = out["tau1"] - o["tau_d1"]
     out["tau2"] = out["tau2"] - o["tau_d2"]
+    return out
+
+
+_MANIPULATOR_SCENARIOS = "ArmTracking.Manipulators.Scenarios."
+
+
+def _reference_manipulator(scenario, p, t):
+    """Joint-space pick-and-place of Manipulators.Scenarios.<Robot><PD|CTC>: the closed loop
+    of :func:`pyharness.reference.manipulators.simulate_joint_space` on the Robotics
+    Toolbox's dynamics (Coulomb friction off, as in the models)."""
+    from .reference import manipulators as rm
+    cls = _model_class(scenario).rsplit(".", 1)[-1]
+    match = re.fullmatch(r"(Puma560|Scara)(PD|CTC)", cls)
+    if match is None:
+        raise ReferenceRouteError(f"the scipy route has no equations for {cls}")
+    robot_name, control = match.groups()
+    robot = rm.ROBOTS[robot_name.lower()]().nofriction(coulomb=True, viscous=False)
+    n = robot.n
+
+    def vec(name):
+        try:
+            return [p[f"{name}[{i}]"] for i in range(1, n + 1)]
+        except KeyError as exc:
+            raise ReferenceRouteError(f"no value for {exc.args[0]} of {cls}") from None
+
+    if control == "PD":
+        Kp, Kd = vec("pd_Kp"), vec("pd_Kd")
+    else:
+        Kp, Kd = [p["ctc_wn"] ** 2] * n, [2 * p["ctc_zeta"] * p["ctc_wn"]] * n
+    o = rm.simulate_joint_space(robot, t, offset=vec("ref_offset"), amplitude=vec("ref_amplitude"),
+                                holdTime=p["ref_holdTime"], moveTime=p["ref_moveTime"],
+                                blendTime=p["ref_blendTime"], control=control.lower(), Kp=Kp, Kd=Kd)
+    out = {}
+    for key in ("q", "q_ref", "e", "tau", "p_ee"):
+        for i in range(o[key].shape[1]):
+            out[f"{key}[{i + 1}]"] = o[key][:, i]
     return out
 
 
@@ -1033,9 +1080,12 @@ def make_reference(name, *, route=None, config=None, ref_dir=None, scenario_dir=
         "scenario": name,
         "route": route,
         "route_description": (
+            "rumoca's own compilation and simulation of the Modelica class" if route != "scipy"
+            else "scipy solve_ivp (DOP853) on the Robotics Toolbox's forward dynamics (accel) "
+            "and rne, pyharness.reference.manipulators, independent of the Modelica sources"
+            if _model_class(scenario).startswith(_MANIPULATOR_SCENARIOS) else
             "NumPy/scipy equations of pyharness.reference (solve_ivp, Radau), written from "
-            "the thesis independently of the Modelica sources" if route == "scipy" else
-            "rumoca's own compilation and simulation of the Modelica class"),
+            "the thesis independently of the Modelica sources"),
         "model_class": _model_class(scenario),
         "command": f"python -m pyharness make-references {name} --route {route}",
         "signals": list(sc_cfg.signals),

@@ -1,7 +1,8 @@
-"""Helpers of the manipulator tests: the Robotics Toolbox models (the independent reference)
-and the bench FMUs of ArmTracking.Manipulators.Examples evaluated at given states.
+"""Helpers of the manipulator tests: the Robotics Toolbox models (the independent reference,
+:mod:`pyharness.reference.manipulators`) and the bench FMUs of
+ArmTracking.Manipulators.Examples evaluated at given states.
 
-The toolbox models are built here from the published numbers, not read from the Modelica
+The toolbox models are built from the published numbers, not read from the Modelica
 sources: the PUMA 560 is the toolbox's own ``models.DH.Puma560``; the SCARA (the toolbox's
 Cobra600 kinematics, which has no dynamics) and the planar arm are ``DHRobot`` objects made
 from the numbers stated in the Modelica models' documentation.
@@ -19,6 +20,8 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
+from pyharness.reference import manipulators as rm  # noqa: E402
+
 FMU_DIR = ROOT / "fmus"
 BENCHES = {
     "puma560": "ArmTracking_Manipulators_Examples_Puma560Bench",
@@ -35,44 +38,11 @@ def fmu_path(stem):
 
 
 # ---------------------------------------------------------------- toolbox models
+# The toolbox models live in pyharness.reference.manipulators (also the scipy route of the
+# scenarios' references); Planar2RBench's robot has viscous friction b1 = 0.05, b2 = 0.03.
 
-def toolbox_puma560():
-    import roboticstoolbox as rtb
-    return rtb.models.DH.Puma560()
-
-
-def toolbox_scara():
-    """The SCARA of Manipulators.Robots.Scara: Cobra600 geometry, assumed dynamics."""
-    from roboticstoolbox import DHRobot, PrismaticDH, RevoluteDH
-    links = [
-        RevoluteDH(d=0.387, a=0.325, alpha=0.0, m=8.0, r=[-0.1625, 0, 0],
-                   I=[0.0064, 0.07362, 0.07362, 0, 0, 0], Jm=3e-5, G=80.0, B=1e-4,
-                   Tc=[0.05, -0.05]),
-        RevoluteDH(d=0.0, a=0.275, alpha=np.pi, m=5.0, r=[-0.1375, 0, 0],
-                   I=[0.004, 0.03351, 0.03351, 0, 0, 0], Jm=3e-5, G=50.0, B=1e-4,
-                   Tc=[0.03, -0.03]),
-        PrismaticDH(theta=0.0, a=0.0, alpha=0.0, m=1.0, r=[0, 0, -0.1],
-                    I=[0.003433, 0.003433, 0.0002, 0, 0, 0], Jm=1e-5, G=314.159, B=2e-5,
-                    Tc=[0.005, -0.005]),
-        RevoluteDH(d=0.0, a=0.0, alpha=0.0, m=0.5, r=[0, 0, 0],
-                   I=[0.0002, 0.0002, 0.0004, 0, 0, 0], Jm=1e-5, G=30.0, B=5e-5,
-                   Tc=[0.01, -0.01]),
-    ]
-    return DHRobot(links, name="SCARA (Cobra600 kinematics)")
-
-
-def toolbox_planar2r(b=(0.05, 0.03)):
-    """The thesis's arm (Table 2.1) as a DHRobot, gravity along -y (Planar2RBench's b1, b2)."""
-    from roboticstoolbox import DHRobot, RevoluteDH
-    a1, a2, m1, m2, I1, I2 = 0.25, 0.15, 1.95, 0.93, 0.098, 0.098
-    links = [RevoluteDH(a=a1, m=m1, r=[-a1 / 2, 0, 0], I=[0, 0, I1, 0, 0, 0], Jm=0, G=1, B=b[0]),
-             RevoluteDH(a=a2, m=m2, r=[-a2 / 2, 0, 0], I=[0, 0, I2, 0, 0, 0], Jm=0, G=1, B=b[1])]
-    robot = DHRobot(links, name="Planar2R")
-    robot.gravity = [0, -9.81, 0]
-    return robot
-
-
-TOOLBOX = {"puma560": toolbox_puma560, "scara": toolbox_scara, "planar2r": toolbox_planar2r}
+TOOLBOX = {"puma560": rm.puma560, "scara": rm.scara,
+           "planar2r": lambda: rm.planar2r(b=(0.05, 0.03))}
 
 
 def random_states(robot, count, seed):

@@ -1,0 +1,33 @@
+within ArmTracking.Manipulators.Scenarios;
+model ScaraPD
+  "Joint-space pick-and-place of the Scara under PD per joint (see the package documentation)"
+  parameter Integer n = 4 "Number of joints";
+  parameter Real ref_offset[n] = {0, 0, 0.05, 0} "First hold level per joint (rad; m for a prismatic joint)";
+  parameter Real ref_amplitude[n] = {1.0, -1.2, 0.1, 1.5} "Move per joint (rad or m)";
+  parameter Units.Time ref_holdTime = 1 "Duration of each hold";
+  parameter Units.Time ref_moveTime = 1.5 "Duration of each move";
+  parameter Units.Time ref_blendTime = 0.3 "Blend at each end of a move";
+  parameter Real pd_Kp[n] = {848.20, 126.83, 994.78, 3.76} "PD proportional gains (J_j wn^2, wn = 20 rad/s)";
+  parameter Real pd_Kd[n] = {84.820, 12.683, 99.478, 0.376} "PD derivative gains (2 zeta wn J_j, zeta = 1)";
+  Robots.Scara robot(Tc=zeros(n, 2), q_start=ref_offset) "Plant, Coulomb friction off, at rest on the first hold level";
+  Sources.JointPickAndPlace ref(n=n, offset=ref_offset, amplitude=ref_amplitude, holdTime=ref_holdTime,
+    moveTime=ref_moveTime, blendTime=ref_blendTime) "Reference of every joint";
+  Controllers.JointPD pd(n=n, Kp=pd_Kp, Kd=pd_Kd) "PD per joint";
+  output Real q[n] "Joint coordinates";
+  output Real q_ref[n] "Reference joint coordinates";
+  output Real e[n] "Tracking errors q_ref - q";
+  output Real tau[n] "Joint torques (forces) applied";
+  output Real p_ee[3](each unit="m") "End-effector position";
+equation
+  connect(ref.q, pd.q_ref);
+  connect(ref.qd, pd.qd_ref);
+  connect(robot.q, pd.q);
+  connect(robot.qd, pd.qd);
+  connect(pd.tau, robot.tau);
+  q = robot.q;
+  q_ref = ref.q;
+  e = q_ref - q;
+  tau = robot.tau;
+  p_ee = robot.p_ee;
+  annotation(experiment(StopTime=5, Interval=1e-3, Tolerance=1e-7));
+end ScaraPD;

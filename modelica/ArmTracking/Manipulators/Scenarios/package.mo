@@ -1,0 +1,13 @@
+within ArmTracking.Manipulators;
+package Scenarios "Joint-space pick-and-place of the PUMA 560 and the SCARA under PD per joint and under computed torque (one model each, exported as FMUs)"
+  annotation(Documentation(info="<html>
+<p>Every joint holds, moves, holds and moves back (ArmTracking.Functions.pickAndPlace per joint:
+levels ref_offset and ref_offset + ref_amplitude, common timing ref_holdTime, ref_moveTime,
+ref_blendTime; period 5 s). The robots start at rest on ref_offset. Coulomb friction of the
+plant is switched off (Tc = 0: a discontinuity at qd = 0 that the integrators are not asked to
+resolve); viscous friction and armature inertia stay in. PD gains: one design per joint,
+Kp_j = J_j wn^2, Kd_j = 2 zeta wn J_j with J_j = M_jj(ref_offset), wn = 20 rad/s, zeta = 1
+(Controllers.JointPD). Computed torque: Kp = wn^2, Kd = 2 zeta wn on every joint, the
+controller's parameter copy equal to the plant's.</p>
+</html>"));
+end Scenarios;

@@ -1,0 +1,3 @@
+within ArmTracking.Manipulators;
+package Sources "Joint-space references for n joints"
+end Sources;

@@ -1,0 +1,142 @@
+"""Reference models of the n-joint manipulators (ArmTracking.Manipulators), built on the
+Robotics Toolbox for Python: the toolbox's own PUMA 560, and ``DHRobot`` objects typed here
+from the numbers the Modelica models cite (the SCARA, the thesis's planar arm), plus the
+joint-space pick-and-place closed loops (PD per joint, computed torque) as scipy ODEs on the
+toolbox's forward dynamics ``accel``.
+
+Nothing here reads the Modelica sources: a wrong number in a Modelica robot makes the
+comparison fail.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from .trajectory import PickAndPlace
+
+__all__ = ["puma560", "scara", "planar2r", "ROBOTS", "simulate_joint_space"]
+
+
+def puma560():
+    """roboticstoolbox.models.DH.Puma560 (Corke and Armstrong-Helouvry 1994)."""
+    import roboticstoolbox as rtb
+    return rtb.models.DH.Puma560()
+
+
+def scara():
+    """The SCARA of Manipulators.Robots.Scara: the toolbox's Cobra600 kinematics (which has
+    no dynamics) and the assumed link, motor and friction values of that model's
+    documentation."""
+    from roboticstoolbox import DHRobot, PrismaticDH, RevoluteDH
+    links = [
+        RevoluteDH(d=0.387, a=0.325, alpha=0.0, m=8.0, r=[-0.1625, 0, 0],
+                   I=[0.0064, 0.07362, 0.07362, 0, 0, 0], Jm=3e-5, G=80.0, B=1e-4,
+                   Tc=[0.05, -0.05]),
+        RevoluteDH(d=0.0, a=0.275, alpha=np.pi, m=5.0, r=[-0.1375, 0, 0],
+                   I=[0.004, 0.03351, 0.03351, 0, 0, 0], Jm=3e-5, G=50.0, B=1e-4,
+                   Tc=[0.03, -0.03]),
+        PrismaticDH(theta=0.0, a=0.0, alpha=0.0, m=1.0, r=[0, 0, -0.1],
+                    I=[0.003433, 0.003433, 0.0002, 0, 0, 0], Jm=1e-5, G=314.159, B=2e-5,
+                    Tc=[0.005, -0.005]),
+        RevoluteDH(d=0.0, a=0.0, alpha=0.0, m=0.5, r=[0, 0, 0],
+                   I=[0.0002, 0.0002, 0.0004, 0, 0, 0], Jm=1e-5, G=30.0, B=5e-5,
+                   Tc=[0.01, -0.01]),
+    ]
+    return DHRobot(links, name="SCARA (Cobra600 kinematics)")
+
+
+def planar2r(b=(0.0, 0.0)):
+    """The thesis's arm (Table 2.1: a = 0.25, 0.15 m; m = 1.95, 0.93 kg; I33 = 0.098 kg m^2,
+    centres of mass at mid-link) as a DHRobot, gravity along -y, joint viscous friction b."""
+    from roboticstoolbox import DHRobot, RevoluteDH
+    a1, a2, m1, m2, I1, I2 = 0.25, 0.15, 1.95, 0.93, 0.098, 0.098
+    links = [RevoluteDH(a=a1, m=m1, r=[-a1 / 2, 0, 0], I=[0, 0, I1, 0, 0, 0], Jm=0, G=1, B=b[0]),
+             RevoluteDH(a=a2, m=m2, r=[-a2 / 2, 0, 0], I=[0, 0, I2, 0, 0, 0], Jm=0, G=1, B=b[1])]
+    robot = DHRobot(links, name="Planar2R")
+    robot.gravity = [0, -9.81, 0]
+    return robot
+
+
+ROBOTS = {"puma560": puma560, "scara": scara, "planar2r": planar2r}
+
+
+def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, blendTime,
+                         control, Kp, Kd, rtol=1e-10, atol=1e-12):
+    """Joint-space pick-and-place of ``robot`` from rest on ``offset``.
+
+    Parameters
+    ----------
+    robot : roboticstoolbox.DHRobot
+        Plant (its friction as given: pass ``robot.nofriction()`` for no Coulomb friction).
+    t : numpy.ndarray
+        Output grid [s], starting at 0.
+    offset, amplitude : array_like
+        Per joint: first hold level and move (pick-and-place levels of
+        :class:`~pyharness.reference.trajectory.PickAndPlace`, startTime 0).
+    holdTime, moveTime, blendTime : float
+        Common timing of the pattern.
+    control : {'pd', 'ctc'}
+        ``pd``: tau = Kp (q_ref - q) + Kd (qd_ref - qd) per joint;
+        ``ctc``: tau = rne(q, qd, qdd_ref + Kd (qd_ref - qd) + Kp (q_ref - q)) with the
+        plant's own parameters (exact computed torque).
+    Kp, Kd : array_like
+        Gains per joint.
+
+    Returns
+    -------
+    dict
+        ``q``, ``q_ref``, ``e``, ``tau`` (each len(t) x n) and ``p_ee`` (len(t) x 3).
+    """
+    n = robot.n
+    refs = [PickAndPlace(offset=float(o), amplitude=float(a), startTime=0.0, holdTime=holdTime,
+                         moveTime=moveTime, blendTime=blendTime)
+            for o, a in zip(offset, amplitude)]
+    Kp, Kd = np.asarray(Kp, float), np.asarray(Kd, float)
+    if control not in ("pd", "ctc"):
+        raise ValueError(f"control must be 'pd' or 'ctc', got {control!r}")
+
+    def reference(tt):
+        y = np.array([r.evaluate(tt)[:3] for r in refs], dtype=float)  # n x 3
+        return y[:, 0], y[:, 1], y[:, 2]
+
+    def torque(tt, q, qd):
+        qr, qdr, qddr = reference(tt)
+        if control == "pd":
+            return Kp * (qr - q) + Kd * (qdr - qd)
+        return robot.rne(q, qd, qddr + Kd * (qdr - qd) + Kp * (qr - q))
+
+    def rhs(tt, x):
+        q, qd = x[:n], x[n:]
+        return np.r_[qd, robot.accel(q, qd, torque(tt, q, qd))]
+
+    # the reference's phases switch at known times: integrate phase by phase so that the
+    # solver never steps across a switch of the (C3) profile's formula
+    period = 2 * (holdTime + moveTime)
+    marks = [0.0]
+    k = 0
+    while marks[-1] < t[-1]:
+        base = k * period
+        for d in (holdTime, holdTime + blendTime, holdTime + moveTime - blendTime,
+                  holdTime + moveTime, 2 * holdTime + moveTime,
+                  2 * holdTime + moveTime + blendTime, period - blendTime, period):
+            if min(base + d, t[-1]) > marks[-1]:
+                marks.append(min(base + d, t[-1]))
+        k += 1
+    x = np.r_[np.asarray(offset, float), np.zeros(n)]
+    Q = np.empty((len(t), n))
+    QD = np.empty((len(t), n))
+    for a, b in zip(marks[:-1], marks[1:]):
+        sel = (t >= a) & (t <= b)
+        grid = np.union1d(t[sel], [b])          # always end on b: the next segment starts there
+        sol = solve_ivp(rhs, (a, b), x, t_eval=grid, method="DOP853", rtol=rtol, atol=atol)
+        if not sol.success:
+            raise RuntimeError(f"reference integration failed on [{a}, {b}]: {sol.message}")
+        keep = np.isin(grid, t[sel])
+        Q[sel], QD[sel] = sol.y[:n, keep].T, sol.y[n:, keep].T
+        x = sol.y[:, -1]
+    q_ref = np.array([reference(tt)[0] for tt in t])
+    tau = np.array([torque(tt, q, qd) for tt, q, qd in zip(t, Q, QD)])
+    p_ee = np.array([robot.fkine(q).t for q in Q])
+    return {"q": Q, "q_ref": q_ref, "e": q_ref - Q, "tau": tau, "p_ee": p_ee}
+

@@ -1,0 +1,97 @@
+"""The joint-space pick-and-place scenarios of the PUMA 560 and the SCARA (PD per joint,
+computed torque) in Model Exchange and Co-Simulation against the scipy closed loop on the
+Robotics Toolbox's dynamics (pyharness.reference.manipulators), the PD gains against their
+design, and the behaviour that tells the controllers apart (PD sags under gravity, computed
+torque with exact parameters tracks)."""
+
+import numpy as np
+import pytest
+
+from pyharness import scenarios as sc
+from pyharness.reference import manipulators as rm
+
+from manipulators_helpers import simulate
+
+CASES = {  # scenario: (FMU stem, robot, control)
+    "puma560_pd": ("ArmTracking_Manipulators_Scenarios_Puma560PD", "puma560", "pd"),
+    "puma560_ctc": ("ArmTracking_Manipulators_Scenarios_Puma560CTC", "puma560", "ctc"),
+    "scara_pd": ("ArmTracking_Manipulators_Scenarios_ScaraPD", "scara", "pd"),
+    "scara_ctc": ("ArmTracking_Manipulators_Scenarios_ScaraCTC", "scara", "ctc"),
+}
+# The scenarios as the package documentation states them (typed here, not read from the models)
+LEVELS = {"puma560": ([0, np.pi / 4, -np.pi, 0, np.pi / 4, 0], [0.8, -0.4, 0.6, 0.5, -0.5, 0.8]),
+          "scara": ([0, 0, 0.05, 0], [1.0, -1.2, 0.1, 1.5])}
+WN, ZETA = 20.0, 1.0
+_REF = {}
+
+
+def _design_gains(robot_name):
+    robot = rm.ROBOTS[robot_name]()
+    J = np.diag(robot.inertia(LEVELS[robot_name][0]))
+    return J * WN ** 2, 2 * ZETA * WN * J
+
+
+def _reference(name):
+    if name not in _REF:
+        _, robot_name, control = CASES[name]
+        robot = rm.ROBOTS[robot_name]().nofriction(coulomb=True, viscous=False)
+        Kp, Kd = _design_gains(robot_name) if control == "pd" else \
+            ([WN ** 2] * robot.n, [2 * ZETA * WN] * robot.n)
+        t = np.linspace(0.0, 5.0, 501)
+        _REF[name] = t, rm.simulate_joint_space(robot, t, offset=LEVELS[robot_name][0],
+                                                amplitude=LEVELS[robot_name][1], holdTime=1.0,
+                                                moveTime=1.5, blendTime=0.3, control=control,
+                                                Kp=Kp, Kd=Kd)
+    return _REF[name]
+
+
+@pytest.mark.parametrize("robot_name", ["puma560", "scara"])
+def test_pd_gains_follow_the_design(robot_name):
+    # Kp_j = J_j wn^2, Kd_j = 2 zeta wn J_j with J_j = M_jj(ref_offset) from the toolbox; the
+    # model's literal gains are rounded to 5 significant digits.
+    stem = CASES[f"{robot_name}_pd"][0]
+    Kp, Kd = _design_gains(robot_name)
+    from fmpy import read_model_description
+    from manipulators_helpers import fmu_path
+    md = read_model_description(str(fmu_path(stem)))
+    start = {v.name: float(v.start) for v in md.modelVariables if v.start is not None}
+    got_p = np.array([start[f"pd_Kp[{i}]"] for i in range(1, len(Kp) + 1)])
+    got_d = np.array([start[f"pd_Kd[{i}]"] for i in range(1, len(Kd) + 1)])
+    assert np.allclose(got_p, Kp, rtol=1e-4) and np.allclose(got_d, Kd, rtol=1e-4)
+
+
+@pytest.mark.parametrize("fmi_type, tol", [("CoSimulation", 1e-6), ("ModelExchange", 1e-5)])
+@pytest.mark.parametrize("name", list(CASES))
+def test_scenario_matches_toolbox_closed_loop(name, fmi_type, tol):
+    stem, robot_name, control = CASES[name]
+    n = len(LEVELS[robot_name][0])
+    s = sc.load_scenario(name)
+    t, ref = _reference(name)
+    outputs = [f"q[{i}]" for i in range(1, n + 1)] + [f"p_ee[{k}]" for k in (1, 2, 3)]
+    r = simulate(stem, outputs, fmi_type=fmi_type, stop_time=s.stop_time, output_interval=1e-2,
+                 rtol=s.relative_tolerance)
+    assert np.allclose(r["time"], t)
+    q = np.column_stack([r[f"q[{i}]"] for i in range(1, n + 1)])
+    p = np.column_stack([r[f"p_ee[{k}]"] for k in (1, 2, 3)])
+    # the arm really moves: every joint travels its amplitude (PD adds its sag, up to 16 %)
+    assert np.allclose(np.ptp(ref["q"], axis=0), np.abs(LEVELS[robot_name][1]), rtol=0.2)
+    assert np.max(np.abs(q - ref["q"])) < tol
+    assert np.max(np.abs(p - ref["p_ee"])) < tol
+
+
+def test_pd_sags_under_gravity_and_computed_torque_does_not():
+    # PUMA joint 2 at the end of the first hold (t = 1 s): PD settles where Kp e balances the
+    # gravity load, e = g_2(q)/Kp_2 (toolbox gravload; the other joints' small errors change
+    # g_2 by a little, hence 5 %); computed torque with exact parameters tracks to solver
+    # accuracy.
+    robot = rm.puma560()
+    Kp, _ = _design_gains("puma560")
+    pd = simulate(CASES["puma560_pd"][0], ["e[2]", "q[1]", "q[2]", "q[3]", "q[4]", "q[5]", "q[6]"],
+                  fmi_type="CoSimulation", stop_time=1.0, output_interval=1e-2, rtol=1e-7)
+    q_end = np.array([pd[f"q[{i}]"][-1] for i in range(1, 7)])
+    expected = robot.gravload(q_end)[1] / Kp[1]
+    assert abs(expected) > 5e-3                       # a visible sag, 1 cm at the wrist
+    assert pd["e[2]"][-1] == pytest.approx(expected, rel=0.05)
+    ctc = simulate(CASES["puma560_ctc"][0], [f"e[{i}]" for i in range(1, 7)],
+                   fmi_type="CoSimulation", stop_time=5.0, output_interval=1e-2, rtol=1e-7)
+    assert max(np.max(np.abs(ctc[f"e[{i}]"])) for i in range(1, 7)) < 1e-6
