@@ -14,13 +14,15 @@ protected
   Real e[size(dh, 1)] "Unit acceleration of one joint";
   Real col[size(dh, 1)] "One column of M";
 algorithm
+  M := zeros(size(dh, 1), size(dh, 1));
+  e := zeros(size(dh, 1));
   for k in 1:size(dh, 1) loop
-    e := zeros(size(dh, 1));
     e[k] := 1;
     col := rne(dh, sigma, m, r, I, Jm, G, zeros(size(dh, 1)), zeros(size(dh, 1), 2), zeros(3), q,
       zeros(size(dh, 1)), e);
     for i in 1:size(dh, 1) loop
       M[i, k] := col[i];
     end for;
+    e[k] := 0;
   end for;
 end inertiaMatrix;

@@ -30,7 +30,8 @@ protected
   Real w[3] "Angular velocity of frame j, in frame j";
   Real wd[3] "Angular acceleration of frame j, in frame j";
   Real vd[3] "Linear acceleration of the origin of frame j (gravity included as an upward base acceleration), in frame j";
-  Real vc[3] "Linear acceleration of the centre of mass of link j";
+  Real vc[3] "Inertial force m_j a_c of the current link (forward recursion), F_j (backward)";
+  Real nc[3] "Inertial moment of the current link about its centre of mass";
   Real f[3] "Force exerted on link j by link j-1, frame j";
   Real nm[3] "Moment exerted on link j by link j-1 about the origin of frame j-1, frame j";
   Real theta;
@@ -70,13 +71,11 @@ algorithm
   wd := zeros(3);
   vd := -gravity;
   for j in 1:n loop
-    for k in 1:3 loop
-      for l in 1:3 loop
-        Rt[k, l] := Rs[j, l, k];
-      end for;
-      pj[k] := ps[j, k];
-      rj[k] := r[j, k];
-    end for;
+    Rt := [Rs[j, 1, 1], Rs[j, 2, 1], Rs[j, 3, 1];
+           Rs[j, 1, 2], Rs[j, 2, 2], Rs[j, 3, 2];
+           Rs[j, 1, 3], Rs[j, 2, 3], Rs[j, 3, 3]];
+    pj := {ps[j, 1], ps[j, 2], ps[j, 3]};
+    rj := {r[j, 1], r[j, 2], r[j, 3]};
     if sigma[j] == 0 then
       wd := Rt*(wd + z*qdd[j] + cross(w, z*qd[j]));
       w := Rt*(w + z*qd[j]);
@@ -86,35 +85,31 @@ algorithm
       wd := Rt*wd;
       vd := Rt*(z*qdd[j] + vd) + cross(wd, pj) + 2*cross(w, Rt*z*qd[j]) + cross(w, cross(w, pj));
     end if;
-    vc := cross(wd, rj) + cross(w, cross(w, rj)) + vd;
     Il := [I[j, 1], I[j, 4], I[j, 6]; I[j, 4], I[j, 2], I[j, 5]; I[j, 6], I[j, 5], I[j, 3]];
-    vc := m[j]*vc;
-    pj := Il*wd + cross(w, Il*w);
+    vc := m[j]*(cross(wd, rj) + cross(w, cross(w, rj)) + vd);
+    nc := Il*wd + cross(w, Il*w);
     for k in 1:3 loop
       F[j, k] := vc[k];
-      Nt[j, k] := pj[k];
+      Nt[j, k] := nc[k];
     end for;
   end for;
   // backward recursion: forces and moments from the tip inwards
   f := zeros(3);
   nm := zeros(3);
   for j in n:-1:1 loop
-    if j == n then
-      Rj := identity(3);
+    // rotation of A_{j+1} (frame j+1 in frame j); none beyond the last link
+    if j < n then
+      Rj := [Rs[j + 1, 1, 1], Rs[j + 1, 1, 2], Rs[j + 1, 1, 3];
+             Rs[j + 1, 2, 1], Rs[j + 1, 2, 2], Rs[j + 1, 2, 3];
+             Rs[j + 1, 3, 1], Rs[j + 1, 3, 2], Rs[j + 1, 3, 3]];
     else
-      for k in 1:3 loop
-        for l in 1:3 loop
-          Rj[k, l] := Rs[j + 1, k, l];
-        end for;
-      end for;
+      Rj := identity(3);
     end if;
-    for k in 1:3 loop
-      pj[k] := ps[j, k];
-      rj[k] := r[j, k];
-      vc[k] := F[j, k];
-      wd[k] := Nt[j, k];
-    end for;
-    nm := Rj*(nm + cross(transpose(Rj)*pj, f)) + cross(pj + rj, vc) + wd;
+    pj := {ps[j, 1], ps[j, 2], ps[j, 3]};
+    rj := {r[j, 1], r[j, 2], r[j, 3]};
+    vc := {F[j, 1], F[j, 2], F[j, 3]};
+    nc := {Nt[j, 1], Nt[j, 2], Nt[j, 3]};
+    nm := Rj*(nm + cross(transpose(Rj)*pj, f)) + cross(pj + rj, vc) + nc;
     f := Rj*f + vc;
     // joint axis z_{j-1} expressed in frame j: the third row of the rotation of A_j
     if sigma[j] == 0 then
@@ -122,11 +117,12 @@ algorithm
     else
       t := f[1]*Rs[j, 3, 1] + f[2]*Rs[j, 3, 2] + f[3]*Rs[j, 3, 3];
     end if;
-    fr := B[j]*abs(G[j])*qd[j];
     if qd[j] > 0 then
-      fr := fr + Tc[j, 1];
+      fr := B[j]*abs(G[j])*qd[j] + Tc[j, 1];
     elseif qd[j] < 0 then
-      fr := fr + Tc[j, 2];
+      fr := B[j]*abs(G[j])*qd[j] + Tc[j, 2];
+    else
+      fr := 0;
     end if;
     tau[j] := t + G[j]^2*Jm[j]*qdd[j] + abs(G[j])*fr;
   end for;
