@@ -165,3 +165,34 @@ def test_real_results_produce_the_full_set(tmp_path):
     assert "arm_ctc_ffc_unstructured_arm.gif" in names
     gif = tmp_path / "plots" / "arm_ctc_ffc_unstructured_arm.gif"
     assert gif.stat().st_size < 2_000_000
+
+
+def test_manipulator_result_gives_joint_figures_and_desired_path(tmp_path):
+    # a synthetic SCARA result: the 3D view's desired path is the toolbox's forward
+    # kinematics of q_ref (independent of the plotted p_ee, which is offset by 1 cm here)
+    from pyharness.reference.manipulators import scara
+    t = np.linspace(0.0, 2.0, 201)
+    q_ref = np.column_stack([0.5 * t, -0.3 * t, 0.05 + 0.02 * t, t])
+    robot = scara()
+    p = np.array([robot.fkine(q).t for q in q_ref]) + 0.01
+    sig = {}
+    for j in range(4):
+        sig[f"q[{j + 1}]"] = q_ref[:, j] - 0.001
+        sig[f"q_ref[{j + 1}]"] = q_ref[:, j]
+        sig[f"e[{j + 1}]"] = 0.001 + 0 * t
+        sig[f"tau[{j + 1}]"] = np.sin(t + j)
+    for k in range(3):
+        sig[f"p_ee[{k + 1}]"] = p[:, k]
+    write_csv(tmp_path / "scara_syn.csv", t, sig)
+    (tmp_path / "scara_syn.json").write_text(json.dumps({
+        "description": "synthetic", "fmu": {"model_name": "ArmTracking.Manipulators.Scenarios.ScaraPD"}}))
+    paths = plots.plot_scenario("scara_syn", tmp_path, tmp_path / "out")
+    assert sorted(x.name for x in paths) == ["scara_syn_angles.png", "scara_syn_ee3d.png",
+                                             "scara_syn_errors.png", "scara_syn_torques.png"]
+    figs = plots.figures_for("scara_syn", *plots.load_result("scara_syn", tmp_path))
+    assert len(figs["angles"].axes) == 4
+    lines = {ln.get_label(): ln for ln in figs["ee3d"].axes[0].get_lines()}
+    desired = np.array(lines["desired (fkine of q_ref)"].get_data_3d()).T
+    assert np.allclose(desired, p[:len(desired)] - 0.01, atol=1e-12)
+    actual = np.array(lines["end-effector"].get_data_3d()).T
+    assert np.allclose(actual, p, atol=1e-12)
