@@ -9,7 +9,9 @@ from harness_helpers import MOTOR_SCENARIO, SCENARIO_DIR, write_scenario
 SCENARIO_NAMES = ["motor_step", "motor_pd_step", "arm_open_loop", "arm_pd", "arm_ctc",
                   "arm_ctc_ffc", "arm_ctc_ffc_structured", "arm_ctc_ffc_unstructured",
                   # chapter 4: the neural controllers, thesis mode and online mode
-                  "arm_otc", "arm_fel", "arm_otc_online", "arm_fel_online"]
+                  "arm_otc", "arm_fel", "arm_otc_online", "arm_fel_online",
+                  # issue 12: joint-space pick-and-place of the n-joint manipulators
+                  "puma560_pd", "puma560_ctc", "scara_pd", "scara_ctc"]
 
 
 def test_every_thesis_scenario_has_a_valid_file():
