@@ -900,13 +900,17 @@ def _reference_manipulator(scenario, p, t):
         except KeyError as exc:
             raise ReferenceRouteError(f"no value for {exc.args[0]} of {cls}") from None
 
+    controller = None
     if control == "PD":
         Kp, Kd = vec("pd_Kp"), vec("pd_Kd")
     else:
         Kp, Kd = [p["ctc_wn"] ** 2] * n, [2 * p["ctc_zeta"] * p["ctc_wn"]] * n
+        controller = rm.scaled_masses(rm.ROBOTS[robot_name.lower()]().nofriction(
+            coulomb=True, viscous=False), p["ctrl_mass_ratio"])
     o = rm.simulate_joint_space(robot, t, offset=vec("ref_offset"), amplitude=vec("ref_amplitude"),
                                 holdTime=p["ref_holdTime"], moveTime=p["ref_moveTime"],
-                                blendTime=p["ref_blendTime"], control=control.lower(), Kp=Kp, Kd=Kd)
+                                blendTime=p["ref_blendTime"], control=control.lower(), Kp=Kp, Kd=Kd,
+                                controller=controller)
     out = {}
     for key in ("q", "q_ref", "e", "tau", "p_ee"):
         for i in range(o[key].shape[1]):

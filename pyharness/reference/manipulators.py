@@ -15,7 +15,7 @@ from scipy.integrate import solve_ivp
 
 from .trajectory import PickAndPlace
 
-__all__ = ["puma560", "scara", "planar2r", "ROBOTS", "simulate_joint_space"]
+__all__ = ["puma560", "scara", "planar2r", "ROBOTS", "scaled_masses", "simulate_joint_space"]
 
 
 def puma560():
@@ -61,8 +61,17 @@ def planar2r(b=(0.0, 0.0)):
 ROBOTS = {"puma560": puma560, "scara": scara, "planar2r": planar2r}
 
 
+def scaled_masses(robot, ratio):
+    """``robot`` with every link mass and inertia tensor multiplied by ``ratio`` (a fresh,
+    never evaluated toolbox model: its C copy of the parameters is made at the first rne)."""
+    for link in robot.links:
+        link.m = link.m * ratio
+        link.I = link.I * ratio
+    return robot
+
+
 def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, blendTime,
-                         control, Kp, Kd, rtol=1e-10, atol=1e-12):
+                         control, Kp, Kd, controller=None, rtol=1e-10, atol=1e-12):
     """Joint-space pick-and-place of ``robot`` from rest on ``offset``.
 
     Parameters
@@ -78,10 +87,12 @@ def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, ble
         Common timing of the pattern.
     control : {'pd', 'ctc'}
         ``pd``: tau = Kp (q_ref - q) + Kd (qd_ref - qd) per joint;
-        ``ctc``: tau = rne(q, qd, qdd_ref + Kd (qd_ref - qd) + Kp (q_ref - q)) with the
-        plant's own parameters (exact computed torque).
+        ``ctc``: tau = rne(q, qd, qdd_ref + Kd (qd_ref - qd) + Kp (q_ref - q)) of
+        ``controller``.
     Kp, Kd : array_like
         Gains per joint.
+    controller : roboticstoolbox.DHRobot, optional
+        The computed torque's own model (default: the plant itself, an exact copy).
 
     Returns
     -------
@@ -93,6 +104,7 @@ def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, ble
                          moveTime=moveTime, blendTime=blendTime)
             for o, a in zip(offset, amplitude)]
     Kp, Kd = np.asarray(Kp, float), np.asarray(Kd, float)
+    model = robot if controller is None else controller
     if control not in ("pd", "ctc"):
         raise ValueError(f"control must be 'pd' or 'ctc', got {control!r}")
 
@@ -104,7 +116,7 @@ def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, ble
         qr, qdr, qddr = reference(tt)
         if control == "pd":
             return Kp * (qr - q) + Kd * (qdr - qd)
-        return robot.rne(q, qd, qddr + Kd * (qdr - qd) + Kp * (qr - q))
+        return model.rne(q, qd, qddr + Kd * (qdr - qd) + Kp * (qr - q))
 
     def rhs(tt, x):
         q, qd = x[:n], x[n:]

@@ -12,11 +12,15 @@ from pyharness.reference import manipulators as rm
 
 from manipulators_helpers import simulate
 
-CASES = {  # scenario: (FMU stem, robot, control)
-    "puma560_pd": ("ArmTracking_Manipulators_Scenarios_Puma560PD", "puma560", "pd"),
-    "puma560_ctc": ("ArmTracking_Manipulators_Scenarios_Puma560CTC", "puma560", "ctc"),
-    "scara_pd": ("ArmTracking_Manipulators_Scenarios_ScaraPD", "scara", "pd"),
-    "scara_ctc": ("ArmTracking_Manipulators_Scenarios_ScaraCTC", "scara", "ctc"),
+CASES = {  # scenario: (FMU stem, robot, control, controller's mass ratio)
+    "puma560_pd": ("ArmTracking_Manipulators_Scenarios_Puma560PD", "puma560", "pd", None),
+    "puma560_ctc": ("ArmTracking_Manipulators_Scenarios_Puma560CTC", "puma560", "ctc", 1.0),
+    "scara_pd": ("ArmTracking_Manipulators_Scenarios_ScaraPD", "scara", "pd", None),
+    "scara_ctc": ("ArmTracking_Manipulators_Scenarios_ScaraCTC", "scara", "ctc", 1.0),
+    # structured case: the computed torque's copy has 0.93/1.2 of the link masses and inertias
+    "puma560_ctc_structured": ("ArmTracking_Manipulators_Scenarios_Puma560CTC", "puma560", "ctc",
+                               0.775),
+    "scara_ctc_structured": ("ArmTracking_Manipulators_Scenarios_ScaraCTC", "scara", "ctc", 0.775),
 }
 # The scenarios as the package documentation states them (typed here, not read from the models)
 LEVELS = {"puma560": ([0, np.pi / 4, -np.pi, 0, np.pi / 4, 0], [0.8, -0.4, 0.6, 0.5, -0.5, 0.8]),
@@ -33,15 +37,17 @@ def _design_gains(robot_name):
 
 def _reference(name):
     if name not in _REF:
-        _, robot_name, control = CASES[name]
+        _, robot_name, control, ratio = CASES[name]
         robot = rm.ROBOTS[robot_name]().nofriction(coulomb=True, viscous=False)
         Kp, Kd = _design_gains(robot_name) if control == "pd" else \
             ([WN ** 2] * robot.n, [2 * ZETA * WN] * robot.n)
+        controller = None if ratio is None else rm.scaled_masses(
+            rm.ROBOTS[robot_name]().nofriction(coulomb=True, viscous=False), ratio)
         t = np.linspace(0.0, 5.0, 501)
         _REF[name] = t, rm.simulate_joint_space(robot, t, offset=LEVELS[robot_name][0],
                                                 amplitude=LEVELS[robot_name][1], holdTime=1.0,
                                                 moveTime=1.5, blendTime=0.3, control=control,
-                                                Kp=Kp, Kd=Kd)
+                                                Kp=Kp, Kd=Kd, controller=controller)
     return _REF[name]
 
 
@@ -63,13 +69,15 @@ def test_pd_gains_follow_the_design(robot_name):
 @pytest.mark.parametrize("fmi_type, tol", [("CoSimulation", 1e-6), ("ModelExchange", 1e-5)])
 @pytest.mark.parametrize("name", list(CASES))
 def test_scenario_matches_toolbox_closed_loop(name, fmi_type, tol):
-    stem, robot_name, control = CASES[name]
+    stem, robot_name, control, ratio = CASES[name]
     n = len(LEVELS[robot_name][0])
     s = sc.load_scenario(name)
+    assert s.fmu == stem and dict(s.parameters).get("ctrl_mass_ratio", 1.0) == (ratio or 1.0)
     t, ref = _reference(name)
     outputs = [f"q[{i}]" for i in range(1, n + 1)] + [f"p_ee[{k}]" for k in (1, 2, 3)]
-    r = simulate(stem, outputs, fmi_type=fmi_type, stop_time=s.stop_time, output_interval=1e-2,
-                 rtol=s.relative_tolerance)
+    start = {} if ratio is None else {"ctrl_mass_ratio": ratio}
+    r = simulate(stem, outputs, fmi_type=fmi_type, start_values=start, stop_time=s.stop_time,
+                 output_interval=1e-2, rtol=s.relative_tolerance)
     assert np.allclose(r["time"], t)
     q = np.column_stack([r[f"q[{i}]"] for i in range(1, n + 1)])
     p = np.column_stack([r[f"p_ee[{k}]"] for k in (1, 2, 3)])
@@ -95,3 +103,12 @@ def test_pd_sags_under_gravity_and_computed_torque_does_not():
     ctc = simulate(CASES["puma560_ctc"][0], [f"e[{i}]" for i in range(1, 7)],
                    fmi_type="CoSimulation", stop_time=5.0, output_interval=1e-2, rtol=1e-7)
     assert max(np.max(np.abs(ctc[f"e[{i}]"])) for i in range(1, 7)) < 1e-6
+
+
+def test_structured_uncertainty_costs_computed_torque_its_accuracy():
+    # with 0.775 of the masses in its model, the computed torque under-compensates gravity and
+    # inertia: the PUMA's shoulder (joint 2) error grows from 1e-9 to millirad, still below PD's
+    _, ref = _reference("puma560_ctc_structured")
+    _, pd = _reference("puma560_pd")
+    e2 = np.max(np.abs(ref["e"][:, 1]))
+    assert 1e-3 < e2 < np.max(np.abs(pd["e"][:, 1]))

@@ -8,6 +8,8 @@ plant is switched off (Tc = 0: a discontinuity at qd = 0 that the integrators ar
 resolve); viscous friction and armature inertia stay in. PD gains: one design per joint,
 Kp_j = J_j wn^2, Kd_j = 2 zeta wn J_j with J_j = M_jj(ref_offset), wn = 20 rad/s, zeta = 1
 (Controllers.JointPD). Computed torque: Kp = wn^2, Kd = 2 zeta wn on every joint, the
-controller's parameter copy equal to the plant's.</p>
+controller's parameter copy equal to the plant's, except its link masses and inertias, which are
+ctrl_mass_ratio times the plant's (1 by default; the structured case of Table 3.1 sets 0.93/1.2 =
+0.775, scenarios puma560_ctc_structured and scara_ctc_structured).</p>
 </html>"));
 end Scenarios;
