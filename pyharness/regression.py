@@ -910,11 +910,15 @@ def _reference_manipulator(scenario, p, t):
     o = rm.simulate_joint_space(robot, t, offset=vec("ref_offset"), amplitude=vec("ref_amplitude"),
                                 holdTime=p["ref_holdTime"], moveTime=p["ref_moveTime"],
                                 blendTime=p["ref_blendTime"], control=control.lower(), Kp=Kp, Kd=Kd,
-                                controller=controller)
+                                controller=controller, dist_tau=vec("dist_tau"),
+                                dist_startTime=p["dist_startTime"])
     out = {}
     for key in ("q", "q_ref", "e", "tau", "p_ee"):
         for i in range(o[key].shape[1]):
             out[f"{key}[{i + 1}]"] = o[key][:, i]
+    d = vec("dist_tau")
+    for i in range(n):
+        out[f"tau_d[{i + 1}]"] = np.where(t >= p["dist_startTime"], d[i], 0.0)
     return out
 
 

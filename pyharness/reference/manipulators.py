@@ -71,7 +71,8 @@ def scaled_masses(robot, ratio):
 
 
 def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, blendTime,
-                         control, Kp, Kd, controller=None, rtol=1e-10, atol=1e-12):
+                         control, Kp, Kd, controller=None, dist_tau=None, dist_startTime=0.0,
+                         rtol=1e-10, atol=1e-12):
     """Joint-space pick-and-place of ``robot`` from rest on ``offset``.
 
     Parameters
@@ -93,11 +94,15 @@ def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, ble
         Gains per joint.
     controller : roboticstoolbox.DHRobot, optional
         The computed torque's own model (default: the plant itself, an exact copy).
+    dist_tau : array_like, optional
+        Disturbance torque (force) step per joint, added to the controller's from
+        ``dist_startTime`` on (default none).
 
     Returns
     -------
     dict
-        ``q``, ``q_ref``, ``e``, ``tau`` (each len(t) x n) and ``p_ee`` (len(t) x 3).
+        ``q``, ``q_ref``, ``e``, ``tau`` (the controller's; each len(t) x n) and ``p_ee``
+        (len(t) x 3).
     """
     n = robot.n
     refs = [PickAndPlace(offset=float(o), amplitude=float(a), startTime=0.0, holdTime=holdTime,
@@ -118,9 +123,11 @@ def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, ble
             return Kp * (qr - q) + Kd * (qdr - qd)
         return model.rne(q, qd, qddr + Kd * (qdr - qd) + Kp * (qr - q))
 
-    def rhs(tt, x):
+    dist = np.zeros(n) if dist_tau is None else np.asarray(dist_tau, float)
+
+    def rhs(tt, x, disturbed):
         q, qd = x[:n], x[n:]
-        return np.r_[qd, robot.accel(q, qd, torque(tt, q, qd))]
+        return np.r_[qd, robot.accel(q, qd, torque(tt, q, qd) + (dist if disturbed else 0.0))]
 
     # the reference's phases switch at known times: integrate phase by phase so that the
     # solver never steps across a switch of the (C3) profile's formula
@@ -135,13 +142,17 @@ def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, ble
             if min(base + d, t[-1]) > marks[-1]:
                 marks.append(min(base + d, t[-1]))
         k += 1
+    if dist_tau is not None and 0.0 < dist_startTime < t[-1]:
+        marks = sorted(set(marks) | {float(dist_startTime)})
     x = np.r_[np.asarray(offset, float), np.zeros(n)]
     Q = np.empty((len(t), n))
     QD = np.empty((len(t), n))
     for a, b in zip(marks[:-1], marks[1:]):
         sel = (t >= a) & (t <= b)
         grid = np.union1d(t[sel], [b])          # always end on b: the next segment starts there
-        sol = solve_ivp(rhs, (a, b), x, t_eval=grid, method="DOP853", rtol=rtol, atol=atol)
+        disturbed = dist_tau is not None and 0.5 * (a + b) >= dist_startTime
+        sol = solve_ivp(rhs, (a, b), x, t_eval=grid, method="DOP853", rtol=rtol, atol=atol,
+                        args=(disturbed,))
         if not sol.success:
             raise RuntimeError(f"reference integration failed on [{a}, {b}]: {sol.message}")
         keep = np.isin(grid, t[sel])

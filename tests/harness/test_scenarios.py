@@ -12,7 +12,8 @@ SCENARIO_NAMES = ["motor_step", "motor_pd_step", "arm_open_loop", "arm_pd", "arm
                   "arm_otc", "arm_fel", "arm_otc_online", "arm_fel_online",
                   # issue 12: joint-space pick-and-place of the n-joint manipulators
                   "puma560_pd", "puma560_ctc", "scara_pd", "scara_ctc",
-                  "puma560_ctc_structured", "scara_ctc_structured"]
+                  "puma560_ctc_structured", "scara_ctc_structured",
+                  "puma560_ctc_unstructured", "scara_ctc_unstructured"]
 
 
 def test_every_thesis_scenario_has_a_valid_file():

@@ -7,6 +7,8 @@ model ScaraCTC
   parameter Units.Time ref_holdTime = 1 "Duration of each hold";
   parameter Units.Time ref_moveTime = 1.5 "Duration of each move";
   parameter Units.Time ref_blendTime = 0.3 "Blend at each end of a move";
+  parameter Real dist_tau[n] = {0, 0, 0, 0} "Disturbance torque (force) step on every joint, added to the controller's (unstructured case)";
+  parameter Units.Time dist_startTime = 3 "Time of the disturbance step";
   parameter Units.AngularVelocity ctc_wn = 20 "Outer-loop natural frequency";
   parameter Real ctc_zeta = 1 "Outer-loop damping ratio";
   parameter Real ctrl_mass_ratio = 1 "Controller's link masses and inertias over the plant's (1: exact copy; the structured case of Table 3.1 sets 0.93/1.2)";
@@ -19,7 +21,8 @@ model ScaraCTC
   output Real q[n] "Joint coordinates";
   output Real q_ref[n] "Reference joint coordinates";
   output Real e[n] "Tracking errors q_ref - q";
-  output Real tau[n] "Joint torques (forces) applied";
+  output Real tau[n] "Joint torques (forces) of the controller";
+  output Real tau_d[n] "Disturbance torques (forces) on the joints";
   output Real p_ee[3](each unit="m") "End-effector position";
 equation
   connect(ref.q, ctc.q_ref);
@@ -27,11 +30,12 @@ equation
   connect(ref.qdd, ctc.qdd_ref);
   connect(robot.q, ctc.q);
   connect(robot.qd, ctc.qd);
-  connect(ctc.tau, robot.tau);
   q = robot.q;
   q_ref = ref.q;
   e = q_ref - q;
-  tau = robot.tau;
+  tau_d = if time >= dist_startTime then dist_tau else zeros(n);
+  robot.tau = ctc.tau + tau_d;
+  tau = ctc.tau;
   p_ee = robot.p_ee;
   annotation(experiment(StopTime=5, Interval=1e-3, Tolerance=1e-7));
 end ScaraCTC;

@@ -7,6 +7,8 @@ model ScaraPD
   parameter Units.Time ref_holdTime = 1 "Duration of each hold";
   parameter Units.Time ref_moveTime = 1.5 "Duration of each move";
   parameter Units.Time ref_blendTime = 0.3 "Blend at each end of a move";
+  parameter Real dist_tau[n] = {0, 0, 0, 0} "Disturbance torque (force) step on every joint, added to the controller's (unstructured case)";
+  parameter Units.Time dist_startTime = 3 "Time of the disturbance step";
   parameter Real pd_Kp[n] = {848.20, 126.83, 994.78, 3.76} "PD proportional gains (J_j wn^2, wn = 20 rad/s)";
   parameter Real pd_Kd[n] = {84.820, 12.683, 99.478, 0.376} "PD derivative gains (2 zeta wn J_j, zeta = 1)";
   Robots.Scara robot(Tc=zeros(n, 2), q_start=ref_offset) "Plant, Coulomb friction off, at rest on the first hold level";
@@ -16,18 +18,20 @@ model ScaraPD
   output Real q[n] "Joint coordinates";
   output Real q_ref[n] "Reference joint coordinates";
   output Real e[n] "Tracking errors q_ref - q";
-  output Real tau[n] "Joint torques (forces) applied";
+  output Real tau[n] "Joint torques (forces) of the controller";
+  output Real tau_d[n] "Disturbance torques (forces) on the joints";
   output Real p_ee[3](each unit="m") "End-effector position";
 equation
   connect(ref.q, pd.q_ref);
   connect(ref.qd, pd.qd_ref);
   connect(robot.q, pd.q);
   connect(robot.qd, pd.qd);
-  connect(pd.tau, robot.tau);
   q = robot.q;
   q_ref = ref.q;
   e = q_ref - q;
-  tau = robot.tau;
+  tau_d = if time >= dist_startTime then dist_tau else zeros(n);
+  robot.tau = pd.tau + tau_d;
+  tau = pd.tau;
   p_ee = robot.p_ee;
   annotation(experiment(StopTime=5, Interval=1e-3, Tolerance=1e-7));
 end ScaraPD;

@@ -21,7 +21,14 @@ CASES = {  # scenario: (FMU stem, robot, control, controller's mass ratio)
     "puma560_ctc_structured": ("ArmTracking_Manipulators_Scenarios_Puma560CTC", "puma560", "ctc",
                                0.775),
     "scara_ctc_structured": ("ArmTracking_Manipulators_Scenarios_ScaraCTC", "scara", "ctc", 0.775),
+    # unstructured case: exact copy, a disturbance step on every joint at t = 3 s
+    "puma560_ctc_unstructured": ("ArmTracking_Manipulators_Scenarios_Puma560CTC", "puma560", "ctc",
+                                 1.0),
+    "scara_ctc_unstructured": ("ArmTracking_Manipulators_Scenarios_ScaraCTC", "scara", "ctc", 1.0),
 }
+DISTURBANCE = {"puma560_ctc_unstructured": [2.5, 2.5, 2.5, 0.25, 0.25, 0.25],
+               "scara_ctc_unstructured": [2.5, 2.0, 2.0, 0.25]}
+DIST_START = 3.0
 # The scenarios as the package documentation states them (typed here, not read from the models)
 LEVELS = {"puma560": ([0, np.pi / 4, -np.pi, 0, np.pi / 4, 0], [0.8, -0.4, 0.6, 0.5, -0.5, 0.8]),
           "scara": ([0, 0, 0.05, 0], [1.0, -1.2, 0.1, 1.5])}
@@ -47,7 +54,9 @@ def _reference(name):
         _REF[name] = t, rm.simulate_joint_space(robot, t, offset=LEVELS[robot_name][0],
                                                 amplitude=LEVELS[robot_name][1], holdTime=1.0,
                                                 moveTime=1.5, blendTime=0.3, control=control,
-                                                Kp=Kp, Kd=Kd, controller=controller)
+                                                Kp=Kp, Kd=Kd, controller=controller,
+                                                dist_tau=DISTURBANCE.get(name),
+                                                dist_startTime=DIST_START)
     return _REF[name]
 
 
@@ -76,11 +85,17 @@ def test_scenario_matches_toolbox_closed_loop(name, fmi_type, tol):
     t, ref = _reference(name)
     outputs = [f"q[{i}]" for i in range(1, n + 1)] + [f"p_ee[{k}]" for k in (1, 2, 3)]
     start = {} if ratio is None else {"ctrl_mass_ratio": ratio}
+    for i, v in enumerate(DISTURBANCE.get(name, []), start=1):
+        start[f"dist_tau[{i}]"] = v
+        assert s.parameters[f"dist_tau[{i}]"] == v
     r = simulate(stem, outputs, fmi_type=fmi_type, start_values=start, stop_time=s.stop_time,
                  output_interval=1e-2, rtol=s.relative_tolerance)
-    assert np.allclose(r["time"], t)
-    q = np.column_stack([r[f"q[{i}]"] for i in range(1, n + 1)])
-    p = np.column_stack([r[f"p_ee[{k}]"] for k in (1, 2, 3)])
+    # Model Exchange records the time event of the disturbance step twice (before and after):
+    # keep the last sample at each grid time (the states are continuous there anyway)
+    idx = np.searchsorted(r["time"], t + 1e-12, side="right") - 1
+    assert np.allclose(r["time"][idx], t)
+    q = np.column_stack([r[f"q[{i}]"][idx] for i in range(1, n + 1)])
+    p = np.column_stack([r[f"p_ee[{k}]"][idx] for k in (1, 2, 3)])
     # the arm really moves: every joint travels its amplitude (PD adds its sag, up to 16 %)
     assert np.allclose(np.ptp(ref["q"], axis=0), np.abs(LEVELS[robot_name][1]), rtol=0.2)
     assert np.max(np.abs(q - ref["q"])) < tol
@@ -106,6 +121,12 @@ def test_pd_sags_under_gravity_and_computed_torque_does_not():
 
 
 def test_structured_uncertainty_costs_computed_torque_its_accuracy():
+    # the disturbance step moves the exactly compensated arm off its path by about
+    # M^-1 tau_d / wn^2 (a stiff outer loop): millirad on the PUMA's joint 1, nothing before 3 s
+    t, dist = _reference("puma560_ctc_unstructured")
+    before = np.max(np.abs(dist["e"][t < DIST_START]))
+    after = np.max(np.abs(dist["e"][t > DIST_START + 0.2, 0]))
+    assert before < 1e-7 and after > 1e-4
     # with 0.775 of the masses in its model, the computed torque under-compensates gravity and
     # inertia: the PUMA's shoulder (joint 2) error grows from 1e-9 to millirad, still below PD's
     _, ref = _reference("puma560_ctc_structured")
