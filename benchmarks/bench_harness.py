@@ -87,7 +87,7 @@ def _bare_vs_worker(sdir, runs):
     """Per-run wall time of bare fmpy (instance reused) and of the sweep worker."""
     import fmpy
     from fmpy.simulation import instantiate_fmu
-    from pyharness.runner import _coerce, read_fmu
+    from pyharness.fmu import coerce_value as _coerce, read_fmu
 
     scen = sc.load_scenario("short", sdir, known_fmus=None)
     sets = sc.load_parameter_sets(sdir)

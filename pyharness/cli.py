@@ -1,8 +1,14 @@
-"""Command line of pyharness: ``python -m pyharness SUBCOMMAND ...``.
+"""Command line of pyharness: ``pyharness SUBCOMMAND ...`` (or ``python -m pyharness``).
 
-Subcommands register themselves in :data:`SUBCOMMANDS` (name -> function
-adding the subparser); ``main`` builds the parser from it. Errors print one
-line on stderr and give a non-zero exit code.
+Every subcommand is defined here, as a class with ``setup(parser)`` and
+``run(args) -> int``; :data:`COMMANDS` lists them in the order of ``--help``.
+The library never imports this module: each ``run`` imports the library
+modules it needs when it runs, so ``pyharness --help`` and ``pyharness list``
+load neither the exporter (sympy) nor matplotlib nor scipy.
+
+Errors of the user's input (:class:`pyharness.errors.HarnessError` and the
+exporter's ``ExportError``) print one line on stderr and give exit code 1;
+any other exception is a bug and shows its traceback.
 """
 
 from __future__ import annotations
@@ -10,51 +16,103 @@ from __future__ import annotations
 import argparse
 import sys
 
-__all__ = ["main", "SUBCOMMANDS", "subcommand", "command"]
+__all__ = ["main", "COMMANDS", "build_parser"]
 
-SUBCOMMANDS = {}
-"""Subcommand name -> ``add(subparsers)`` that defines it and sets ``func``."""
-
-
-def subcommand(name):
-    """Register ``add(subparsers)`` as the definition of subcommand ``name``.
-
-    Parameters
-    ----------
-    name : str
-
-    Returns
-    -------
-    callable
-        Decorator.
-    """
-    def deco(add):
-        SUBCOMMANDS[name] = add
-        return add
-    return deco
+# Choices and defaults repeated from the library so that building the parser
+# imports nothing heavy; tests/harness/test_cli.py checks they stay equal.
+COSIM_METHODS = ("gauss-seidel", "jacobi")
+"""= :data:`pyharness.cosim.METHODS`."""
+REFERENCE_ROUTES = ("scipy", "rumoca")
+"""= :data:`pyharness.regression.ROUTES`."""
+SWEEP_BACKENDS = ("processes", "dask", "serial")
+"""= :data:`pyharness.sweep.BACKENDS`."""
+GIF_SCENARIO = "arm_ctc_ffc_unstructured"
+"""= :data:`pyharness.plots.DEFAULT_GIF_SCENARIO`."""
 
 
-def command(name, help_text):
-    """Register a class with ``setup(parser)`` and ``run(args) -> int`` as a subcommand.
+def _user_errors():
+    """The exception classes that mean "bad input", not "bug"."""
+    from .errors import HarnessError
+    # an ExportError can only come from an exporter that was imported: do not import
+    # the exporter (and sympy) just to name its error class
+    exporter_errors = sys.modules.get("pyharness.exporter.errors")
+    if exporter_errors is None:
+        return (HarnessError,)
+    return (HarnessError, exporter_errors.ExportError)
 
-    The class form suits commands defined in their own modules (e.g. ``table41``).
-    """
-    def deco(cls):
-        def add(sub):
-            p = sub.add_parser(name, help=help_text, description=help_text)
-            cls.setup(p)
-            p.set_defaults(func=cls.run)
-        SUBCOMMANDS[name] = add
-        return cls
-    return deco
+
+def _one_line(exc):
+    return " ".join(str(exc).split())
 
 
 # =====================================================================
-# Exporter subcommands: build, fmus
+# argument helpers
 # =====================================================================
 
-@command("build", "export one Modelica class as an FMI 2.0 FMU with the built-in exporter")
+def _parse_value(text):
+    from .errors import UsageError
+    low = text.strip().lower()
+    if low in ("true", "false"):
+        return low == "true"
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        return float(text)
+    except ValueError:
+        raise UsageError(f"--set value {text!r} is not a number or true/false") from None
+
+
+def parse_sets(items):
+    """``["NAME=VALUE", ...]`` -> ``{NAME: value}`` (numbers and true/false).
+
+    Raises
+    ------
+    pyharness.errors.UsageError
+        On an item without ``=`` or a value that is not a number or a Boolean.
+    """
+    from .errors import UsageError
+    out = {}
+    for item in items or ():
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip():
+            raise UsageError(f"--set expects PARAM=VALUE, got {item!r}")
+        out[name.strip()] = _parse_value(value)
+    return out
+
+
+_parse_sets = parse_sets
+
+
+def _common(p):
+    p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
+    p.add_argument("--scenario-dir", default=None,
+                   help="folder of the scenario files (default scenarios/)")
+
+
+def _fmt(x, unit=""):
+    return "-" if x is None else f"{x:.4g}{unit}"
+
+
+def _print_metrics(m):
+    if not m:
+        return
+    for name, mm in m["motors"].items():
+        print(f"  {name}: ss hold {_fmt(mm['ss_hold'])} rad, ss move {_fmt(mm['ss_move'])} "
+              f"rad, rms {_fmt(mm['rms'])} rad, peak after disturbance "
+              f"{_fmt(mm['peak_after_disturbance'])} rad, recovery "
+              f"{_fmt(mm['recovery_time'], ' s')} (band {_fmt(mm['band'])} rad)")
+
+
+# =====================================================================
+# Exporter: build, fmus
+# =====================================================================
+
 class BuildCommand:
+    name = "build"
+    help = "export one Modelica class as an FMI 2.0 FMU with the built-in exporter"
+
     @staticmethod
     def setup(p):
         p.add_argument("file", help="the .mo file (the whole package is loaded when the "
@@ -75,8 +133,10 @@ class BuildCommand:
         return 0
 
 
-@command("fmus", "build every FMU of modelica/fmus.toml that is out of date (make fmus)")
 class FmusCommand:
+    name = "fmus"
+    help = "build every FMU of modelica/fmus.toml that is out of date (make fmus)"
+
     @staticmethod
     def setup(p):
         p.add_argument("--exporter", default="auto", choices=["auto", "builtin", "omc"],
@@ -97,186 +157,428 @@ class FmusCommand:
 
 
 # =====================================================================
-# Harness subcommands: run, list, simulate-all
+# Harness: run, list, simulate-all
 # =====================================================================
 
-def _parse_value(text):
-    low = text.strip().lower()
-    if low in ("true", "false"):
-        return low == "true"
-    try:
-        return int(text)
-    except ValueError:
-        pass
-    try:
-        return float(text)
-    except ValueError:
-        raise ValueError(f"--set value {text!r} is not a number or true/false") from None
+class RunCommand:
+    name = "run"
+    help = "run one scenario, write DIR/NAME.csv and DIR/NAME.json"
+
+    @staticmethod
+    def setup(p):
+        p.add_argument("name", help="scenario name (file stem in scenarios/) or a .toml path")
+        p.add_argument("--set", dest="sets", action="append", metavar="PARAM=VALUE",
+                       help="override one parameter (repeatable; applied last)")
+        p.add_argument("--params", nargs="+", action="extend", default=[],
+                       metavar="SETNAME",
+                       help="extra parameter sets applied after the scenario's own")
+        p.add_argument("--out", default="results", help="result folder (default results/)")
+        _common(p)
+
+    @staticmethod
+    def run(args):
+        from .runner import run_scenario
+        r = run_scenario(args.name, overrides=parse_sets(args.sets), extra_sets=args.params,
+                         out_dir=args.out, fmu_dir=args.fmu_dir,
+                         scenario_dir=args.scenario_dir)
+        print(f"{r.scenario}: {len(r.time)} samples to t = {r.time[-1]:g} s in "
+              f"{r.metadata['wall_time_s']:.2f} s -> {r.csv_path}, {r.json_path}")
+        _print_metrics(r.metadata.get("metrics"))
+        return 0
 
 
-def _parse_sets(items):
-    out = {}
-    for item in items or ():
-        name, sep, value = item.partition("=")
-        if not sep or not name.strip():
-            raise ValueError(f"--set expects PARAM=VALUE, got {item!r}")
-        out[name.strip()] = _parse_value(value)
-    return out
+class ListCommand:
+    name = "list"
+    help = "scenarios, parameter sets and each FMU's parameters"
+
+    @staticmethod
+    def setup(p):
+        _common(p)
+
+    @staticmethod
+    def run(args):
+        from pathlib import Path
+
+        from . import scenarios as sc
+        from .fmu import read_fmu, tunable_parameters
+        sets = sc.load_parameter_sets(args.scenario_dir)
+        scen = sc.load_scenarios(args.scenario_dir,
+                                 known_fmus=sc.known_fmu_stems(args.fmu_dir) or None)
+        print("Scenarios:")
+        for name, s in scen.items():
+            print(f"  {name:28s} fmu {s.fmu}, {s.stop_time:g} s, {s.interface}, "
+                  f"sets {', '.join(s.parameter_sets) or '-'}")
+            if s.description:
+                print(f"  {'':28s} {s.description}")
+        print("\nParameter sets:")
+        for name, ps in sets.items():
+            print(f"  {name}: {ps.description}")
+            vals = ", ".join(f"{k}={v:g}" if not isinstance(v, bool) else f"{k}={v}"
+                             for k, v in ps.values.items())
+            print(f"      {vals}")
+        fdir = Path(args.fmu_dir or sc.DEFAULT_FMU_DIR)
+        print(f"\nFMUs and their tunable parameters ({fdir}):")
+        for stem in sorted({s.fmu for s in scen.values()}):
+            path = fdir / f"{stem}.fmu"
+            if not path.is_file():
+                print(f"  {stem}: not built (run `make fmus`)")
+                continue
+            info = read_fmu(path)
+            params = tunable_parameters(info)
+            top = [p for p in params if "." not in p["name"]]
+            print(f"  {stem}  (exporter: {info.generation_tool or '?'}; {len(top)} top-level "
+                  f"parameters, {len(params) - len(top)} component parameters not shown)")
+            for p in top:
+                unit = f" [{p['unit']}]" if p["unit"] else ""
+                print(f"      {p['name']:20s} = {p['start']}{unit}  {p['description']}")
+        return 0
 
 
-def _common(p):
-    p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
-    p.add_argument("--scenario-dir", default=None,
-                   help="folder of the scenario files (default scenarios/)")
+class SimulateAllCommand:
+    name = "simulate-all"
+    help = "run every scenario; exit code = number of failures"
+
+    @staticmethod
+    def setup(p):
+        p.add_argument("--out", default="results", help="result folder (default results/)")
+        p.add_argument("--plots", action="store_true",
+                       help="draw the figures and the arm animation into OUT/plots "
+                            "afterwards")
+        _common(p)
+
+    @staticmethod
+    def run(args):
+        from pathlib import Path
+
+        from . import scenarios as sc
+        from .errors import HarnessError
+        from .runner import run_scenario
+        sdir = Path(args.scenario_dir or sc.DEFAULT_SCENARIO_DIR)
+        names = sorted(p.stem for p in sdir.glob("*.toml")
+                       if p.name != sc.PARAMETER_SETS_FILE)
+        failures, rows = 0, []
+        for name in names:
+            try:
+                r = run_scenario(name, out_dir=args.out, fmu_dir=args.fmu_dir,
+                                 scenario_dir=sdir)
+                rows.append((name, "ok", f"{r.metadata['wall_time_s']:.2f} s"))
+            except HarnessError as exc:
+                failures += 1
+                rows.append((name, "FAILED", _one_line(exc)))
+            print(f"{rows[-1][0]:28s} {rows[-1][1]:6s} {rows[-1][2]}", flush=True)
+        print(f"\n{len(names) - failures} of {len(names)} scenarios ok, {failures} failed; "
+              f"results in {args.out}/")
+        if args.plots:
+            from .plots import plot_all
+            ok = [r[0] for r in rows if r[1] == "ok"]
+            paths = plot_all(ok, args.out)
+            print(f"{len(paths)} plots in {Path(args.out) / 'plots'}/")
+        return failures
 
 
-@subcommand("run")
-def _add_run(sub):
-    p = sub.add_parser("run", help="run one scenario, write DIR/NAME.csv and DIR/NAME.json")
-    p.add_argument("name", help="scenario name (file stem in scenarios/) or a .toml path")
-    p.add_argument("--set", dest="sets", action="append", metavar="PARAM=VALUE",
-                   help="override one parameter (repeatable; applied last)")
-    p.add_argument("--params", nargs="+", action="extend", default=[], metavar="SETNAME",
-                   help="extra parameter sets applied after the scenario's own")
-    p.add_argument("--out", default="results", help="result folder (default results/)")
-    _common(p)
-    p.set_defaults(func=_cmd_run)
+# =====================================================================
+# Co-simulation
+# =====================================================================
+
+class CosimCommand:
+    """``pyharness cosim CONFIG [--step H] [--method M] [--out DIR]``."""
+
+    name = "cosim"
+    help = ("couple Co-Simulation FMUs with a fixed communication step "
+            "(config in cosim/*.toml); write DIR/NAME.csv and DIR/NAME.json")
+
+    @staticmethod
+    def setup(p):
+        p.add_argument("config", help="configuration file (.toml path or stem in cosim/)")
+        p.add_argument("--step", type=float, default=None,
+                       help="communication step in s (default: the config's)")
+        p.add_argument("--method", choices=COSIM_METHODS, default=None,
+                       help="coupling order (default: the config's)")
+        p.add_argument("--stop-time", type=float, default=None, help="end time in s")
+        p.add_argument("--set", dest="sets", action="append", metavar="FMU.PARAM=VALUE",
+                       help="override one parameter of one FMU (repeatable)")
+        p.add_argument("--out", default="results", help="result folder (default results/)")
+        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
+        p.add_argument("--cosim-dir", default=None,
+                       help="folder of the configuration files (default cosim/)")
+
+    @staticmethod
+    def run(args):
+        from .cosim import run_cosim
+        r = run_cosim(args.config, step=args.step, method=args.method,
+                      stop_time=args.stop_time, out_dir=args.out, write=True,
+                      fmu_dir=args.fmu_dir, cosim_dir=args.cosim_dir,
+                      overrides=parse_sets(args.sets))
+        m = r.metadata["master"]
+        print(f"{r.scenario}: {m['n_steps']} steps of {m['step']:g} s ({m['method']}) to "
+              f"t = {r.time[-1]:g} s in {r.metadata['wall_time_s']:.2f} s -> "
+              f"{r.csv_path}, {r.json_path}")
+        return 0
 
 
-def _cmd_run(args):
-    from .runner import run_scenario
-    r = run_scenario(args.name, overrides=_parse_sets(args.sets), extra_sets=args.params,
-                     out_dir=args.out, fmu_dir=args.fmu_dir, scenario_dir=args.scenario_dir)
-    print(f"{r.scenario}: {len(r.time)} samples to t = {r.time[-1]:g} s in "
-          f"{r.metadata['wall_time_s']:.2f} s -> {r.csv_path}, {r.json_path}")
-    _print_metrics(r.metadata.get("metrics"))
-    return 0
+# =====================================================================
+# Regression: make-references, compare
+# =====================================================================
+
+class MakeReferencesCommand:
+    """``pyharness make-references [SCENARIO ...] [--route scipy|rumoca]``."""
+
+    name = "make-references"
+    help = ("write tests/reference_results/<scenario>.csv from an independent route "
+            "(scipy equations or rumoca), never the FMU")
+
+    @staticmethod
+    def setup(p):
+        p.add_argument("scenarios", nargs="*", help="scenario names (default: every scenario "
+                                                    "in tolerances.toml)")
+        p.add_argument("--route", choices=REFERENCE_ROUTES, default=None,
+                       help="independent route (default: each scenario's route in "
+                            "tolerances.toml)")
+        p.add_argument("--ref-dir", default=None,
+                       help="reference folder (default tests/reference_results/)")
+        p.add_argument("--scenario-dir", default=None)
+
+    @staticmethod
+    def run(args):
+        import json
+        from pathlib import Path
+
+        from . import regression as rg
+        rdir = Path(args.ref_dir or rg.REFERENCE_DIR)
+        config = rg.load_config(rdir / rg.TOLERANCE_FILE)
+        names = args.scenarios or rg.configured_scenarios(config, args.scenario_dir)
+        for n in names:
+            p = rg.make_reference(n, route=args.route, config=config, ref_dir=rdir,
+                                  scenario_dir=args.scenario_dir)
+            meta = json.loads(p.with_suffix(".meta.json").read_text())
+            print(f"{n:28s} route {meta['route']:6s} {meta['wall_time_s']:7.2f} s -> {p}",
+                  flush=True)
+        return 0
 
 
-def _fmt(x, unit=""):
-    return "-" if x is None else f"{x:.4g}{unit}"
+class CompareCommand:
+    """``pyharness compare [SCENARIO ...] [--results DIR] [--out DIR]``."""
+
+    name = "compare"
+    help = ("compare scenario results with the committed reference CSVs "
+            "(tube in value and time); exit code = number of failed scenarios")
+
+    @staticmethod
+    def setup(p):
+        p.add_argument("scenarios", nargs="*", help="scenario names (default: all configured)")
+        p.add_argument("--results", default="results",
+                       help="result folder (default results/); missing results are run")
+        p.add_argument("--out", default="regression_out",
+                       help="folder for diff CSVs and plots of failures (default "
+                            "regression_out/)")
+        p.add_argument("--ref-dir", default=None,
+                       help="reference folder (default tests/reference_results/)")
+        p.add_argument("--fmu-dir", default=None)
+        p.add_argument("--scenario-dir", default=None)
+
+    @staticmethod
+    def run(args):
+        from pathlib import Path
+
+        from . import regression as rg
+        rdir = Path(args.ref_dir or rg.REFERENCE_DIR)
+        config = rg.load_config(rdir / rg.TOLERANCE_FILE)
+        names = args.scenarios or rg.configured_scenarios(config, args.scenario_dir)
+        failed = 0
+        for n in names:
+            c = rg.compare_scenario(n, results_dir=args.results, out_dir=args.out,
+                                    ref_dir=rdir, config=config, fmu_dir=args.fmu_dir,
+                                    scenario_dir=args.scenario_dir)
+            print(c.report(), flush=True)
+            failed += not c.passed
+        print(f"\n{len(names) - failed} of {len(names)} scenarios match their references"
+              + (f"; failure files in {args.out}/" if failed else ""))
+        return failed
 
 
-def _print_metrics(m):
-    if not m:
-        return
-    for name, mm in m["motors"].items():
-        print(f"  {name}: ss hold {_fmt(mm['ss_hold'])} rad, ss move {_fmt(mm['ss_move'])} "
-              f"rad, rms {_fmt(mm['rms'])} rad, peak after disturbance "
-              f"{_fmt(mm['peak_after_disturbance'])} rad, recovery "
-              f"{_fmt(mm['recovery_time'], ' s')} (band {_fmt(mm['band'])} rad)")
+# =====================================================================
+# Plots
+# =====================================================================
 
+class PlotCommand:
+    """``pyharness plot [SCENARIO ...] [--results DIR] [--out DIR] [--gif NAME]``."""
 
-@subcommand("list")
-def _add_list(sub):
-    p = sub.add_parser("list", help="scenarios, parameter sets and each FMU's parameters")
-    _common(p)
-    p.set_defaults(func=_cmd_list)
+    name = "plot"
+    help = "draw the thesis figures (PNGs) and an arm animation (GIF) from results"
 
+    @staticmethod
+    def setup(p):
+        p.add_argument("scenarios", nargs="*",
+                       help="scenario names (default: every result in --results)")
+        p.add_argument("--results", default="results",
+                       help="result folder (default results/)")
+        p.add_argument("--out", default=None, help="plot folder (default RESULTS/plots)")
+        p.add_argument("--gif", default=GIF_SCENARIO,
+                       help=f"scenario to animate (default {GIF_SCENARIO}; "
+                            f"'none' for no animation)")
 
-def _cmd_list(args):
-    from . import scenarios as sc
-    from .runner import read_fmu, tunable_parameters
-    from pathlib import Path
-    sets = sc.load_parameter_sets(args.scenario_dir)
-    scen = sc.load_scenarios(args.scenario_dir,
-                             known_fmus=sc.known_fmu_stems(args.fmu_dir) or None)
-    print("Scenarios:")
-    for name, s in scen.items():
-        print(f"  {name:28s} fmu {s.fmu}, {s.stop_time:g} s, {s.interface}, "
-              f"sets {', '.join(s.parameter_sets) or '-'}")
-        if s.description:
-            print(f"  {'':28s} {s.description}")
-    print("\nParameter sets:")
-    for name, ps in sets.items():
-        print(f"  {name}: {ps.description}")
-        vals = ", ".join(f"{k}={v:g}" if not isinstance(v, bool) else f"{k}={v}"
-                         for k, v in ps.values.items())
-        print(f"      {vals}")
-    fdir = Path(args.fmu_dir or sc.DEFAULT_FMU_DIR)
-    print(f"\nFMUs and their tunable parameters ({fdir}):")
-    for stem in sorted({s.fmu for s in scen.values()}):
-        path = fdir / f"{stem}.fmu"
-        if not path.is_file():
-            print(f"  {stem}: not built (run `make fmus`)")
-            continue
-        info = read_fmu(path)
-        params = tunable_parameters(info)
-        top = [p for p in params if "." not in p["name"]]
-        print(f"  {stem}  (exporter: {info.generation_tool or '?'}; {len(top)} top-level "
-              f"parameters, {len(params) - len(top)} component parameters not shown)")
-        for p in top:
-            unit = f" [{p['unit']}]" if p["unit"] else ""
-            print(f"      {p['name']:20s} = {p['start']}{unit}  {p['description']}")
-    return 0
-
-
-@subcommand("simulate-all")
-def _add_simulate_all(sub):
-    p = sub.add_parser("simulate-all",
-                       help="run every scenario; exit code = number of failures")
-    p.add_argument("--out", default="results", help="result folder (default results/)")
-    p.add_argument("--plots", action="store_true",
-                   help="draw the figures and the arm animation into OUT/plots afterwards")
-    _common(p)
-    p.set_defaults(func=_cmd_simulate_all)
-
-
-def _cmd_simulate_all(args):
-    from . import scenarios as sc
-    from .runner import run_scenario
-    from pathlib import Path
-    sdir = Path(args.scenario_dir or sc.DEFAULT_SCENARIO_DIR)
-    names = sorted(p.stem for p in sdir.glob("*.toml") if p.name != sc.PARAMETER_SETS_FILE)
-    failures, rows = 0, []
-    for name in names:
-        try:
-            r = run_scenario(name, out_dir=args.out, fmu_dir=args.fmu_dir,
-                             scenario_dir=sdir)
-            rows.append((name, "ok", f"{r.metadata['wall_time_s']:.2f} s"))
-        except _EXPECTED as exc:
-            failures += 1
-            rows.append((name, "FAILED", _one_line(exc)))
-        print(f"{rows[-1][0]:28s} {rows[-1][1]:6s} {rows[-1][2]}", flush=True)
-    print(f"\n{len(names) - failures} of {len(names)} scenarios ok, {failures} failed; "
-          f"results in {args.out}/")
-    if getattr(args, "plots", False):
+    @staticmethod
+    def run(args):
         from .plots import plot_all
-        ok = [r[0] for r in rows if r[1] == "ok"]
-        paths = plot_all(ok, args.out)
-        print(f"{len(paths)} plots in {Path(args.out) / 'plots'}/")
-    return failures
+        gif = None if str(args.gif).lower() == "none" else args.gif
+        paths = plot_all(args.scenarios or None, args.results, args.out, gif=gif)
+        for p in paths:
+            print(p)
+        print(f"{len(paths)} files written")
+        return 0
+
+
+# =====================================================================
+# Thesis tables
+# =====================================================================
+
+class Table41Command:
+    name = "table41"
+    help = ("print Table 4.1 (steady-state errors) with the thesis's rows and ours for "
+            "every controller, on the thesis trajectory and on a second one")
+
+    @staticmethod
+    def setup(p):
+        p.add_argument("--fmu-dir", default="fmus", help="folder of the FMUs (default fmus/)")
+        p.add_argument("--amplitude", type=float, default=20.0,
+                       help="second trajectory: ref_amplitude [rad] (default 20)")
+        p.add_argument("--move-time", type=float, default=1.0,
+                       help="second trajectory: ref_moveTime [s] (default 1)")
+        p.add_argument("--hold-time", type=float, default=1.0,
+                       help="second trajectory: ref_holdTime [s] (default 1)")
+
+    @staticmethod
+    def run(args):
+        from .table41 import main as table41_main
+        return table41_main(fmu_dir=args.fmu_dir, amplitude=args.amplitude,
+                            move_time=args.move_time, hold_time=args.hold_time)
+
+
+class ThesisTableCommand:
+    name = "thesis-table"
+    help = "simulate every scenario and print the thesis's numbers beside ours"
+
+    @staticmethod
+    def setup(p):
+        p.add_argument("--markdown", action="store_true", help="print a markdown table")
+        p.add_argument("--write", metavar="PATH", default=None,
+                       help="also write the table to PATH (with a heading if --markdown)")
+        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
+        p.add_argument("--update-readme", action="store_true",
+                       help="also replace the results table in README.md")
+
+    @staticmethod
+    def run(args):
+        from pathlib import Path
+
+        from . import thesis_table as tt
+        rows = tt.compute_rows(fmu_dir=args.fmu_dir)
+        text = tt.format_table(rows, markdown=args.markdown)
+        sys.stdout.write(text)
+        if args.write:
+            out = Path(args.write)
+            out.parent.mkdir(parents=True, exist_ok=True)
+            out.write_text((tt.MARKDOWN_HEADER if args.markdown else "") + text)
+        if args.update_readme:
+            tt.update_readme(text if args.markdown else tt.format_table(rows, markdown=True))
+        return 0
+
+
+# =====================================================================
+# Sweeps
+# =====================================================================
+
+class SweepCommand:
+    """``pyharness sweep FILE.toml [--backend B] [--workers N] [--out PATH]``."""
+
+    name = "sweep"
+    help = ("run a parameter sweep file (grid or Latin hypercube) and write one table "
+            "with the metrics of every run")
+
+    @staticmethod
+    def setup(p):
+        p.add_argument("file", help="sweep file (sweeps/NAME.toml, or a name in sweeps/)")
+        p.add_argument("--backend", choices=SWEEP_BACKENDS, default="processes",
+                       help="processes (default), dask (LocalCluster, or --scheduler) "
+                            "or serial")
+        p.add_argument("--workers", type=int, default=2,
+                       help="worker processes (default 2)")
+        p.add_argument("--out", default=None,
+                       help="result table (default: the file's 'out', else "
+                            "results/sweeps/NAME.csv)")
+        p.add_argument("--scheduler", default=None,
+                       help="address of a running Dask scheduler (implies --backend dask)")
+        p.add_argument("--max-runs", type=int, default=None,
+                       help="do at most this many of the missing runs")
+        p.add_argument("--timeout", type=float, default=None,
+                       help="wall time allowed for one run in s (default: the file's, "
+                            "else 300)")
+        p.add_argument("--retry-failed", action="store_true",
+                       help="redo runs recorded as failed")
+        p.add_argument("--parquet", action="store_true",
+                       help="also write NAME.parquet (needs pyarrow)")
+        p.add_argument("--no-progress", action="store_true", help="no progress bar")
+        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
+        p.add_argument("--scenario-dir", default=None,
+                       help="folder of the scenario files (default scenarios/)")
+
+    @staticmethod
+    def run(args):
+        from .sweep import run_sweep_file
+        client = None
+        backend = args.backend
+        if args.scheduler:
+            from dask.distributed import Client
+            client, backend = Client(args.scheduler), "dask"
+        try:
+            r = run_sweep_file(args.file, backend=backend, workers=args.workers,
+                               out=args.out, client=client, fmu_dir=args.fmu_dir,
+                               scenario_dir=args.scenario_dir,
+                               progress=False if args.no_progress else None,
+                               max_runs=args.max_runs, retry_failed=args.retry_failed,
+                               parquet=args.parquet, timeout=args.timeout)
+        except KeyboardInterrupt:
+            print("interrupted: the finished runs are in the table; run the same command "
+                  "again to resume", file=sys.stderr)
+            return 130
+        finally:
+            if client is not None:
+                client.close()
+        n_fail = len(r.failed)
+        print(f"{len(r.rows)} runs in {r.path}: {r.n_ok} ok, {n_fail} failed "
+              f"({r.executed} run now in {r.wall_time:.1f} s, {r.skipped} already done"
+              + (f", {r.pending} still missing" if r.pending else "") + ")")
+        for row in r.failed[:10]:
+            print(f"  run {row['run_id']} ({row['scenario']}): {row['error'][:200]}")
+        if n_fail > 10:
+            print(f"  ... and {n_fail - 10} more failed runs")
+        return 0
 
 
 # =====================================================================
 
-def _expected():
-    from .runner import SimulationError
-    from .scenarios import ScenarioError
-    from .exporter.errors import ExportError
-    return (ScenarioError, SimulationError, ExportError, OSError, KeyError, ValueError)
+COMMANDS = (BuildCommand, FmusCommand, RunCommand, ListCommand, SimulateAllCommand,
+            CosimCommand, MakeReferencesCommand, CompareCommand, PlotCommand,
+            Table41Command, ThesisTableCommand, SweepCommand)
+"""Every subcommand, in the order ``--help`` lists them."""
 
 
-_EXPECTED = _expected()
+def build_parser():
+    """The argument parser with every subcommand.
 
-
-def _one_line(exc):
-    text = str(exc.args[0]) if isinstance(exc, KeyError) and exc.args else str(exc)
-    return " ".join(text.split())
-
-
-# Commands defined in their own modules register themselves when imported.
-_COMMAND_MODULES = ("table41", "thesis_table", "cosim", "regression", "plots", "sweep")
-
-
-def _load_command_modules():
-    import importlib
-    for mod in _COMMAND_MODULES:
-        try:
-            importlib.import_module(f"pyharness.{mod}")
-        except ModuleNotFoundError as exc:
-            if exc.name != f"pyharness.{mod}":
-                raise
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
+    parser = argparse.ArgumentParser(prog="pyharness",
+                                     description="Modelica/FMU harness of the ArmTracking "
+                                                 "models")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for cmd in COMMANDS:
+        p = sub.add_parser(cmd.name, help=cmd.help, description=cmd.help)
+        cmd.setup(p)
+        p.set_defaults(func=cmd.run)
+    return parser
 
 
 def main(argv=None):
@@ -290,21 +592,16 @@ def main(argv=None):
     Returns
     -------
     int
-        Exit code.
+        Exit code: 0, the command's own count of failures, 1 for a user error,
+        2 without a command.
     """
-    parser = argparse.ArgumentParser(prog="python -m pyharness",
-                                     description="Modelica/FMU harness of the ArmTracking "
-                                                 "models")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    _load_command_modules()
-    for add in SUBCOMMANDS.values():
-        add(sub)
+    parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
     try:
         return int(args.func(args) or 0)
-    except _EXPECTED as exc:
+    except _user_errors() as exc:
         print(f"error: {_one_line(exc)}", file=sys.stderr)
         return 1

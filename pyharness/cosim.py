@@ -53,21 +53,20 @@ from __future__ import annotations
 
 import difflib
 import math
-import shutil
 import time as _time
 import tomllib
 from dataclasses import dataclass, field
-from datetime import datetime, timezone
 from pathlib import Path
 from typing import Mapping
 
 import numpy as np
 
 from . import scenarios as _sc
-from .cli import command
-from .runner import (FMUInfo, Result, SimulationError, _LogCollector, _coerce, _default,
-                     _unit, _versions, check_run, read_fmu, write_results)
-from .scenarios import ScenarioError
+from .fmu import (FMUInfo, FMUInstance, LogCollector, LogRouter, check_run, default_value,
+                  fmi_call_exception, read_fmu, variable_unit)
+from .results import Result, timestamp, versions, write_results
+from .errors import (CosimConfigError, CosimStepError, MissingFileError,  # noqa: F401
+                     NotCoSimulationError, SimulationError)
 
 __all__ = [
     "CosimConfigError",
@@ -88,39 +87,6 @@ METHODS = ("gauss-seidel", "jacobi")
 
 DEFAULT_COSIM_DIR = _sc.REPO_ROOT / "cosim"
 """Folder of the co-simulation configuration files."""
-
-
-class CosimConfigError(ScenarioError):
-    """A co-simulation cannot start as configured (bad key, connection, parameter).
-
-    Raised before any FMU steps; ``problems`` lists every problem found.
-    """
-
-
-class NotCoSimulationError(CosimConfigError):
-    """An FMU of the co-simulation has no Co-Simulation interface (or is not FMI 2.0)."""
-
-
-class CosimStepError(SimulationError):
-    """An FMU failed during the co-simulation.
-
-    Attributes
-    ----------
-    fmu : str
-        Name of the failing FMU in the configuration.
-    time_reached : float
-        Communication point at which the failing call started [s].
-    log : list of str
-        That FMU's log messages.
-    """
-
-    def __init__(self, name, fmu, time_reached, stop_time, cause, log):
-        super().__init__(name, time_reached, stop_time, cause, log)
-        self.fmu = fmu
-        tail = " | ".join(self.log[-5:]) if self.log else "(no FMU log messages)"
-        self.args = (f"co-simulation '{name}': FMU '{fmu}' failed at "
-                     f"t = {time_reached:.6g} s (of {stop_time:g} s): {cause}; "
-                     f"FMU log: {tail}",)
 
 
 # ------------------------------------------------------------ configuration
@@ -375,7 +341,7 @@ def load_config(path_or_name, *, cosim_dir=None, fmu_dir=None):
         cand = Path(cosim_dir or DEFAULT_COSIM_DIR) / f"{path_or_name}.toml"
         if not cand.is_file():
             known = sorted(x.stem for x in Path(cosim_dir or DEFAULT_COSIM_DIR).glob("*.toml"))
-            raise FileNotFoundError(f"co-simulation config '{path_or_name}' not found "
+            raise MissingFileError(f"co-simulation config '{path_or_name}' not found "
                                     f"(known: {', '.join(known) or 'none'})")
         p = cand
     try:
@@ -440,7 +406,7 @@ def _check_connections(cfg, infos):
         if dst in fed:
             problems.append(f"input '{dst}' is fed twice (from '{fed[dst]}' and '{src}')")
             continue
-        ua, ub = _unit(a[1]), _unit(b[1])
+        ua, ub = variable_unit(a[1]), variable_unit(b[1])
         if ua and ub and ua != ub:
             problems.append(f"{pair}: units differ ({ua} -> {ub})")
             continue
@@ -451,36 +417,15 @@ def _check_connections(cfg, infos):
 
 # ------------------------------------------------------------------ slaves
 
-class _LogRouter:
-    """fmi2 logger shared by every FMU of a run; files messages by instance name."""
-
-    def __init__(self):
-        self.collectors = {}
-        self._cfunc = None
-
-    def __call__(self, env, instance_name, status, category, message):
-        name = instance_name.decode(errors="replace") if isinstance(instance_name, bytes) \
-            else str(instance_name)
-        targets = [self.collectors[name]] if name in self.collectors \
-            else list(self.collectors.values())
-        for c in targets:
-            c(env, instance_name, status, category, message)
-
-    def c_function(self, ctype):
-        if self._cfunc is None:
-            self._cfunc = ctype(self)
-        return self._cfunc
-
-
 class _Slave:
     """One instantiated FMU and the value references the master uses."""
 
     def __init__(self, name, info: FMUInfo):
         self.name = name
         self.info = info
-        self.log = _LogCollector()
-        self.fmu = None
-        self.unzipdir = None
+        self.log = LogCollector()  # replaced by the instance's own once open
+        self.instance = None   # pyharness.fmu.FMUInstance
+        self.fmu = None        # its fmpy FMU2Slave
         self.out_vrs = []      # outputs that feed connections
         self.in_vrs = []       # inputs fed by connections
         self.in_src = []       # (slave, index in its out_vrs) per input
@@ -488,52 +433,15 @@ class _Slave:
         self.out_values = []   # last values read of out_vrs
 
     def open(self, tolerance, start_time, stop_time, router):
-        import fmpy
-        from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE,
-                               fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
-                               fmi2CallbackLoggerTYPE)
-        from fmpy import calloc, free
-        from ctypes import byref
-        md = self.info.model_description
-        self.unzipdir = fmpy.extract(str(self.info.path))
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=self.unzipdir,
-                             modelIdentifier=md.coSimulation.modelIdentifier,
-                             instanceName=self.name)
-        # the callback structure must outlive the instance: keep it on self.
-        # fmpy's variadic-formatting proxy keeps ONE Python logger for the whole process
-        # (the last one registered), so every slave gets the same router, which hands
-        # each message to the collector of the instance name it carries.
-        router.collectors[self.name] = self.log
-        cb = fmi2CallbackFunctions()
-        cb.logger = router.c_function(fmi2CallbackLoggerTYPE)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:
-            from fmpy.logging import addLoggerProxy
-            addLoggerProxy(byref(cb))
-        except Exception:  # the proxy only formats variadic messages; raw ones still arrive
-            pass
-        self._callbacks = cb
-        self.fmu.instantiate(callbacks=cb, loggingOn=False)
+        self.instance = FMUInstance(self.info, "CoSimulation", instance_name=self.name,
+                                    router=router)
+        self.log = self.instance.log
+        self.fmu = self.instance.fmu
         self.fmu.setupExperiment(tolerance=tolerance, startTime=start_time,
                                  stopTime=stop_time)
 
     def set_values(self, values):
-        by_type = {}
-        for name, value in values.items():
-            var = self.info.variables[name]
-            by_type.setdefault(var.type, ([], []))
-            by_type[var.type][0].append(var.valueReference)
-            by_type[var.type][1].append(_coerce(var, value))
-        for t, (vrs, vals) in by_type.items():
-            if t == "Real":
-                self.fmu.setReal(vrs, vals)
-            elif t in ("Integer", "Enumeration"):
-                self.fmu.setInteger(vrs, vals)
-            elif t == "Boolean":
-                self.fmu.setBoolean(vrs, vals)
-            else:
-                self.fmu.setString(vrs, vals)
+        self.instance.set_values(values)
 
     def read_outputs(self):
         if self.out_vrs:
@@ -553,19 +461,11 @@ class _Slave:
         return max(abs(a - b) / (1.0 + abs(b)) for a, b in zip(vals, prev))
 
     def close(self):
-        if self.fmu is not None:
-            try:
-                self.fmu.terminate()
-            except Exception:  # terminate after a failed step may be refused; free anyway
-                pass
-            try:
-                self.fmu.freeInstance()
-            except Exception:
-                pass
+        if self.instance is not None:
+            self.instance.terminate_quietly()
+            self.instance.close()
+            self.instance = None
             self.fmu = None
-        if self.unzipdir:
-            shutil.rmtree(self.unzipdir, ignore_errors=True)
-            self.unzipdir = None
 
 
 def _parameter_values(cfg, sets):
@@ -756,7 +656,7 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
             sl.read_outputs()
         return change
 
-    router = _LogRouter()
+    router = LogRouter()
     t0 = _time.perf_counter()
     init_sweeps = 0
     try:
@@ -811,9 +711,7 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
             if (k + 1) % record_every == 0 or k + 1 == n_total:
                 current[0] = None
                 record(t)
-    except CosimConfigError:
-        raise
-    except Exception as exc:  # fmpy raises plain Exception subclasses (FMICallException)
+    except fmi_call_exception() as exc:
         err = fail(exc)
         for sl in slaves.values():
             sl.close()
@@ -829,7 +727,7 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
     for name, info in infos.items():
         for v in info.variables.values():
             if v.causality == "parameter":
-                all_params[f"{name}.{v.name}"] = values[name].get(v.name, _default(v))
+                all_params[f"{name}.{v.name}"] = values[name].get(v.name, default_value(v))
     meta = {
         "scenario": cfg.name,
         "kind": "co-simulation",
@@ -852,11 +750,11 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
         "parameter_origin": {f"{n}.{k}": o for n, org in origin.items()
                              for k, o in org.items()},
         "signals": {col: ref for col, ref in cfg.signals.items()},
-        "units": {col: _unit(var) for col, _, var in sig_targets},
+        "units": {col: variable_unit(var) for col, _, var in sig_targets},
         "n_samples": int(len(t_arr)),
-        "versions": _versions(),
+        "versions": versions(),
         "wall_time_s": wall,
-        "timestamp_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+        "timestamp_utc": timestamp(),
         "fmu_log": logs,
         "metrics": None,
     }
@@ -912,60 +810,3 @@ def cosimulate(fmus, connections, *, step, stop_time, signals=(), parameters=Non
         raise CosimConfigError(f"parameters for unknown FMU(s) {', '.join(sorted(unknown))}",
                                source=name)
     return run_cosim(config_from_data(data, name=name), **kwargs)
-
-
-# ------------------------------------------------------------------ CLI
-
-def _parse_overrides(items):
-    from .cli import _parse_sets
-    return _parse_sets(items)
-
-
-@command("cosim", "couple Co-Simulation FMUs with a fixed communication step "
-                  "(config in cosim/*.toml); write DIR/NAME.csv and DIR/NAME.json")
-class CosimCommand:
-    """``python -m pyharness cosim CONFIG [--step H] [--method M] [--out DIR]``."""
-
-    @staticmethod
-    def setup(p):
-        """Define the arguments.
-
-        Parameters
-        ----------
-        p : argparse.ArgumentParser
-        """
-        p.add_argument("config", help="configuration file (.toml path or stem in cosim/)")
-        p.add_argument("--step", type=float, default=None,
-                       help="communication step in s (default: the config's)")
-        p.add_argument("--method", choices=METHODS, default=None,
-                       help="coupling order (default: the config's)")
-        p.add_argument("--stop-time", type=float, default=None, help="end time in s")
-        p.add_argument("--set", dest="sets", action="append", metavar="FMU.PARAM=VALUE",
-                       help="override one parameter of one FMU (repeatable)")
-        p.add_argument("--out", default="results", help="result folder (default results/)")
-        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
-        p.add_argument("--cosim-dir", default=None,
-                       help="folder of the configuration files (default cosim/)")
-
-    @staticmethod
-    def run(args):
-        """Run the co-simulation and print where the result went.
-
-        Parameters
-        ----------
-        args : argparse.Namespace
-
-        Returns
-        -------
-        int
-            Exit code 0.
-        """
-        r = run_cosim(args.config, step=args.step, method=args.method,
-                      stop_time=args.stop_time, out_dir=args.out, write=True,
-                      fmu_dir=args.fmu_dir, cosim_dir=args.cosim_dir,
-                      overrides=_parse_overrides(args.sets))
-        m = r.metadata["master"]
-        print(f"{r.scenario}: {m['n_steps']} steps of {m['step']:g} s ({m['method']}) to "
-              f"t = {r.time[-1]:g} s in {r.metadata['wall_time_s']:.2f} s -> "
-              f"{r.csv_path}, {r.json_path}")
-        return 0

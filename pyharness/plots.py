@@ -22,7 +22,6 @@ end-effector trace.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import matplotlib
@@ -31,7 +30,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
 import numpy as np  # noqa: E402
 
-from .cli import command  # noqa: E402
+from .errors import PlotError  # noqa: E402
 
 __all__ = [
     "PlotError",
@@ -50,10 +49,6 @@ DEFAULT_GIF_SCENARIO = "arm_ctc_ffc_unstructured"
 """Scenario animated by ``python -m pyharness plot`` unless told otherwise."""
 
 _C1, _C2 = "tab:blue", "tab:orange"
-
-
-class PlotError(ValueError):
-    """A result cannot be plotted (missing file or signals)."""
 
 
 def load_result(name, results_dir="results"):
@@ -76,15 +71,13 @@ def load_result(name, results_dir="results"):
     PlotError
         If the CSV does not exist.
     """
-    from .regression import read_csv
+    from .results import read_result
     d = Path(results_dir)
     csv = d / f"{name}.csv"
     if not csv.is_file():
-        raise PlotError(f"no result {csv} (run `python -m pyharness run {name}`)")
-    t, sig = read_csv(csv)
-    js = d / f"{name}.json"
-    meta = json.loads(js.read_text()) if js.is_file() else {}
-    return t, sig, meta
+        raise PlotError(f"no result {csv} (run `pyharness run {name}`)")
+    r = read_result(name, d)
+    return r.time, r.signals, r.metadata
 
 
 def _param(meta, *names, default=None):
@@ -482,27 +475,3 @@ def plot_all(names=None, results_dir="results", out_dir=None, gif=DEFAULT_GIF_SC
     if gif and gif in names and (rdir / f"{gif}.csv").is_file():
         paths.append(animate_arm(gif, rdir, out / f"{gif}_arm.gif"))
     return paths
-
-
-@command("plot", "draw the thesis figures (PNGs) and an arm animation (GIF) from results")
-class PlotCommand:
-    """``python -m pyharness plot [SCENARIO ...] [--results DIR] [--out DIR] [--gif NAME]``."""
-
-    @staticmethod
-    def setup(p):
-        p.add_argument("scenarios", nargs="*",
-                       help="scenario names (default: every result in --results)")
-        p.add_argument("--results", default="results", help="result folder (default results/)")
-        p.add_argument("--out", default=None, help="plot folder (default RESULTS/plots)")
-        p.add_argument("--gif", default=DEFAULT_GIF_SCENARIO,
-                       help=f"scenario to animate (default {DEFAULT_GIF_SCENARIO}; "
-                            f"'none' for no animation)")
-
-    @staticmethod
-    def run(args):
-        gif = None if str(args.gif).lower() == "none" else args.gif
-        paths = plot_all(args.scenarios or None, args.results, args.out, gif=gif)
-        for p in paths:
-            print(p)
-        print(f"{len(paths)} files written")
-        return 0

@@ -42,15 +42,15 @@ from __future__ import annotations
 import json
 import math
 import re
-import sys
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
 
-from .cli import command
 from . import scenarios as _sc
+from .errors import ReferenceRouteError, RegressionError, ToleranceConfigError
+from .results import atomic_write_text, read_csv, write_csv
 
 __all__ = [
     "RegressionError",
@@ -65,6 +65,7 @@ __all__ = [
     "TOLERANCE_FILE",
     "ROUTES",
     "load_config",
+    "configured_scenarios",
     "tube_bounds",
     "compare_signal",
     "compare_result",
@@ -94,18 +95,6 @@ _MODELICA_DIR = _sc.REPO_ROOT / "modelica"
 
 THIN_FRACTION = 0.1
 """Stored references reproduce the computed ones within this fraction of the tube."""
-
-
-class RegressionError(RuntimeError):
-    """A comparison could not be made (missing reference, result or signal)."""
-
-
-class ToleranceConfigError(ValueError):
-    """The tolerance file is malformed (e.g. an exception without a comment)."""
-
-
-class ReferenceRouteError(ValueError):
-    """A reference route cannot reproduce a scenario (unsupported model or parameter)."""
 
 
 # ====================================================================== config
@@ -547,57 +536,6 @@ def compare_result(scenario, t_ref, ref, t, actual, config: ScenarioConfig):
 
 # ====================================================================== files
 
-def read_csv(path):
-    """Read a result/reference CSV (header line, ``time`` first).
-
-    Parameters
-    ----------
-    path : path-like
-
-    Returns
-    -------
-    t : numpy.ndarray
-    signals : dict of str to numpy.ndarray
-
-    Raises
-    ------
-    RegressionError
-        If the file has no ``time`` column.
-    """
-    p = Path(path)
-    with open(p) as f:
-        header = f.readline().strip().split(",")
-    if not header or header[0] != "time":
-        raise RegressionError(f"{p}: the first column must be 'time', got {header[:1]}")
-    data = np.loadtxt(p, delimiter=",", skiprows=1, ndmin=2)
-    return data[:, 0], {n: data[:, k + 1] for k, n in enumerate(header[1:])}
-
-
-def write_csv(path, t, signals, names=None, fmt="%.10g"):
-    """Write ``time`` and signals as CSV.
-
-    Parameters
-    ----------
-    path : path-like
-    t : array_like
-    signals : mapping of str to array_like
-    names : sequence of str, optional
-        Column order; default the mapping's order.
-    fmt : str
-        ``numpy.savetxt`` format; 10 significant digits keep the file small
-        while staying far below any tolerance.
-    """
-    names = list(names or signals)
-    data = np.column_stack([np.asarray(t, dtype=float)]
-                           + [np.asarray(signals[n], dtype=float) for n in names])
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    tmp = p.with_name(f".{p.name}.tmp")
-    np.savetxt(tmp, data, delimiter=",", fmt=fmt, header=",".join(["time"] + names),
-               comments="")
-    tmp.replace(p)
-
-
 def write_failure_files(comparison: ScenarioComparison, out_dir, units=None):
     """Write the diff CSV and one PNG per failed signal.
 
@@ -966,14 +904,9 @@ def thin(t, signals, eps):
 
 
 def _versions(route):
-    import importlib.metadata as im
-    pk = ["numpy", "scipy"] + (["rumoca"] if route == "rumoca" else [])
-    out = {"python": sys.version.split()[0]}
-    for k in pk:
-        try:
-            out[k] = im.version(k)
-        except im.PackageNotFoundError:
-            out[k] = None
+    from .results import versions
+    out = versions(["numpy", "scipy"] + (["rumoca"] if route == "rumoca" else []))
+    out.pop("platform", None)
     return out
 
 
@@ -1048,7 +981,7 @@ def make_reference(name, *, route=None, config=None, ref_dir=None, scenario_dir=
         "wall_time_s": round(wall, 3),
         "date_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
     }
-    (rdir / f"{name}.meta.json").write_text(json.dumps(meta, indent=2) + "\n")
+    atomic_write_text(rdir / f"{name}.meta.json", json.dumps(meta, indent=2) + "\n")
     return csv
 
 
@@ -1105,72 +1038,21 @@ def compare_scenario(name, *, results_dir="results", out_dir="regression_out", r
     return cmp
 
 
-def _all_names(config, scenario_dir=None):
+def configured_scenarios(config, scenario_dir=None):
+    """Scenarios of the tolerance file that have a scenario file.
+
+    Parameters
+    ----------
+    config : RegressionConfig
+    scenario_dir : path-like, optional
+
+    Returns
+    -------
+    list of str
+    """
     sdir = Path(scenario_dir or _sc.DEFAULT_SCENARIO_DIR)
     present = {p.stem for p in sdir.glob("*.toml") if p.name != _sc.PARAMETER_SETS_FILE}
     return [n for n in config.scenarios if n in present]
 
 
-@command("make-references", "write tests/reference_results/<scenario>.csv from an "
-                            "independent route (scipy equations or rumoca), never the FMU")
-class MakeReferencesCommand:
-    """``python -m pyharness make-references [SCENARIO ...] [--route scipy|rumoca]``."""
-
-    @staticmethod
-    def setup(p):
-        p.add_argument("scenarios", nargs="*", help="scenario names (default: every scenario "
-                                                    "in tolerances.toml)")
-        p.add_argument("--route", choices=ROUTES, default=None,
-                       help="independent route (default: each scenario's route in "
-                            "tolerances.toml)")
-        p.add_argument("--ref-dir", default=None,
-                       help="reference folder (default tests/reference_results/)")
-        p.add_argument("--scenario-dir", default=None)
-
-    @staticmethod
-    def run(args):
-        rdir = Path(args.ref_dir or REFERENCE_DIR)
-        config = load_config(rdir / TOLERANCE_FILE)
-        names = args.scenarios or _all_names(config, args.scenario_dir)
-        for n in names:
-            p = make_reference(n, route=args.route, config=config, ref_dir=rdir,
-                               scenario_dir=args.scenario_dir)
-            meta = json.loads(p.with_suffix(".meta.json").read_text())
-            print(f"{n:28s} route {meta['route']:6s} {meta['wall_time_s']:7.2f} s -> {p}",
-                  flush=True)
-        return 0
-
-
-@command("compare", "compare scenario results with the committed reference CSVs "
-                    "(tube in value and time); exit code = number of failed scenarios")
-class CompareCommand:
-    """``python -m pyharness compare [SCENARIO ...] [--results DIR] [--out DIR]``."""
-
-    @staticmethod
-    def setup(p):
-        p.add_argument("scenarios", nargs="*", help="scenario names (default: all configured)")
-        p.add_argument("--results", default="results",
-                       help="result folder (default results/); missing results are run")
-        p.add_argument("--out", default="regression_out",
-                       help="folder for diff CSVs and plots of failures (default "
-                            "regression_out/)")
-        p.add_argument("--ref-dir", default=None,
-                       help="reference folder (default tests/reference_results/)")
-        p.add_argument("--fmu-dir", default=None)
-        p.add_argument("--scenario-dir", default=None)
-
-    @staticmethod
-    def run(args):
-        rdir = Path(args.ref_dir or REFERENCE_DIR)
-        config = load_config(rdir / TOLERANCE_FILE)
-        names = args.scenarios or _all_names(config, args.scenario_dir)
-        failed = 0
-        for n in names:
-            c = compare_scenario(n, results_dir=args.results, out_dir=args.out, ref_dir=rdir,
-                                 config=config, fmu_dir=args.fmu_dir,
-                                 scenario_dir=args.scenario_dir)
-            print(c.report(), flush=True)
-            failed += not c.passed
-        print(f"\n{len(names) - failed} of {len(names)} scenarios match their references"
-              + (f"; failure files in {args.out}/" if failed else ""))
-        return failed
+_all_names = configured_scenarios

@@ -47,6 +47,8 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Iterable, Mapping
 
+from .errors import MissingFileError, ScenarioError, SchemaError
+
 __all__ = [
     "ScenarioError",
     "SchemaError",
@@ -70,32 +72,6 @@ DEFAULT_SCENARIO_DIR = REPO_ROOT / "scenarios"
 DEFAULT_FMU_DIR = REPO_ROOT / "fmus"
 PARAMETER_SETS_FILE = "parameter_sets.toml"
 _FMU_LIST = REPO_ROOT / "modelica" / "fmus.toml"
-
-
-class ScenarioError(ValueError):
-    """A scenario cannot be used as written.
-
-    Parameters
-    ----------
-    problems : list of str
-        Every problem found; the message joins them on one line.
-    source : str, optional
-        File (or scenario name) the problems belong to.
-    """
-
-    def __init__(self, problems, source=None):
-        self.problems = list(problems) if not isinstance(problems, str) else [problems]
-        self.source = source
-        head = f"{source}: " if source else ""
-        if len(self.problems) == 1:
-            msg = head + self.problems[0]
-        else:
-            msg = head + f"{len(self.problems)} problems: " + "; ".join(self.problems)
-        super().__init__(msg)
-
-
-class SchemaError(ScenarioError):
-    """A scenario or parameter-set file does not match its schema."""
 
 
 @dataclass(frozen=True)
@@ -429,7 +405,7 @@ def _read_toml(path: Path):
     except tomllib.TOMLDecodeError as exc:
         raise SchemaError([f"not valid TOML: {exc}"], source=str(path)) from None
     except FileNotFoundError:
-        raise FileNotFoundError(f"{path}: no such file") from None
+        raise MissingFileError(f"{path}: no such file") from None
 
 
 def load_parameter_sets(scenario_dir=None):
@@ -530,7 +506,7 @@ def load_scenario(path_or_name, scenario_dir=None, *, known_fmus=None,
         if not p.is_file():
             names = [q.stem for q in sdir.glob("*.toml") if q.name != PARAMETER_SETS_FILE]
             close = _close(str(path_or_name), names)
-            raise FileNotFoundError(
+            raise MissingFileError(
                 f"no scenario '{path_or_name}' in {sdir}"
                 + (f" (did you mean {close}?)" if close else
                    f" (known: {', '.join(sorted(names)) or 'none'})"))

@@ -78,7 +78,6 @@ import math
 import os
 import re
 import sys
-import tempfile
 import threading
 import time as _time
 import tomllib
@@ -90,6 +89,7 @@ from typing import Mapping
 import numpy as np
 
 from . import scenarios as _sc
+from .errors import MissingFileError, SweepError, SweepWarning
 
 __all__ = [
     "SweepError",
@@ -133,14 +133,6 @@ _MOTORS = ("qm1", "qm2")
 DEFAULT_TIMEOUT = 300.0
 """Default wall time allowed for one run [s] (a 10 s arm scenario takes < 1 s)."""
 _ERROR_CHARS = 600  # a solver failure carries the FMU log tail; keep the table readable
-
-
-class SweepError(ValueError):
-    """A sweep cannot be run as specified (bad file, range, name or metric)."""
-
-
-class SweepWarning(UserWarning):
-    """Something in a sweep was adjusted (e.g. stale rows dropped on resume)."""
 
 
 # ================================================================ the space
@@ -389,7 +381,7 @@ def load_sweep(path):
     if p.suffix != ".toml" and not p.is_file():
         p = DEFAULT_SWEEP_DIR / f"{path}.toml"
     if not p.is_file():
-        raise FileNotFoundError(f"{p}: no such sweep file")
+        raise MissingFileError(f"{p}: no such sweep file")
     try:
         data = tomllib.loads(p.read_text())
     except tomllib.TOMLDecodeError as exc:
@@ -522,54 +514,40 @@ def _compute_metrics(result, names):
 # ============================================================ worker side
 
 class _Instance:
-    """One extracted and instantiated FMU of a worker."""
+    """One extracted and instantiated FMU of a worker (a :class:`pyharness.fmu.FMUInstance`
+    with the counters the sweep reports)."""
 
     def __init__(self, info, fmi_type):
-        import fmpy
-        from fmpy.simulation import instantiate_fmu
-        from .runner import LogCollector
+        from .fmu import FMUInstance
         self.info = info
         self.fmi_type = fmi_type
-        self.unzipdir = fmpy.extract(str(info.path))
-        self.log = LogCollector()
+        self.inst = FMUInstance(info, fmi_type)
         self.runs = 0
-        self.created = 0
         self.dirty = False
-        self._instantiate = lambda: instantiate_fmu(
-            self.unzipdir, info.model_description, fmi_type=fmi_type, logger=self.log)
-        self.fmu = self._instantiate()
-        self.created = 1
         self.serial = _next_serial()
         _register_cleanup(self)
+
+    @property
+    def created(self):
+        return self.inst.created
+
+    @property
+    def unzipdir(self):
+        """Extracted folder (None once closed)."""
+        return self.inst.unzipdir
 
     def ready(self):
         """Reset after a previous run; a fresh instance if the FMU refuses."""
         if not self.dirty:
             return
-        try:
-            self.fmu.reset()
-        except Exception:  # fmpy raises a plain Exception on a non-OK fmi2Status
-            try:
-                self.fmu.freeInstance()
-            except Exception:
-                pass  # the old instance is unusable either way
-            self.fmu = self._instantiate()
-            self.created += 1
+        if not self.inst.reset():
             self.serial = _next_serial()
         self.dirty = False
 
     def close(self):
-        """Free the instance once: a second fmi2FreeInstance would free freed memory
-        (worker_clear_cache and the exit finalizer may both get here)."""
-        import shutil
-        fmu, self.fmu = self.fmu, None
-        if fmu is not None:
-            try:
-                fmu.freeInstance()
-            except Exception:
-                pass  # at exit: nothing left to report to
-        if self.unzipdir:
-            shutil.rmtree(self.unzipdir, ignore_errors=True)
+        """Free the instance once (worker_clear_cache and the exit finalizer may both
+        get here)."""
+        self.inst.close()
 
 
 _SERIAL = itertools.count(1)
@@ -601,7 +579,7 @@ def _instances():
 
 
 def _prepared(task):
-    from .runner import read_fmu
+    from .fmu import read_fmu
     sdir = Path(task["scenario_dir"])
     fdir = Path(task["fmu_dir"])
     spath = Path(task["scenario_path"])
@@ -676,8 +654,7 @@ def worker_run(task):
         try:
             res = run_scenario(scen, overrides=task["values"],
                                extra_sets=tuple(task["extra_sets"]), write=False,
-                               parameter_sets=sets, fmu_info=info, fmu_instance=inst.fmu,
-                               unzipdir=inst.unzipdir, fmu_log=inst.log)
+                               parameter_sets=sets, fmu_info=info, instance=inst.inst)
         finally:
             inst.runs += 1
         row.update(_compute_metrics(res, task["metrics"]))
@@ -753,7 +730,6 @@ def worker_clear_cache():
         _ALL_INSTANCES.clear()
     for i in insts:
         i.close()
-        i.unzipdir = None
     _instances().clear()
     with _PREP_LOCK:
         _PREPARED.clear()
@@ -833,19 +809,13 @@ def read_table(path):
 
 
 def _write_rows_atomic(path, columns, rows):
+    from .results import atomic_write
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", newline="") as f:
-            w = csv.writer(f, lineterminator="\n")
-            w.writerow(columns)
-            for r in rows:
-                w.writerow([_fmt(r.get(c)) for c in columns])
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    with atomic_write(path) as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(columns)
+        for r in rows:
+            w.writerow([_fmt(r.get(c)) for c in columns])
 
 
 @dataclass
@@ -953,7 +923,7 @@ def _scenario_path(name, sdir):
 
 
 def _plan(scenarios, ranges, n, method, seed, extra_sets, fixed, metrics, sdir, fdir):
-    from .runner import check_run, read_fmu, _default
+    from .fmu import check_run, default_value as _default, read_fmu
     if isinstance(scenarios, str) or not isinstance(scenarios, (list, tuple)):
         scenarios = [scenarios]
     if not scenarios:
@@ -1461,81 +1431,3 @@ def run_sweep_file(path, *, backend="processes", workers=2, out=None, client=Non
                      scenario_dir=sdir, progress=progress, max_runs=max_runs,
                      retry_failed=retry_failed, parquet=parquet, callback=callback,
                      timeout=spec.timeout if timeout is None else timeout)
-
-
-# ============================================================ command line
-
-class SweepCommand:
-    """``python -m pyharness sweep FILE.toml [--backend B] [--workers N] [--out PATH]``."""
-
-    @staticmethod
-    def setup(p):
-        p.add_argument("file", help="sweep file (sweeps/NAME.toml, or a name in sweeps/)")
-        p.add_argument("--backend", choices=BACKENDS, default="processes",
-                       help="processes (default), dask (LocalCluster, or --scheduler) "
-                            "or serial")
-        p.add_argument("--workers", type=int, default=2,
-                       help="worker processes (default 2)")
-        p.add_argument("--out", default=None,
-                       help="result table (default: the file's 'out', else "
-                            "results/sweeps/NAME.csv)")
-        p.add_argument("--scheduler", default=None,
-                       help="address of a running Dask scheduler (implies --backend dask)")
-        p.add_argument("--max-runs", type=int, default=None,
-                       help="do at most this many of the missing runs")
-        p.add_argument("--timeout", type=float, default=None,
-                       help="wall time allowed for one run in s (default: the file's, "
-                            "else 300)")
-        p.add_argument("--retry-failed", action="store_true",
-                       help="redo runs recorded as failed")
-        p.add_argument("--parquet", action="store_true",
-                       help="also write NAME.parquet (needs pyarrow)")
-        p.add_argument("--no-progress", action="store_true", help="no progress bar")
-        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
-        p.add_argument("--scenario-dir", default=None,
-                       help="folder of the scenario files (default scenarios/)")
-
-    @staticmethod
-    def run(args):
-        client = None
-        backend = args.backend
-        if args.scheduler:
-            from dask.distributed import Client
-            client, backend = Client(args.scheduler), "dask"
-        try:
-            r = run_sweep_file(args.file, backend=backend, workers=args.workers,
-                               out=args.out, client=client, fmu_dir=args.fmu_dir,
-                               scenario_dir=args.scenario_dir,
-                               progress=False if args.no_progress else None,
-                               max_runs=args.max_runs, retry_failed=args.retry_failed,
-                               parquet=args.parquet, timeout=args.timeout)
-        except KeyboardInterrupt:
-            print("interrupted: the finished runs are in the table; run the same command "
-                  "again to resume", file=sys.stderr)
-            return 130
-        finally:
-            if client is not None:
-                client.close()
-        n_fail = len(r.failed)
-        print(f"{len(r.rows)} runs in {r.path}: {r.n_ok} ok, {n_fail} failed "
-              f"({r.executed} run now in {r.wall_time:.1f} s, {r.skipped} already done"
-              + (f", {r.pending} still missing" if r.pending else "") + ")")
-        for row in r.failed[:10]:
-            print(f"  run {row['run_id']} ({row['scenario']}): {row['error'][:200]}")
-        if n_fail > 10:
-            print(f"  ... and {n_fail - 10} more failed runs")
-        return 0
-
-
-def _register_command():
-    # Register with the command line only when it is the importer
-    # (pyharness.cli imports this module from _COMMAND_MODULES). Importing
-    # pyharness.cli from here would load the whole exporter into every sweep
-    # worker, and make sweeps fail whenever the exporter does not import.
-    cli = sys.modules.get("pyharness.cli")
-    if cli is not None and hasattr(cli, "command") and "sweep" not in cli.SUBCOMMANDS:
-        cli.command("sweep", "run a parameter sweep file (grid or Latin hypercube) and "
-                             "write one table with the metrics of every run")(SweepCommand)
-
-
-_register_command()

@@ -21,7 +21,6 @@ from pathlib import Path
 
 import numpy as np
 
-from .cli import command
 
 __all__ = ["THESIS_ROWS", "CONTROLLERS", "run_controller", "table_rows", "format_table", "main"]
 
@@ -169,29 +168,6 @@ def format_table(rows, title):
         vals = [*r["ours"], *r["rms"], *r["peak"], *r["pd_final"]]
         lines.append(f"{r['label']:46s} {'ours':6s} " + " ".join(f"{_f(v):>8s}" for v in vals))
     return "\n".join(lines)
-
-
-@command("table41", "print Table 4.1 (steady-state errors) with the thesis's rows and ours for "
-                    "every controller, on the thesis trajectory and on a second one")
-class Table41Command:
-    """CLI form of :func:`main`."""
-
-    @staticmethod
-    def setup(p):
-        p.add_argument("--fmu-dir", default="fmus", help="folder of the FMUs (default fmus/)")
-        p.add_argument("--amplitude", type=float, default=20.0,
-                       help="second trajectory: ref_amplitude [rad] (default 20)")
-        p.add_argument("--move-time", type=float, default=1.0,
-                       help="second trajectory: ref_moveTime [s] (default 1)")
-        p.add_argument("--hold-time", type=float, default=1.0,
-                       help="second trajectory: ref_holdTime [s] (default 1)")
-
-    @staticmethod
-    def run(args):
-        return main(fmu_dir=args.fmu_dir, amplitude=args.amplitude, move_time=args.move_time,
-                    hold_time=args.hold_time)
-
-
 def main(fmu_dir="fmus", amplitude=20.0, move_time=1.0, hold_time=1.0):
     """Print Table 4.1 on the thesis trajectory and on the generalisation trajectory.
 

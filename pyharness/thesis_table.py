@@ -26,14 +26,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 
-from .cli import command
+from .errors import FMUNotFoundError, UsageError
 
-__all__ = ["Row", "SCENARIOS", "simulate", "compute_rows", "format_table", "main",
+__all__ = ["Row", "SCENARIOS", "simulate", "compute_rows", "format_table",
            "settling_time", "hold_move_errors"]
 
 SCENARIOS = ("motor_step", "motor_pd_step", "arm_open_loop", "arm_pd", "arm_ctc",
@@ -72,7 +71,7 @@ def simulate(name, *, interface="cs", overrides=None, fmu_dir=None):
     scen = sc.load_scenario(name)
     path = fdir / f"{scen.fmu}.fmu"
     if not path.is_file():
-        raise FileNotFoundError(f"{path} not found: build the FMUs first (`make fmus`)")
+        raise FMUNotFoundError(f"{path} not found: build the FMUs first (`make fmus`)")
     if interface != scen.interface:
         scen = dataclasses.replace(scen, interface=interface)
     return run_scenario(scen, overrides=overrides, fmu_dir=fdir, write=False)
@@ -273,40 +272,5 @@ def update_readme(table_md, readme=None):
         head, rest = text.split(README_BEGIN, 1)
         _, tail = rest.split(README_END, 1)
     except ValueError:
-        raise ValueError(f"{path} has no '{README_BEGIN}' ... '{README_END}' block") from None
+        raise UsageError(f"{path} has no '{README_BEGIN}' ... '{README_END}' block") from None
     path.write_text(f"{head}{README_BEGIN}\n{table_md}{README_END}{tail}")
-
-
-@command("thesis-table", "simulate every scenario and print the thesis's numbers beside ours")
-class ThesisTableCommand:
-    @staticmethod
-    def setup(p):
-        p.add_argument("--markdown", action="store_true", help="print a markdown table")
-        p.add_argument("--write", metavar="PATH", default=None,
-                       help="also write the table to PATH (with a heading if --markdown)")
-        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
-        p.add_argument("--update-readme", action="store_true",
-                       help="also replace the results table in README.md")
-
-    @staticmethod
-    def run(args):
-        rows = compute_rows(fmu_dir=args.fmu_dir)
-        text = format_table(rows, markdown=args.markdown)
-        sys.stdout.write(text)
-        if args.write:
-            out = Path(args.write)
-            out.parent.mkdir(parents=True, exist_ok=True)
-            out.write_text((MARKDOWN_HEADER if args.markdown else "") + text)
-        if args.update_readme:
-            update_readme(text if args.markdown else format_table(rows, markdown=True))
-        return 0
-
-
-def main(argv=None):
-    """``python -m pyharness.thesis_table [--markdown] [--write PATH]``."""
-    from .cli import main as cli_main
-    return cli_main(["thesis-table", *(sys.argv[1:] if argv is None else argv)])
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -1,0 +1,561 @@
+"""FMU access of the harness: read and check an FMU, own one instance of it.
+
+The one place where the harness touches an FMU file or an FMU instance
+(runner, sweep and co-simulation all go through it):
+
+* :func:`read_fmu` opens the archive, refuses what is not an FMU (an empty,
+  truncated or random-bytes file, no or a broken ``modelDescription.xml``,
+  another model than the one expected) with a one-line :class:`FMUFileError`
+  naming the file, and returns an :class:`FMUInfo` (model description,
+  variables by name, hash);
+* :func:`check_run` checks names and start values against the model
+  description before anything is instantiated (range rule below);
+* :class:`FMUInstance` extracts the FMU once and owns one fmpy instance of
+  it (instantiate, reset, free, once each), as fmpy's ``_FMU2`` owns its C
+  instance; a failing FMI call surfaces as fmpy's typed
+  :data:`FMICallException`, never as a bare ``Exception``;
+* :class:`LogCollector` and :class:`LogRouter` keep the FMU's log messages.
+
+Range rule
+----------
+A parameter is a *positive quantity* when its unit (or declared type) is a
+mass ``kg``, inertia ``kg.m2``, resistance ``Ohm`` or inductance ``H``, or a
+length (unit ``m`` with a declared type ``...Length`` or a link-length name
+such as ``plant_a1``); without a unit the name decides (suffix ``R``, ``L``,
+``Jm``, ``I1``, ``m1``, ``mL``, ``a1`` after the last ``_``). Negative values
+are always refused; zero is refused unless the FMU's own default is zero (an
+optional quantity such as a payload mass ``plant_mL = 0``). Declared
+``min``/``max`` attributes are enforced as well, and values must be finite.
+"""
+
+from __future__ import annotations
+
+import difflib
+import hashlib
+import math
+import re
+import shutil
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Mapping
+
+from .errors import FMUFileError, FMUNotFoundError
+
+__all__ = [
+    "FMUInfo",
+    "FMUInstance",
+    "LogCollector",
+    "LogRouter",
+    "POSITIVE_UNITS",
+    "read_fmu",
+    "file_sha256",
+    "tunable_parameters",
+    "check_run",
+    "variable_unit",
+    "coerce_value",
+    "default_value",
+    "fmi_call_exception",
+    "close_matches",
+]
+
+POSITIVE_UNITS = {"kg": "mass", "kg.m2": "inertia", "Ohm": "resistance",
+                  "H": "inductance"}
+"""Units of quantities that must be positive (lengths are handled apart)."""
+
+_NAME_QUANTITY = [
+    (re.compile(r"^(R\d*)$"), "resistance"),
+    (re.compile(r"^(L\d*)$"), "inductance"),
+    (re.compile(r"^(J\w*|I\d*)$"), "inertia"),
+    (re.compile(r"^(m\d*|mL)$"), "mass"),
+    (re.compile(r"^(a\d+|length\w*)$"), "length"),
+]
+
+
+def fmi_call_exception():
+    """fmpy's typed exception of a failing FMI call (``fmpy.fmi1.FMICallException``).
+
+    Imported on demand: fmpy loads ctypes and its platform checks.
+    """
+    from fmpy.fmi1 import FMICallException
+    return FMICallException
+
+
+def file_sha256(path) -> str:
+    """SHA-256 hex digest of a file.
+
+    Parameters
+    ----------
+    path : path-like
+
+    Returns
+    -------
+    str
+    """
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+# ------------------------------------------------------------ FMU contents
+
+@dataclass(frozen=True)
+class FMUInfo:
+    """What the harness needs to know of an FMU.
+
+    Attributes
+    ----------
+    path : Path
+    sha256 : str
+    model_description : fmpy.model_description.ModelDescription
+    variables : dict
+        Name -> fmpy ``ScalarVariable``.
+    """
+
+    path: Path
+    sha256: str
+    model_description: object
+    variables: Mapping[str, object]
+
+    @property
+    def generation_tool(self) -> str:
+        """``generationTool`` attribute of the model description."""
+        return self.model_description.generationTool or ""
+
+    @property
+    def model_name(self) -> str:
+        """``modelName`` attribute of the model description."""
+        return self.model_description.modelName or ""
+
+
+def read_fmu(path, *, model_name=None) -> FMUInfo:
+    """Read an FMU's model description and hash.
+
+    Parameters
+    ----------
+    path : path-like
+    model_name : str, optional
+        The ``modelName`` the caller expects (the Modelica class, e.g.
+        ``ArmTracking.Scenarios.ArmPD``); another model is refused.
+
+    Returns
+    -------
+    FMUInfo
+
+    Raises
+    ------
+    FMUNotFoundError
+        If the file does not exist.
+    FMUFileError
+        If the file is not a zip archive, has no or an unreadable
+        ``modelDescription.xml``, or is another model than ``model_name``.
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise FMUNotFoundError(f"FMU {p} not found (build it with `make fmus`)")
+    if p.stat().st_size == 0:
+        raise FMUFileError(f"{p}: not an FMU (the file is empty)")
+    if not zipfile.is_zipfile(p):
+        raise FMUFileError(f"{p}: not an FMU (not a zip archive; truncated or another "
+                           f"kind of file)")
+    try:
+        with zipfile.ZipFile(p) as z:
+            if "modelDescription.xml" not in z.namelist():
+                raise FMUFileError(f"{p}: not an FMU (no modelDescription.xml in the archive)")
+            bad = z.testzip()
+    except (zipfile.BadZipFile, OSError, EOFError) as exc:
+        raise FMUFileError(f"{p}: not an FMU (broken zip archive: {exc})") from None
+    if bad is not None:
+        raise FMUFileError(f"{p}: broken FMU archive (CRC error in {bad})")
+    import fmpy
+    try:
+        md = fmpy.read_model_description(str(p), validate=False)
+    except Exception as exc:  # fmpy raises plain Exceptions and lxml errors for bad XML
+        raise FMUFileError(f"{p}: unreadable modelDescription.xml "
+                           f"({type(exc).__name__}: {' '.join(str(exc).split())})") from None
+    if model_name is not None and md.modelName != model_name:
+        raise FMUFileError(f"{p}: the FMU is model '{md.modelName}', expected "
+                           f"'{model_name}' (rebuild it with `make fmus`)")
+    return FMUInfo(p, file_sha256(p), md, {v.name: v for v in md.modelVariables})
+
+
+def variable_unit(var) -> str:
+    """Unit of a variable, from itself or its declared type ('' without one)."""
+    if var.unit:
+        return var.unit
+    dt = var.declaredType
+    return (getattr(dt, "unit", None) or "") if dt is not None else ""
+
+
+def coerce_value(var, value):
+    """``value`` as the Python type of ``var`` (int, bool or float)."""
+    if var.type in ("Integer", "Enumeration"):
+        return int(value)
+    if var.type == "Boolean":
+        return bool(value)
+    return float(value)
+
+
+def default_value(var):
+    """A variable's start value as a Python value (None without one)."""
+    if var.start is None:
+        return None
+    if var.type == "Boolean":
+        return str(var.start).lower() in ("true", "1")
+    if var.type in ("Integer", "Enumeration"):
+        return int(var.start)
+    if var.type == "String":
+        return var.start
+    return float(var.start)
+
+
+def _float(s):
+    try:
+        return float(s)
+    except (TypeError, ValueError):
+        return None
+
+
+def _quantity(var):
+    """Name of the positive physical quantity of ``var``, or None."""
+    unit = variable_unit(var)
+    if unit in POSITIVE_UNITS:
+        return POSITIVE_UNITS[unit]
+    suffix = var.name.rsplit("_", 1)[-1]
+    dt_name = getattr(var.declaredType, "name", "") or ""
+    if unit == "m":
+        if dt_name.endswith("Length") or re.match(r"^(a\d+|length\w*)$", suffix):
+            return "length"
+        return None
+    if unit:
+        return None
+    for pattern, quantity in _NAME_QUANTITY:
+        if pattern.match(suffix):
+            return quantity
+    return None
+
+
+def tunable_parameters(info: FMUInfo):
+    """The FMU's settable parameters.
+
+    Parameters
+    ----------
+    info : FMUInfo
+
+    Returns
+    -------
+    list of dict
+        ``name``, ``start``, ``unit``, ``description``, ``variability``,
+        ``min``, ``max``, in model-description order.
+    """
+    out = []
+    for v in info.variables.values():
+        if v.causality == "parameter":
+            out.append({"name": v.name, "start": v.start, "unit": variable_unit(v),
+                        "description": v.description or "", "variability": v.variability,
+                        "min": v.min, "max": v.max})
+    return out
+
+
+def close_matches(name, candidates):
+    """``'a', 'b'`` of the up to three candidates closest to ``name`` ('' if none).
+
+    A case-insensitive second chance catches ``plant_r`` for ``plant_R``.
+    """
+    m = difflib.get_close_matches(name, list(candidates), n=3, cutoff=0.6)
+    if not m:
+        low = {c.lower(): c for c in candidates}
+        m = [low[x] for x in difflib.get_close_matches(name.lower(), list(low), n=3,
+                                                        cutoff=0.6)]
+    return ", ".join(f"'{x}'" for x in m)
+
+
+def check_run(info: FMUInfo, values: Mapping, signals, inputs=None):
+    """Check a run against the FMU before simulating.
+
+    Parameters
+    ----------
+    info : FMUInfo
+    values : mapping
+        Parameter name -> value to set.
+    signals : sequence of str
+        Variables to record.
+    inputs : mapping, optional
+        Input name -> ``{"time": [...], "values": [...]}``.
+
+    Returns
+    -------
+    list of str
+        Every problem; empty when the run may start.
+    """
+    problems = []
+    variables = info.variables
+    params = [n for n, v in variables.items() if v.causality in ("parameter", "input")]
+    for name, value in values.items():
+        var = variables.get(name)
+        if var is None:
+            close = close_matches(name, params)
+            problems.append(f"unknown parameter '{name}'"
+                            + (f" (close matches: {close})" if close else " (no close match)"))
+            continue
+        if var.causality == "calculatedParameter":
+            problems.append(f"parameter '{name}' is a calculatedParameter (derived from "
+                            f"other parameters) and cannot be set")
+            continue
+        if var.causality not in ("parameter", "input") or var.variability == "constant":
+            problems.append(f"'{name}' is not settable (causality {var.causality}, "
+                            f"variability {var.variability})")
+            continue
+        problems += _check_value(var, value)
+    for s in signals:
+        if s not in variables:
+            close = close_matches(s, [n for n, v in variables.items()
+                                      if v.causality in ("output", "local")])
+            problems.append(f"unknown signal '{s}'"
+                            + (f" (close matches: {close})" if close else " (no close match)"))
+    for name, spec in (inputs or {}).items():
+        var = variables.get(name)
+        if var is None or var.causality != "input":
+            cands = [n for n, v in variables.items() if v.causality == "input"]
+            close = close_matches(name, cands)
+            problems.append(f"unknown input '{name}'"
+                            + (f" (close matches: {close})" if close else
+                               f" (the FMU's inputs: {', '.join(cands) or 'none'})"))
+    times = {tuple(spec["time"]) for spec in (inputs or {}).values()}
+    if len(times) > 1:
+        problems.append("inputs: every input must use the same 'time' array")
+    return problems
+
+
+def _check_value(var, value):
+    name, t = var.name, var.type
+    if t == "Boolean":
+        return [] if isinstance(value, bool) else [
+            f"parameter '{name}' is Boolean, got {value!r}"]
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return [f"parameter '{name}' is {t}, got {value!r}"]
+    if t in ("Integer", "Enumeration") and float(value) != int(value):
+        return [f"parameter '{name}' is {t}, got non-integer {value!r}"]
+    if not math.isfinite(value):
+        return [f"parameter '{name}' = {value!r} is not finite"]
+    unit = variable_unit(var)
+    ustr = f" {unit}" if unit else ""
+    problems = []
+    q = _quantity(var)
+    if q is not None:
+        default = _float(var.start)
+        if value < 0 or (value == 0 and default != 0):
+            problems.append(f"parameter '{name}' = {value!r}{ustr} refused: {q} must be "
+                            + ("> 0" if default != 0 else ">= 0"))
+    lo, hi = _float(var.min), _float(var.max)
+    if lo is not None and value < lo:
+        problems.append(f"parameter '{name}' = {value!r}{ustr} is below its min {lo!r}")
+    if hi is not None and value > hi:
+        problems.append(f"parameter '{name}' = {value!r}{ustr} is above its max {hi!r}")
+    return problems
+
+
+# -------------------------------------------------------------------- logs
+
+class LogCollector:
+    """fmi2 logger callback keeping the FMU's messages (``status category: message``)."""
+
+    _STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
+
+    def __init__(self):
+        self.messages = []
+
+    def __call__(self, env, instance_name, status, category, message):
+        def txt(b):
+            return b.decode(errors="replace") if isinstance(b, bytes) else str(b)
+        self.messages.append(f"{self._STATUS.get(status, status)} {txt(category)}: "
+                             f"{txt(message)}")
+
+
+class LogRouter:
+    """fmi2 logger shared by several instances; files messages by instance name.
+
+    fmpy's variadic-formatting proxy keeps ONE Python logger for the whole
+    process (the last one registered), so instances that live at the same
+    time share one router, which hands each message to the collector of the
+    instance name it carries.
+    """
+
+    def __init__(self):
+        self.collectors = {}
+        self._cfunc = None
+
+    def __call__(self, env, instance_name, status, category, message):
+        name = instance_name.decode(errors="replace") if isinstance(instance_name, bytes) \
+            else str(instance_name)
+        targets = [self.collectors[name]] if name in self.collectors \
+            else list(self.collectors.values())
+        for c in targets:
+            c(env, instance_name, status, category, message)
+
+    def c_function(self, ctype):
+        """The ctypes callback of this router (made once, kept alive here)."""
+        if self._cfunc is None:
+            self._cfunc = ctype(self)
+        return self._cfunc
+
+
+# ---------------------------------------------------------------- instance
+
+def _set_values(fmu, variables, values):
+    by_type = {}
+    for name, value in values.items():
+        var = variables[name]
+        by_type.setdefault(var.type, ([], []))
+        by_type[var.type][0].append(var.valueReference)
+        by_type[var.type][1].append(coerce_value(var, value))
+    for t, (vrs, vals) in by_type.items():
+        if t == "Real":
+            fmu.setReal(vrs, vals)
+        elif t in ("Integer", "Enumeration"):
+            fmu.setInteger(vrs, vals)
+        elif t == "Boolean":
+            fmu.setBoolean(vrs, vals)
+        else:
+            fmu.setString(vrs, vals)
+
+
+class FMUInstance:
+    """One extracted FMU and one fmpy instance of it, freed once.
+
+    Parameters
+    ----------
+    info : FMUInfo
+    fmi_type : {"CoSimulation", "ModelExchange"}
+    instance_name : str, optional
+        Instance name passed to ``fmi2Instantiate`` (default: the model
+        identifier).
+    router : LogRouter, optional
+        Shared logger of instances that live at the same time (a
+        co-simulation); default: the instance's own :attr:`log` as logger.
+
+    Attributes
+    ----------
+    fmu : fmpy.fmi2.FMU2Slave or FMU2Model
+        The fmpy instance (None once closed).
+    unzipdir : str
+        Folder the FMU was extracted into (removed by :meth:`close`).
+    log : LogCollector
+    created : int
+        Number of ``fmi2Instantiate`` calls made (one more after every
+        reset the FMU refused).
+    """
+
+    def __init__(self, info: FMUInfo, fmi_type="CoSimulation", *, instance_name=None,
+                 router=None):
+        import fmpy
+        self.info = info
+        self.fmi_type = fmi_type
+        self.instance_name = instance_name
+        self.log = LogCollector()
+        self.created = 0
+        self.fmu = None
+        self._router = router
+        self._callbacks = None
+        self.unzipdir = fmpy.extract(str(info.path))
+        try:
+            self.fmu = self._instantiate()
+        except BaseException:
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
+            self.unzipdir = None
+            raise
+
+    def _instantiate(self):
+        md = self.info.model_description
+        self.created += 1
+        if self._router is None:
+            from fmpy.simulation import instantiate_fmu
+            fmu = instantiate_fmu(self.unzipdir, md, fmi_type=self.fmi_type, logger=self.log)
+            return fmu
+        # several instances at once: one router for all (see LogRouter)
+        from ctypes import byref
+
+        from fmpy import calloc, free
+        from fmpy.fmi2 import (FMU2Model, FMU2Slave, fmi2CallbackAllocateMemoryTYPE,
+                               fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
+                               fmi2CallbackLoggerTYPE)
+        cs = self.fmi_type == "CoSimulation"
+        ident = (md.coSimulation if cs else md.modelExchange).modelIdentifier
+        name = self.instance_name or ident
+        cls = FMU2Slave if cs else FMU2Model
+        fmu = cls(guid=md.guid, unzipDirectory=self.unzipdir, modelIdentifier=ident,
+                  instanceName=name)
+        self._router.collectors[name] = self.log
+        cb = fmi2CallbackFunctions()
+        cb.logger = self._router.c_function(fmi2CallbackLoggerTYPE)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        try:
+            from fmpy.logging import addLoggerProxy
+            addLoggerProxy(byref(cb))
+        except (ImportError, OSError, AttributeError):
+            pass  # the proxy only formats variadic messages; raw ones still arrive
+        self._callbacks = cb  # the callback structure must outlive the instance
+        fmu.instantiate(callbacks=cb, loggingOn=False)
+        return fmu
+
+    def set_values(self, values):
+        """Set parameter or input values by name (grouped by type, one call each).
+
+        Parameters
+        ----------
+        values : mapping of str to number or bool
+        """
+        _set_values(self.fmu, self.info.variables, values)
+
+    def reset(self):
+        """``fmi2Reset``; a fresh instance when the FMU refuses the reset.
+
+        Returns
+        -------
+        bool
+            True when the FMU was reset, False when it was instantiated anew.
+        """
+        exc_type = fmi_call_exception()
+        try:
+            self.fmu.reset()
+            return True
+        except exc_type:
+            self._free_quietly()
+            self.fmu = self._instantiate()
+            return False
+
+    def terminate_quietly(self):
+        """``fmi2Terminate``, ignoring a refusal (after a failed step it may be)."""
+        if self.fmu is None:
+            return
+        try:
+            self.fmu.terminate()
+        except fmi_call_exception():
+            pass
+
+    def _free_quietly(self):
+        fmu, self.fmu = self.fmu, None
+        if fmu is None:
+            return
+        try:
+            fmu.freeInstance()
+        except fmi_call_exception():
+            pass  # the instance is unusable either way
+
+    def close(self):
+        """Free the instance and remove the extracted folder; a second call does nothing
+        (a second fmi2FreeInstance would free freed memory)."""
+        self._free_quietly()
+        if self.unzipdir:
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
+            self.unzipdir = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
