@@ -14,9 +14,10 @@ any other exception is a bug and shows its traceback.
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 
-__all__ = ["main", "COMMANDS", "build_parser"]
+__all__ = ["main", "main_exit", "COMMANDS", "build_parser"]
 
 # Choices and defaults repeated from the library so that building the parser
 # imports nothing heavy; tests/harness/test_cli.py checks they stay equal.
@@ -83,6 +84,48 @@ def parse_sets(items):
 
 
 _parse_sets = parse_sets
+
+_NAME_CHARS = frozenset("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._+=-")
+
+
+def run_name(base, overrides=None, extra_sets=()):
+    """Default result name: ``base``, plus a short tag of what was changed.
+
+    ``run arm_pd --set plant_m2=1.1 --params accurate`` -> ``arm_pd+plant_m2=1.1+accurate``;
+    a tag longer than 48 characters becomes an 8-hex-digit hash of it.
+    """
+    parts = [f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
+             for k, v in (overrides or {}).items()] + list(extra_sets or ())
+    if not parts:
+        return base
+    tag = "+".join(parts)
+    if len(tag) > 48 or not set(tag) <= _NAME_CHARS:
+        import hashlib
+        tag = hashlib.sha256(tag.encode()).hexdigest()[:8]
+    return f"{base}+{tag}"
+
+
+def check_name(name):
+    """Refuse a result name that is empty, hidden or not a plain file name."""
+    from .errors import UsageError
+    if not name or name.startswith(".") or "/" in name or "\\" in name:
+        raise UsageError(f"--name {name!r}: give a plain file name (no '/', not starting "
+                         f"with '.')")
+    return name
+
+
+_FOLDER_OPTIONS = ("out", "results", "fmu_dir", "scenario_dir", "cosim_dir", "ref_dir")
+
+
+def _refuse_empty_folders(args):
+    """``--out ''`` (and every folder option given as '') is refused, not read as '.'."""
+    from .errors import UsageError
+    for opt in _FOLDER_OPTIONS:
+        v = getattr(args, opt, None)
+        if isinstance(v, str) and not v.strip():
+            raise UsageError(f"--{opt.replace('_', '-')} '': an empty folder name is "
+                             f"refused (give a folder, e.g. --{opt.replace('_', '-')} "
+                             f"results)")
 
 
 def _common(p):
@@ -173,15 +216,24 @@ class RunCommand:
                        metavar="SETNAME",
                        help="extra parameter sets applied after the scenario's own")
         p.add_argument("--out", default="results", help="result folder (default results/)")
+        p.add_argument("--name", dest="result_name", default=None,
+                       help="name of the result files OUT/NAME.csv and .json (default: the "
+                            "scenario's name, plus a tag of --set/--params when given, so a "
+                            "variant never replaces the scenario's own result)")
         _common(p)
 
     @staticmethod
     def run(args):
+        from pathlib import Path
+
         from .runner import run_scenario
-        r = run_scenario(args.name, overrides=parse_sets(args.sets), extra_sets=args.params,
+        overrides = parse_sets(args.sets)
+        stem = Path(args.name).stem if args.name.endswith(".toml") else args.name
+        name = args.result_name or run_name(stem, overrides, args.params)
+        r = run_scenario(args.name, overrides=overrides, extra_sets=args.params,
                          out_dir=args.out, fmu_dir=args.fmu_dir,
-                         scenario_dir=args.scenario_dir)
-        print(f"{r.scenario}: {len(r.time)} samples to t = {r.time[-1]:g} s in "
+                         scenario_dir=args.scenario_dir, name=check_name(name))
+        print(f"{r.metadata['scenario']}: {len(r.time)} samples to t = {r.time[-1]:g} s in "
               f"{r.metadata['wall_time_s']:.2f} s -> {r.csv_path}, {r.json_path}")
         _print_metrics(r.metadata.get("metrics"))
         return 0
@@ -301,14 +353,22 @@ class CosimCommand:
         p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
         p.add_argument("--cosim-dir", default=None,
                        help="folder of the configuration files (default cosim/)")
+        p.add_argument("--name", dest="result_name", default=None,
+                       help="name of the result files (default: the configuration's name, "
+                            "plus a tag of --step/--method/--stop-time/--set when given)")
 
     @staticmethod
     def run(args):
-        from .cosim import run_cosim
-        r = run_cosim(args.config, step=args.step, method=args.method,
+        from .cosim import load_config, run_cosim
+        overrides = parse_sets(args.sets)
+        cfg = load_config(args.config, cosim_dir=args.cosim_dir, fmu_dir=args.fmu_dir)
+        changed = {k: v for k, v in (("step", args.step), ("method", args.method),
+                                     ("stop_time", args.stop_time)) if v is not None}
+        name = args.result_name or run_name(cfg.name, {**changed, **overrides})
+        r = run_cosim(cfg, step=args.step, method=args.method,
                       stop_time=args.stop_time, out_dir=args.out, write=True,
                       fmu_dir=args.fmu_dir, cosim_dir=args.cosim_dir,
-                      overrides=parse_sets(args.sets))
+                      overrides=overrides, name=check_name(name))
         m = r.metadata["master"]
         print(f"{r.scenario}: {m['n_steps']} steps of {m['step']:g} s ({m['method']}) to "
               f"t = {r.time[-1]:g} s in {r.metadata['wall_time_s']:.2f} s -> "
@@ -515,6 +575,10 @@ class SweepCommand:
                             "else 300)")
         p.add_argument("--retry-failed", action="store_true",
                        help="redo runs recorded as failed")
+        p.add_argument("--restart", action="store_true",
+                       help="the table holds rows of another design: keep it as "
+                            "NAME.csv.bak and start a new one (without this, such a table "
+                            "is refused and left untouched)")
         p.add_argument("--parquet", action="store_true",
                        help="also write NAME.parquet (needs pyarrow)")
         p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -536,7 +600,8 @@ class SweepCommand:
                                scenario_dir=args.scenario_dir,
                                progress=False if args.no_progress else None,
                                max_runs=args.max_runs, retry_failed=args.retry_failed,
-                               parquet=args.parquet, timeout=args.timeout)
+                               parquet=args.parquet, timeout=args.timeout,
+                               restart=args.restart)
         except KeyboardInterrupt:
             print("interrupted: the finished runs are in the table; run the same command "
                   "again to resume", file=sys.stderr)
@@ -561,6 +626,23 @@ COMMANDS = (BuildCommand, FmusCommand, RunCommand, ListCommand, SimulateAllComma
             CosimCommand, MakeReferencesCommand, CompareCommand, PlotCommand,
             Table41Command, ThesisTableCommand, SweepCommand)
 """Every subcommand, in the order ``--help`` lists them."""
+
+
+_NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
+
+
+def _glue_negative_numbers(argv):
+    """``--step -1e-3`` -> ``--step=-1e-3``: argparse takes ``-1e-3`` for an option
+    (it recognises ``-1`` and ``-0.5`` only), and the value would never reach the
+    check that refuses it with a clear message."""
+    out = []
+    for tok in argv:
+        if out and _NEGATIVE_NUMBER.match(tok) and out[-1].startswith("--") \
+                and "=" not in out[-1]:
+            out[-1] = f"{out[-1]}={tok}"
+        else:
+            out.append(tok)
+    return out
 
 
 def build_parser():
@@ -596,12 +678,18 @@ def main(argv=None):
         2 without a command.
     """
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_glue_negative_numbers(sys.argv[1:] if argv is None else argv))
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
     try:
+        _refuse_empty_folders(args)
         return int(args.func(args) or 0)
     except _user_errors() as exc:
         print(f"error: {_one_line(exc)}", file=sys.stderr)
         return 1
+
+
+def main_exit():
+    """Entry point of the ``pyharness`` console script: ``sys.exit(main())``."""
+    sys.exit(main())

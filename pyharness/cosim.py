@@ -54,7 +54,6 @@ from __future__ import annotations
 import difflib
 import math
 import time as _time
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Mapping
@@ -64,7 +63,8 @@ import numpy as np
 from . import scenarios as _sc
 from .fmu import (FMUInfo, FMUInstance, LogCollector, LogRouter, check_run, default_value,
                   fmi_call_exception, read_fmu, variable_unit)
-from .results import Result, timestamp, versions, write_results
+from .tomlfile import read_toml
+from .results import MAX_RESULT_VALUES, Result, timestamp, versions, write_results
 from .errors import (CosimConfigError, CosimStepError, MissingFileError,  # noqa: F401
                      NotCoSimulationError, SimulationError)
 
@@ -344,10 +344,7 @@ def load_config(path_or_name, *, cosim_dir=None, fmu_dir=None):
             raise MissingFileError(f"co-simulation config '{path_or_name}' not found "
                                     f"(known: {', '.join(known) or 'none'})")
         p = cand
-    try:
-        data = tomllib.loads(p.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise CosimConfigError(f"not valid TOML: {exc}", source=str(p)) from None
+    data = read_toml(p, CosimConfigError)
     return config_from_data(data, name=p.stem, base_dir=p.parent, fmu_dir=fmu_dir, path=p)
 
 
@@ -489,7 +486,7 @@ def _parameter_values(cfg, sets):
 # ------------------------------------------------------------------ master
 
 def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, write=False,
-              fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None):
+              fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None, name=None):
     """Run a co-simulation with a fixed communication step.
 
     Parameters
@@ -505,13 +502,16 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
     out_dir : path-like, optional
         Where ``NAME.csv`` and ``NAME.json`` go when ``write``; default ``results/``.
     write : bool
-        Write the result through :func:`pyharness.runner.write_results`.
+        Write the result through :func:`pyharness.results.write_results`.
     fmu_dir, cosim_dir : path-like, optional
         Folders of the FMUs and of the configuration files.
     scenario_dir : path-like, optional
         Folder holding ``parameter_sets.toml``; default ``scenarios/``.
     overrides : mapping, optional
         ``"fmu.parameter"`` -> value, applied after the configuration's values.
+    name : str, optional
+        Name of the result (file stem of its CSV and JSON); default the
+        configuration's name.
 
     Returns
     -------
@@ -535,12 +535,14 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
     if not isinstance(config, CosimConfig):
         config = load_config(config, cosim_dir=cosim_dir, fmu_dir=fmu_dir)
     cfg = config
+    result_name = name or cfg.name
     h = float(step if step is not None else cfg.step)
     t_stop = float(stop_time if stop_time is not None else cfg.stop_time)
     meth = method or cfg.method
     problems = []
     if not (_num(h) and h > 0):
-        problems.append(f"step {h!r} must be a positive number")
+        problems.append(f"step {h!r} s must be a positive number"
+                        + (" (--step)" if step is not None else ""))
     if meth not in METHODS:
         problems.append(f"method {meth!r}: expected one of {', '.join(METHODS)}")
     if t_stop <= cfg.start_time:
@@ -554,7 +556,7 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
         else:
             record_every = int(round(m))
     if problems:
-        raise CosimConfigError(problems, source=cfg.name)
+        raise CosimConfigError(problems, source=str(cfg.path) if cfg.path else cfg.name)
 
     # --- read every FMU and check everything before instantiating any
     infos = {}
@@ -626,6 +628,11 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
     last_short = (t_stop - (cfg.start_time + n_steps * h)) > 1e-9 * max(1.0, t_stop)
     n_total = n_steps + (1 if last_short else 0)
     n_rec = n_total // record_every + 1 + (1 if n_total % record_every else 0)
+    if n_rec * (len(rec) + 1) > MAX_RESULT_VALUES:
+        raise CosimConfigError([f"the run would record {n_rec:.3g} samples of {len(rec) + 1} "
+                                f"columns, more than the {MAX_RESULT_VALUES:.3g} values "
+                                f"allowed: raise the step or output_interval"],
+                               source=str(cfg.path) if cfg.path else cfg.name)
     t_rec = np.empty(n_rec)
     data = np.empty((n_rec, len(rec)))
     k_rec = 0
@@ -730,6 +737,7 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
                 all_params[f"{name}.{v.name}"] = values[name].get(v.name, default_value(v))
     meta = {
         "scenario": cfg.name,
+        "name": result_name,
         "kind": "co-simulation",
         "description": cfg.description,
         "config_file": str(cfg.path) if cfg.path else None,
@@ -758,7 +766,7 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
         "fmu_log": logs,
         "metrics": None,
     }
-    result = Result(cfg.name, t_arr, signals, meta)
+    result = Result(result_name, t_arr, signals, meta)
     if write:
         write_results(result, out_dir or _sc.REPO_ROOT / "results")
     return result

@@ -52,6 +52,7 @@ __all__ = [
     "file_sha256",
     "tunable_parameters",
     "check_run",
+    "check_model",
     "variable_unit",
     "coerce_value",
     "default_value",
@@ -179,6 +180,29 @@ def read_fmu(path, *, model_name=None) -> FMUInfo:
         raise FMUFileError(f"{p}: the FMU is model '{md.modelName}', expected "
                            f"'{model_name}' (rebuild it with `make fmus`)")
     return FMUInfo(p, file_sha256(p), md, {v.name: v for v in md.modelVariables})
+
+
+def check_model(info: FMUInfo, stem: str):
+    """Refuse an FMU that is not the model its file name promises.
+
+    The project's contract (``modelica/fmus.toml``): ``fmus/STEM.fmu`` holds the
+    class whose name, dots replaced by ``_``, is ``STEM`` (which is also its
+    model identifier). A file copied over another name (an ArmCTC FMU saved
+    as ``ArmTracking_Scenarios_ArmPD.fmu``) would give plausible but wrong
+    results.
+
+    Raises
+    ------
+    FMUFileError
+    """
+    md = info.model_description
+    names = {(md.modelName or "").replace(".", "_")}
+    for iface in (md.coSimulation, md.modelExchange):
+        if iface is not None:
+            names.add(iface.modelIdentifier)
+    if stem not in names:
+        raise FMUFileError(f"{info.path}: the FMU is model '{md.modelName}', not the model "
+                           f"'{stem}' its file name promises (rebuild it with `make fmus`)")
 
 
 def variable_unit(var) -> str:

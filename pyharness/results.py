@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import io
 import json
 import math
 import os
@@ -37,6 +38,7 @@ import numpy as np
 from .errors import ResultError
 
 __all__ = [
+    "MAX_RESULT_VALUES",
     "Result",
     "write_results",
     "read_result",
@@ -49,6 +51,11 @@ __all__ = [
     "timestamp",
     "check_out_dir",
 ]
+
+
+MAX_RESULT_VALUES = 50_000_000
+"""Largest result a run may record (samples times columns: 400 MB of float64 in
+memory, about 1 GB of CSV); a bigger one is refused before it starts."""
 
 
 # ------------------------------------------------------------ the object
@@ -307,13 +314,19 @@ def read_csv(path):
     """
     p = Path(path)
     try:
-        with open(p, encoding="utf-8") as f:
-            header = f.readline().strip().split(",")
-        if not header or header[0] != "time":
-            raise ResultError(f"{p}: the first column must be 'time', got {header[:1]}")
-        data = np.loadtxt(p, delimiter=",", skiprows=1, ndmin=2)
+        raw = p.read_bytes()
     except FileNotFoundError:
         raise ResultError(f"{p}: no such result file") from None
+    return _parse_csv(raw, p)
+
+
+def _parse_csv(raw, p):
+    try:
+        text = raw.decode("utf-8")
+        header = text.split("\n", 1)[0].strip().split(",")
+        if not header or header[0] != "time":
+            raise ResultError(f"{p}: the first column must be 'time', got {header[:1]}")
+        data = np.loadtxt(io.StringIO(text), delimiter=",", skiprows=1, ndmin=2)
     except (ValueError, UnicodeDecodeError) as exc:
         raise ResultError(f"{p}: not a result CSV ({' '.join(str(exc).split())})") from None
     if data.shape[1] != len(header):
@@ -381,7 +394,7 @@ def read_result(name, results_dir="results"):
     if want and hashlib.sha256(raw).hexdigest() != want:
         raise ResultError(f"{csv} does not belong to {js} (the CSV's SHA-256 is not the "
                           f"one the JSON records): rerun `pyharness run {name}`")
-    t, sig = read_csv(csv)
+    t, sig = _parse_csv(raw, csv)
     return Result(name, t, sig, meta, csv, js if js.is_file() else None)
 
 

@@ -21,9 +21,9 @@ import numpy as np
 
 from . import scenarios as _sc
 from .errors import CheckError, FMUNotFoundError, SimulationError
-from .fmu import (POSITIVE_UNITS, FMUInfo, LogCollector, check_run, coerce_value,
+from .fmu import (POSITIVE_UNITS, FMUInfo, LogCollector, check_model, check_run, coerce_value,
                   default_value, file_sha256, read_fmu, tunable_parameters, variable_unit)
-from .results import Result, fmu_metadata, timestamp, versions, write_results
+from .results import MAX_RESULT_VALUES, Result, fmu_metadata, timestamp, versions, write_results
 from .scenarios import Scenario
 
 __all__ = [
@@ -40,6 +40,7 @@ __all__ = [
     "write_results",
     "file_sha256",
     "POSITIVE_UNITS",
+    "MAX_RESULT_VALUES",
 ]
 
 
@@ -55,9 +56,35 @@ def _input_array(inputs):
     return arr
 
 
+def outputs_of(scenario, info):
+    """Variables a run of ``scenario`` records: its signals, then the FMU's
+    calculated Real parameters (read once, at the start)."""
+    calculated = [n for n, v in info.variables.items()
+                  if v.causality == "calculatedParameter" and v.type == "Real"]
+    return list(scenario.signals) + [c for c in calculated if c not in scenario.signals]
+
+
+def _check_size(scenario, interval, n_columns, max_values):
+    span = scenario.stop_time - scenario.start_time
+    where = str(scenario.path) if scenario.path else f"scenario '{scenario.name}'"
+    if interval is not None and interval > span:
+        raise CheckError([f"output interval {interval:g} s is longer than the run "
+                          f"({span:g} s)"], source=where)
+    # fmpy's default grid without an interval: 500 steps
+    n = span / interval + 1 if interval else 501
+    values = n * (n_columns + 1)
+    if max_values is not None and values > max_values:
+        raise CheckError([f"the run would record {n:.3g} samples of {n_columns + 1} columns "
+                          f"({values * 8 / 1e9:.3g} GB in memory, about "
+                          f"{values * 20 / 1e9:.3g} GB of CSV), more than the "
+                          f"{max_values:.3g} values allowed: raise output_interval or "
+                          f"record fewer signals"], source=where)
+
+
 def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_dir=None,
                  scenario_dir=None, write=True, parameter_sets=None, fmu_info=None,
-                 instance=None, name=None, fmu_instance=None, unzipdir=None, fmu_log=None):
+                 instance=None, name=None, fmu_instance=None, unzipdir=None, fmu_log=None,
+                 max_values=MAX_RESULT_VALUES):
     """Run one scenario and (by default) write its CSV and JSON.
 
     Parameters
@@ -95,6 +122,9 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     fmu_log : LogCollector, optional
         The collector the instance was instantiated with; its ``messages``
         are cleared at the start of the run.
+    max_values : int or None
+        Refuse a run whose result would hold more values (samples times
+        columns) than this; None: no limit.
 
     Returns
     -------
@@ -109,6 +139,8 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
         The solver or the model failed; nothing is written.
     FMUNotFoundError
         The FMU file is missing.
+    FMUFileError
+        The file is not an FMU, or not the model its name promises.
     """
     import fmpy
 
@@ -119,6 +151,7 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
         scenario = _sc.load_scenario(scenario, sdir, parameter_sets=sets,
                                      known_fmus=_sc.known_fmu_stems(fdir) or None)
     info = fmu_info if fmu_info is not None else read_fmu(fdir / f"{scenario.fmu}.fmu")
+    check_model(info, scenario.fmu)
     if instance is not None:
         fmu_instance, unzipdir, fmu_log = instance.fmu, instance.unzipdir, instance.log
     if fmu_instance is not None and unzipdir is None:
@@ -135,10 +168,11 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     interval = scenario.output_interval or (de.stepSize if de and de.stepSize else None)
     rtol = float(rtol) if rtol is not None else None
     interval = float(interval) if interval is not None else None
+    _check_size(scenario, interval, len(outputs_of(scenario, info)), max_values)
     start_values = {k: coerce_value(info.variables[k], v) for k, v in values.items()}
+    outputs = outputs_of(scenario, info)
     calculated = [n for n, v in info.variables.items()
                   if v.causality == "calculatedParameter" and v.type == "Real"]
-    outputs = list(scenario.signals) + [c for c in calculated if c not in scenario.signals]
 
     if fmu_log is not None:
         log = fmu_log

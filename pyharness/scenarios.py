@@ -225,6 +225,13 @@ def validate_scenario_data(data, *, known_fmus=None, known_sets=None, stem=None)
             problems.append("key 'start_time': must be smaller than stop_time")
     _check_number(data, "relative_tolerance", problems, positive=True)
     _check_number(data, "output_interval", problems, positive=True)
+    if _is_number(data.get("output_interval")) and _is_number(data.get("stop_time")) \
+            and _is_number(data.get("start_time", 0.0)) and data["output_interval"] > 0:
+        span = data["stop_time"] - data.get("start_time", 0.0)
+        if span > 0 and data["output_interval"] > span:
+            problems.append(f"key 'output_interval': {data['output_interval']:g} s is longer "
+                            f"than the run ({span:g} s from start_time to stop_time); the "
+                            f"result would hold only its first and last sample")
     if "interface" in data and data["interface"] not in ("cs", "me"):
         problems.append(f"key 'interface': expected 'cs' or 'me', got {data['interface']!r}")
 
@@ -399,13 +406,8 @@ def _expand_set(name, spec):
 # ------------------------------------------------------------------ loading
 
 def _read_toml(path: Path):
-    try:
-        with open(path, "rb") as f:
-            return tomllib.load(f)
-    except tomllib.TOMLDecodeError as exc:
-        raise SchemaError([f"not valid TOML: {exc}"], source=str(path)) from None
-    except FileNotFoundError:
-        raise MissingFileError(f"{path}: no such file") from None
+    from .tomlfile import read_toml
+    return read_toml(path, SchemaError)
 
 
 def load_parameter_sets(scenario_dir=None):

@@ -65,8 +65,10 @@ sample``, then the parameters, then the metrics. ``status`` is ``ok`` or
 solver failure with the time reached, ...). Rows are appended and flushed as
 runs finish; rerunning the same sweep skips every ``run_id`` already in the
 table with the same scenario and parameter values, so an interrupted sweep
-resumes where it stopped. Rows that do not belong to the current design
-(changed ranges, seed or size) are dropped with a :class:`SweepWarning`.
+resumes where it stopped. A table holding rows of another design (changed
+ranges, seed, size, scenario or metrics) is refused and left untouched;
+``--restart`` (``restart=True``) copies it to ``NAME.csv.bak`` and starts a
+new one.
 """
 
 from __future__ import annotations
@@ -74,6 +76,7 @@ from __future__ import annotations
 import csv
 import math
 import os
+import shutil
 import sys
 import threading
 import time as _time
@@ -220,12 +223,33 @@ def _same_run(row, task):
     return True
 
 
-def _resume(path, plan, retry_failed):
-    """Rows already done, and whether the table must be rewritten first."""
+def _backup_path(path):
+    """``NAME.csv.bak``, or ``NAME.csv.<UTC time>.bak`` when that exists already."""
+    bak = path.with_name(path.name + ".bak")
+    if bak.exists():
+        stamp = _time.strftime("%Y%m%dT%H%M%S", _time.gmtime())
+        bak = path.with_name(f"{path.name}.{stamp}.bak")
+    return bak
+
+
+def _resume(path, plan, retry_failed, restart=False):
+    """Rows already done, and whether the table must be rewritten first.
+
+    A table with rows of another design (changed ranges, seed, size or
+    scenario) is refused unless ``restart``; then it is copied to a backup
+    and the sweep starts a new table.
+    """
     if not path.is_file() or path.stat().st_size == 0:
         return {}, True
     raw = path.read_text()
     columns, rows = read_table(path)
+    if restart:
+        if rows:
+            bak = _backup_path(path)
+            shutil.copy2(path, bak)
+            warnings.warn(f"{path}: --restart: the {len(rows)} earlier row(s) are kept in "
+                          f"{bak}; the table starts anew", SweepWarning, stacklevel=3)
+        return {}, True
     by_id = {t["run_id"]: t for t in plan.tasks}
     done, stale = {}, 0
     for r in rows:
@@ -236,11 +260,14 @@ def _resume(path, plan, retry_failed):
         if retry_failed and r["status"] != "ok":
             continue
         done[r["run_id"]] = r
-    if stale:
-        warnings.warn(f"{path}: {stale} row(s) do not belong to this sweep's design "
-                      f"(changed ranges, seed, size or scenario) and were dropped",
-                      SweepWarning, stacklevel=3)
-    rewrite = (stale > 0 or columns != plan.columns or len(done) != len(rows)
+    if stale or (rows and columns != plan.columns):
+        what = (f"{stale} of its {len(rows)} row(s) belong" if stale
+                else "its columns belong")
+        raise SweepError(f"{path}: {what} to another design (changed ranges, seed, size, "
+                         f"scenario or metrics); nothing was touched. Run again with "
+                         f"--restart (restart=True) to start a new table, the old one "
+                         f"kept as {_backup_path(path).name}, or give another --out")
+    rewrite = (columns != plan.columns or len(done) != len(rows)
                or not raw.endswith("\n"))
     return done, rewrite
 
@@ -452,7 +479,7 @@ def run_sweep(scenario, space, *, n=None, method="lhs", seed=0, backend="process
               workers=2, out=None, client=None, name=None, extra_sets=(), fixed=None,
               metrics=None, fmu_dir=None, scenario_dir=None, progress=None,
               max_runs=None, retry_failed=False, parquet=False, callback=None,
-              timeout=DEFAULT_TIMEOUT):
+              timeout=DEFAULT_TIMEOUT, restart=False):
     """Run a parameter sweep and write its table.
 
     Parameters
@@ -490,6 +517,10 @@ def run_sweep(scenario, space, *, n=None, method="lhs", seed=0, backend="process
         Do at most this many of the missing runs (the rest on a later call).
     retry_failed : bool
         Redo runs recorded as failed instead of keeping them.
+    restart : bool
+        Start a new table when ``out`` holds rows of another design (the
+        old table is copied to ``NAME.csv.bak`` first); without it such a
+        table is refused and left untouched.
     parquet : bool
         Also write ``NAME.parquet`` at the end (needs pyarrow).
     callback : callable, optional
@@ -506,8 +537,9 @@ def run_sweep(scenario, space, *, n=None, method="lhs", seed=0, backend="process
     Raises
     ------
     SweepError
-        Bad space, backend, metric, unknown parameter name or a fixed value
-        the runner refuses; raised before any run.
+        Bad space, backend, metric, unknown parameter name, a fixed value
+        the runner refuses, or a table of another design without
+        ``restart``; raised before any run.
     """
     t_start = _time.perf_counter()
     if backend not in BACKENDS:
@@ -537,7 +569,7 @@ def run_sweep(scenario, space, *, n=None, method="lhs", seed=0, backend="process
     path = Path(out)
     path.parent.mkdir(parents=True, exist_ok=True)
 
-    done, rewrite = _resume(path, plan, retry_failed)
+    done, rewrite = _resume(path, plan, retry_failed, restart)
     if rewrite:
         _write_rows_atomic(path, plan.columns, sorted(done.values(),
                                                       key=lambda r: r["run_id"]))
@@ -612,7 +644,8 @@ def _write_parquet(path):
 
 def run_sweep_file(path, *, backend="processes", workers=2, out=None, client=None,
                    fmu_dir=None, scenario_dir=None, progress=None, max_runs=None,
-                   retry_failed=False, parquet=False, callback=None, timeout=None):
+                   retry_failed=False, parquet=False, callback=None, timeout=None,
+                   restart=False):
     """Run the sweep of a sweep file.
 
     Parameters
@@ -620,7 +653,7 @@ def run_sweep_file(path, *, backend="processes", workers=2, out=None, client=Non
     path : path-like
         The ``.toml`` file (or its name in ``sweeps/``).
     backend, workers, out, client, fmu_dir, scenario_dir, progress, max_runs,
-    retry_failed, parquet, callback, timeout
+    retry_failed, parquet, callback, timeout, restart
         As for :func:`run_sweep`; ``out`` and ``timeout`` override the file's.
 
     Returns
@@ -645,4 +678,5 @@ def run_sweep_file(path, *, backend="processes", workers=2, out=None, client=Non
                      fixed=spec.fixed, metrics=spec.metrics, fmu_dir=fmu_dir,
                      scenario_dir=sdir, progress=progress, max_runs=max_runs,
                      retry_failed=retry_failed, parquet=parquet, callback=callback,
-                     timeout=spec.timeout if timeout is None else timeout)
+                     timeout=spec.timeout if timeout is None else timeout,
+                     restart=restart)

@@ -9,7 +9,6 @@ from __future__ import annotations
 import itertools
 import math
 import re
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Mapping
@@ -18,6 +17,7 @@ import numpy as np
 
 from . import scenarios as _sc
 from .errors import MissingFileError, SweepError
+from .tomlfile import read_toml
 
 __all__ = ["BACKENDS", "BASE_COLUMNS", "TRACKING_KEYS", "SIGNAL_STATS", "DEFAULT_SWEEP_DIR",
            "DEFAULT_TIMEOUT", "ParameterRange", "parse_range", "parse_space", "unit_design",
@@ -289,10 +289,7 @@ def load_sweep(path):
         p = DEFAULT_SWEEP_DIR / f"{path}.toml"
     if not p.is_file():
         raise MissingFileError(f"{p}: no such sweep file")
-    try:
-        data = tomllib.loads(p.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise SweepError(f"{p}: not valid TOML: {exc}") from None
+    data = read_toml(p, SweepError)
     problems = []
     for k in sorted(set(data) - _SWEEP_KEYS):
         problems.append(f"unknown key '{k}'")

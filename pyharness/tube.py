@@ -154,14 +154,11 @@ def load_config(path=None) -> RegressionConfig:
         On unknown keys, bad numbers, an exception without a ``comment``, or
         an exception naming a signal the scenario does not compare.
     """
-    import tomllib
+    from .tomlfile import read_toml
     p = Path(path) if path is not None else REFERENCE_DIR / TOLERANCE_FILE
-    try:
-        data = tomllib.loads(p.read_text())
-    except FileNotFoundError:
-        raise ToleranceConfigError(f"tolerance file {p} not found") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise ToleranceConfigError(f"{p}: {exc}") from None
+    if not p.is_file():
+        raise ToleranceConfigError(f"tolerance file {p} not found")
+    data = read_toml(p, ToleranceConfigError)
     unknown = set(data) - {"defaults", "scenarios"}
     if unknown:
         raise ToleranceConfigError(f"{p}: unknown top-level keys {sorted(unknown)}")

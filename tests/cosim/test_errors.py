@@ -140,7 +140,9 @@ def test_cli(tmp_path):
                          cwd=REPO, capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert "50 steps of 0.002 s" in out.stdout
-    assert (tmp_path / "arm_pd.csv").is_file()
+    # a variant of the configuration gets its own name: arm_pd's own result stays
+    assert (tmp_path / "arm_pd+step=0.002+stop_time=0.1.csv").is_file()
+    assert not (tmp_path / "arm_pd.csv").exists()
     bad = subprocess.run([sys.executable, "-m", "pyharness", "cosim", "arm_pd", "--set",
                           "plant.plant_Jm=-1", "--out", str(tmp_path)],
                          cwd=REPO, capture_output=True, text=True)

@@ -1,5 +1,6 @@
 """Fixtures of the harness tests (helpers live in harness_helpers.py)."""
 import shutil
+import zipfile
 
 import pytest
 
@@ -16,7 +17,15 @@ def fixture_fmu(tmp_path_factory):
 def fixture_fmu_dir(fixture_fmu, tmp_path_factory):
     """An FMU folder where the fixture stands in for the MotorStep FMU."""
     d = tmp_path_factory.mktemp("fixture_fmus")
-    shutil.copy(fixture_fmu, d / "ArmTracking_Scenarios_MotorStep.fmu")
+    # the stand-in says it is MotorStep (the runner refuses an FMU of another model name)
+    with zipfile.ZipFile(fixture_fmu) as src, \
+            zipfile.ZipFile(d / "ArmTracking_Scenarios_MotorStep.fmu", "w") as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename == "modelDescription.xml":
+                data = data.replace(b'modelName="HarnessMotor"',
+                                    b'modelName="ArmTracking.Scenarios.MotorStep"')
+            dst.writestr(item, data)
     shutil.copy(fixture_fmu, d / "HarnessMotor.fmu")
     return d
 

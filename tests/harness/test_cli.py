@@ -25,7 +25,10 @@ def test_run_writes_results_and_applies_set(two_scenarios, fixture_fmu_dir, tmp_
     rc = main(args(two_scenarios, fixture_fmu_dir, "run", "good", "--set", "step_v=2",
                    "--set", "plant_R=3.5", "--params", "nominal", "--out", str(out)))
     assert rc == 0
-    meta = json.loads((out / "good.json").read_text())
+    # a variant gets its own name, so the scenario's own result is never replaced
+    assert not (out / "good.json").exists()
+    meta = json.loads((out / "good+step_v=2+plant_R=3.5+nominal.json").read_text())
+    assert meta["name"] == "good+step_v=2+plant_R=3.5+nominal" and meta["scenario"] == "good"
     assert meta["overrides"] == {"step_v": 2, "plant_R": 3.5}
     assert meta["parameters"]["step_v"] == 2.0
     assert meta["parameter_sets"] == ["nominal", "nominal"]

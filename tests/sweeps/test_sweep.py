@@ -232,14 +232,27 @@ def test_cut_off_last_line_and_changed_design(tmp_path, sweep_scenario_dir):
     assert (again.skipped, again.executed) == (3, 1)
     assert r.path.read_text().count("\n") == 5
 
-    # another seed is another design: the old rows go, with a warning
+    # another seed is another design: the table is refused and left as it was ...
+    before = r.path.read_bytes()
+    with pytest.raises(sw.SweepError, match=r"4 of its 4 row\(s\) belong to another "
+                                            r"design.*--restart.*cut\.csv\.bak"):
+        _run(tmp_path, space, "cut", n=4, method="lhs", seed=9, sdir=sweep_scenario_dir)
+    assert r.path.read_bytes() == before
+    # ... unless told to restart, which keeps the old table as a backup
     with warnings.catch_warnings(record=True) as w:
         warnings.simplefilter("always")
         other = _run(tmp_path, space, "cut", n=4, method="lhs", seed=9,
-                     sdir=sweep_scenario_dir)
+                     sdir=sweep_scenario_dir, restart=True)
     assert any(issubclass(x.category, sw.SweepWarning) for x in w)
     assert (other.skipped, other.executed) == (0, 4)
     assert len(sw.read_table(r.path)[1]) == 4
+    assert r.path.with_name("cut.csv.bak").read_bytes() == before
+    # a second restart does not overwrite the first backup
+    with pytest.warns(sw.SweepWarning, match="kept in .*cut\\.csv\\.\\d{8}T\\d{6}\\.bak"):
+        _run(tmp_path, space, "cut", n=4, method="lhs", seed=1, sdir=sweep_scenario_dir,
+             restart=True)
+    assert r.path.with_name("cut.csv.bak").read_bytes() == before
+    assert len(list(tmp_path.glob("cut.csv.*.bak"))) == 1
 
 
 def test_retry_failed(tmp_path, sweep_scenario_dir):
