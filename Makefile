@@ -11,19 +11,22 @@ EXPORTER ?= auto
 
 all: simulate
 
-$(VENV)/.installed: requirements.txt
+# the pinned environment, then this checkout as an editable package (pyproject.toml):
+# `pyharness ...` and `import pyharness` then work from any folder and from a notebook
+$(VENV)/.installed: requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -r requirements.txt
+	$(PY) -m pip install --quiet --no-deps -e .
 	touch $@
 
 setup: $(VENV)/.installed
 
 fmus: setup
-	$(PY) -m pyharness fmus --exporter $(EXPORTER)
+	$(VENV)/bin/pyharness fmus --exporter $(EXPORTER)
 
 simulate: fmus
-	$(PY) -m pyharness simulate-all --out results --plots
+	$(VENV)/bin/pyharness simulate-all --out results --plots
 
 check-modelica: setup
 	$(PY) tools/check_modelica.py modelica
