@@ -51,7 +51,6 @@ quantities) before any FMU is instantiated.
 
 from __future__ import annotations
 
-import difflib
 import math
 import time as _time
 from dataclasses import dataclass, field
@@ -66,7 +65,7 @@ from .fmu import (FMUInfo, FMUInstance, LogCollector, LogRouter, check_run, defa
 from .tomlfile import read_toml
 from .results import MAX_RESULT_VALUES, Result, timestamp, versions, write_results
 from .errors import (CosimConfigError, CosimStepError, MissingFileError,  # noqa: F401
-                     NotCoSimulationError, SimulationError)
+                     NotCoSimulationError, SimulationError, close_matches)
 
 __all__ = [
     "CosimConfigError",
@@ -170,8 +169,8 @@ def _num(v):
 
 
 def _close_text(name, candidates):
-    m = difflib.get_close_matches(name, list(candidates), n=3, cutoff=0.6)
-    return f" (close matches: {', '.join(repr(x) for x in m)})" if m else " (no close match)"
+    m = close_matches(name, candidates)
+    return f" (close matches: {m})" if m else " (no close match)"
 
 
 def _check_keys(data, allowed, where, problems):

@@ -16,6 +16,8 @@ The classes are importable from here and from the modules that raise them
 
 from __future__ import annotations
 
+import difflib
+
 __all__ = [
     "HarnessError",
     "HarnessWarning",
@@ -37,6 +39,7 @@ __all__ = [
     "ReferenceRouteError",
     "SweepError",
     "SweepWarning",
+    "close_matches",
 ]
 
 
@@ -186,4 +189,20 @@ class SweepError(HarnessError, ValueError):
 
 
 class SweepWarning(HarnessWarning):
-    """Something in a sweep was adjusted (e.g. stale rows dropped on resume)."""
+    """Something in a sweep was adjusted (e.g. a table restarted, its old rows kept in a
+    backup)."""
+
+
+# ------------------------------------------------------------ messages
+
+def close_matches(name, candidates):
+    """``'a', 'b'`` of the up to three candidates closest to ``name`` ('' if none).
+
+    A case-insensitive second chance catches ``plant_r`` for ``plant_R``.
+    """
+    m = difflib.get_close_matches(name, list(candidates), n=3, cutoff=0.6)
+    if not m:
+        low = {c.lower(): c for c in candidates}
+        m = [low[x] for x in difflib.get_close_matches(name.lower(), list(low), n=3,
+                                                        cutoff=0.6)]
+    return ", ".join(f"'{x}'" for x in m)

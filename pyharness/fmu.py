@@ -30,7 +30,6 @@ optional quantity such as a payload mass ``plant_mL = 0``). Declared
 
 from __future__ import annotations
 
-import difflib
 import hashlib
 import math
 import re
@@ -40,7 +39,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
 
-from .errors import FMUFileError, FMUNotFoundError
+from .errors import FMUFileError, FMUNotFoundError, close_matches
 
 __all__ = [
     "FMUInfo",
@@ -281,19 +280,6 @@ def tunable_parameters(info: FMUInfo):
                         "description": v.description or "", "variability": v.variability,
                         "min": v.min, "max": v.max})
     return out
-
-
-def close_matches(name, candidates):
-    """``'a', 'b'`` of the up to three candidates closest to ``name`` ('' if none).
-
-    A case-insensitive second chance catches ``plant_r`` for ``plant_R``.
-    """
-    m = difflib.get_close_matches(name, list(candidates), n=3, cutoff=0.6)
-    if not m:
-        low = {c.lower(): c for c in candidates}
-        m = [low[x] for x in difflib.get_close_matches(name.lower(), list(low), n=3,
-                                                        cutoff=0.6)]
-    return ", ".join(f"'{x}'" for x in m)
 
 
 def check_run(info: FMUInfo, values: Mapping, signals, inputs=None):

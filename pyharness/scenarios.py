@@ -47,7 +47,7 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Iterable, Mapping
 
-from .errors import MissingFileError, ScenarioError, SchemaError
+from .errors import MissingFileError, ScenarioError, SchemaError, close_matches
 
 __all__ = [
     "ScenarioError",
@@ -625,7 +625,5 @@ def resolve_parameters(scenario, parameter_sets, *, extra_sets=(), overrides=Non
     return values, origin
 
 
-def _close(name: str, candidates: Iterable[str], n: int = 3) -> str:
-    import difflib
-    matches = difflib.get_close_matches(name, list(candidates), n=n, cutoff=0.6)
-    return ", ".join(f"'{m}'" for m in matches)
+def _close(name: str, candidates: Iterable[str]) -> str:
+    return close_matches(name, candidates)
