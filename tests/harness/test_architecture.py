@@ -22,7 +22,8 @@ from pyharness import errors
 PKG = Path(pyharness.__file__).parent
 LIBRARY = sorted(p for p in PKG.glob("*.py") if p.name not in ("cli.py", "__main__.py"))
 HARNESS_MODULES = ["scenarios", "fmu", "results", "runner", "cosim", "metrics", "plots",
-                   "regression", "tube", "reference_routes", "sweep", "sweep_design",
+                   "cosim_config", "regression", "tube", "reference_routes", "sweep",
+                   "sweep_design",
                    "sweep_table", "sweep_worker", "table41",
                    "thesis_table"]
 
