@@ -85,7 +85,7 @@ def parse_sets(items):
 
 _parse_sets = parse_sets
 
-_NAME_CHARS = frozenset("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._+=-")
+_NAME_CHARS = frozenset("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._+=,-")
 
 
 def run_name(base, overrides=None, extra_sets=()):
@@ -216,10 +216,16 @@ class RunCommand:
                        metavar="SETNAME",
                        help="extra parameter sets applied after the scenario's own")
         p.add_argument("--out", default="results", help="result folder (default results/)")
+        p.add_argument("--signals", default=None, metavar="A,B,...",
+                       help="record these variables instead of the scenario's signals "
+                            "(pyharness list SCENARIO --signals lists them)")
+        p.add_argument("--stop-time", type=float, default=None,
+                       help="end time in s instead of the scenario's")
         p.add_argument("--name", dest="result_name", default=None,
                        help="name of the result files OUT/NAME.csv and .json (default: the "
-                            "scenario's name, plus a tag of --set/--params when given, so a "
-                            "variant never replaces the scenario's own result)")
+                            "scenario's name, plus a tag of --set/--params/--signals/"
+                            "--stop-time when given, so a variant never replaces the "
+                            "scenario's own result)")
         _common(p)
 
     @staticmethod
@@ -228,11 +234,19 @@ class RunCommand:
 
         from .runner import run_scenario
         overrides = parse_sets(args.sets)
+        signals = None
+        if args.signals is not None:
+            signals = [x.strip() for x in args.signals.split(",") if x.strip()]
         stem = Path(args.name).stem if args.name.endswith(".toml") else args.name
-        name = args.result_name or run_name(stem, overrides, args.params)
+        changed = dict(overrides)
+        if args.stop_time is not None:
+            changed["stop_time"] = args.stop_time
+        extra = list(args.params) + ([f"signals={','.join(signals)}"] if signals else [])
+        name = args.result_name or run_name(stem, changed, extra)
         r = run_scenario(args.name, overrides=overrides, extra_sets=args.params,
                          out_dir=args.out, fmu_dir=args.fmu_dir,
-                         scenario_dir=args.scenario_dir, name=check_name(name))
+                         scenario_dir=args.scenario_dir, name=check_name(name),
+                         signals=signals, stop_time=args.stop_time)
         print(f"{r.metadata['scenario']}: {len(r.time)} samples to t = {r.time[-1]:g} s in "
               f"{r.metadata['wall_time_s']:.2f} s -> {r.csv_path}, {r.json_path}")
         _print_metrics(r.metadata.get("metrics"))
@@ -241,14 +255,26 @@ class RunCommand:
 
 class ListCommand:
     name = "list"
-    help = "scenarios, parameter sets and each FMU's parameters"
+    help = ("scenarios, parameter sets and each FMU's parameters; with SCENARIO --signals, "
+            "every variable a run of it can record")
 
     @staticmethod
     def setup(p):
+        p.add_argument("scenario", nargs="?", default=None,
+                       help="list only this scenario (name or .toml path)")
+        p.add_argument("--signals", action="store_true",
+                       help="with SCENARIO: every recordable variable of its FMU, with unit "
+                            "and description (* = recorded by default)")
         _common(p)
 
     @staticmethod
     def run(args):
+        if args.scenario is not None:
+            return ListCommand.one(args)
+        if args.signals:
+            from .errors import UsageError
+            raise UsageError("list --signals needs a SCENARIO (e.g. pyharness list arm_pd "
+                             "--signals)")
         from pathlib import Path
 
         from . import scenarios as sc
@@ -283,6 +309,37 @@ class ListCommand:
             for p in top:
                 unit = f" [{p['unit']}]" if p["unit"] else ""
                 print(f"      {p['name']:20s} = {p['start']}{unit}  {p['description']}")
+        return 0
+
+    @staticmethod
+    def one(args):
+        """One scenario: its settings, and with ``--signals`` what it can record."""
+        from pathlib import Path
+
+        from . import scenarios as sc
+        from .fmu import read_fmu, recordable_variables, tunable_parameters
+        s = sc.load_scenario(args.scenario, args.scenario_dir,
+                             known_fmus=sc.known_fmu_stems(args.fmu_dir) or None)
+        info = read_fmu(Path(args.fmu_dir or sc.DEFAULT_FMU_DIR) / f"{s.fmu}.fmu")
+        print(f"{s.name}: fmu {s.fmu}, {s.start_time:g} to {s.stop_time:g} s, {s.interface}, "
+              f"sets {', '.join(s.parameter_sets) or '-'}")
+        if s.description:
+            print(f"  {s.description}")
+        if not args.signals:
+            print(f"  signals: {', '.join(s.signals)}")
+            print(f"  {len(tunable_parameters(info))} parameters (pyharness list), "
+                  f"{len(recordable_variables(info))} recordable variables "
+                  f"(pyharness list {s.name} --signals)")
+            return 0
+        rec = recordable_variables(info)
+        print(f"\n{len(rec)} recordable variables of {info.path.name} (* = in the "
+              f"scenario's signals; record others with run --signals a,b,...):")
+        width = max(len(v["name"]) for v in rec) if rec else 0
+        for v in rec:
+            mark = "*" if v["name"] in s.signals else " "
+            unit = f"[{v['unit']}]" if v["unit"] else "[-]"
+            print(f"  {mark} {v['name']:{width}s}  {unit:10s} {v['causality']:6s} "
+                  f"{v['description']}")
         return 0
 
 
@@ -435,12 +492,24 @@ class CompareCommand:
                        help="reference folder (default tests/reference_results/)")
         p.add_argument("--fmu-dir", default=None)
         p.add_argument("--scenario-dir", default=None)
+        p.add_argument("--runs", nargs=2, default=None, metavar=("A", "B"),
+                       help="instead: compare run B with run A (results in --results) with "
+                            "the same tube, one plot per signal in --out; exit code 1 if "
+                            "B leaves the tube")
+        p.add_argument("--signal", default=None, metavar="NAME[,NAME]",
+                       help="with --runs: compare only these signals (default: all in common)")
+        p.add_argument("--atol", type=float, default=None, help="with --runs: absolute "
+                       "tolerance (default: tolerances.toml's [defaults])")
+        p.add_argument("--rtol", type=float, default=None, help="with --runs: relative tolerance")
+        p.add_argument("--dt", type=float, default=None, help="with --runs: time tolerance [s]")
 
     @staticmethod
     def run(args):
         from pathlib import Path
 
         from . import regression as rg
+        if args.runs:
+            return CompareCommand.runs(args)
         rdir = Path(args.ref_dir or rg.REFERENCE_DIR)
         config = rg.load_config(rdir / rg.TOLERANCE_FILE)
         names = args.scenarios or rg.configured_scenarios(config, args.scenario_dir)
@@ -454,6 +523,33 @@ class CompareCommand:
         print(f"\n{len(names) - failed} of {len(names)} scenarios match their references"
               + (f"; failure files in {args.out}/" if failed else ""))
         return failed
+
+    @staticmethod
+    def runs(args):
+        """``compare --runs A B``: two runs, one tube plot per signal."""
+        import dataclasses
+
+        from . import regression as rg
+        from .errors import UsageError
+        tol = rg.load_config().defaults
+        for k in ("atol", "rtol", "dt"):
+            v = getattr(args, k)
+            if v is not None:
+                if not v >= 0:
+                    raise UsageError(f"--{k} {v!r} must be >= 0")
+                tol = dataclasses.replace(tol, **{k: v})
+        signals = None
+        if args.signal is not None:
+            signals = [s.strip() for s in args.signal.split(",") if s.strip()]
+        a, b = args.runs
+        c = rg.compare_runs(a, b, results_dir=args.results, out_dir=args.out,
+                            signals=signals, tolerance=tol)
+        print(c.report())
+        for s in c.signals:
+            if s.passed:
+                print(f"  {s.name}: within the tube (largest |{b} - {a}| "
+                      f"{s.max_abs_error:.3g})")
+        return 0 if c.passed else 1
 
 
 # =====================================================================
@@ -476,9 +572,35 @@ class PlotCommand:
         p.add_argument("--gif", default=GIF_SCENARIO,
                        help=f"scenario to animate (default {GIF_SCENARIO}; "
                             f"'none' for no animation)")
+        p.add_argument("--signal", default=None, metavar="NAME[,NAME]",
+                       help="plot these recorded signals of the runs (SCENARIO ... or "
+                            "--runs) into one PNG instead of the figure set")
+        p.add_argument("--runs", nargs="+", default=None, metavar="RUN",
+                       help="with --signal: result names in --results (several overlay)")
+        p.add_argument("--tmin", type=float, default=None, help="with --signal: from [s]")
+        p.add_argument("--tmax", type=float, default=None, help="with --signal: to [s]")
+        p.add_argument("--logy", action="store_true",
+                       help="with --signal: |value| on a logarithmic axis")
 
     @staticmethod
     def run(args):
+        if args.signal is not None:
+            from pathlib import Path
+
+            from .errors import UsageError
+            from .plots import plot_signals
+            runs = list(args.runs or []) + list(args.scenarios or [])
+            signals = [s.strip() for s in args.signal.split(",") if s.strip()]
+            if not runs or not signals:
+                raise UsageError("plot --signal NAME[,NAME] needs one or more runs "
+                                 "(plot RUN ... --signal x, or --runs A B)")
+            out = None
+            if args.out is not None:
+                stem = runs[0] + (f"_and_{len(runs) - 1}" if len(runs) > 1 else "")
+                out = Path(args.out) / f"{stem}_{'_'.join(signals)[:60]}.png"
+            print(plot_signals(signals, runs, args.results, out, tmin=args.tmin,
+                               tmax=args.tmax, logy=args.logy))
+            return 0
         from .plots import plot_all
         gif = None if str(args.gif).lower() == "none" else args.gif
         paths = plot_all(args.scenarios or None, args.results, args.out, gif=gif)

@@ -50,6 +50,7 @@ __all__ = [
     "read_fmu",
     "file_sha256",
     "tunable_parameters",
+    "recordable_variables",
     "check_run",
     "check_model",
     "variable_unit",
@@ -280,6 +281,26 @@ def tunable_parameters(info: FMUInfo):
                         "description": v.description or "", "variability": v.variability,
                         "min": v.min, "max": v.max})
     return out
+
+
+def recordable_variables(info: FMUInfo):
+    """Variables a run can record (``signals``): outputs, inputs and local variables.
+
+    Parameters
+    ----------
+    info : FMUInfo
+
+    Returns
+    -------
+    list of dict
+        ``name``, ``unit``, ``description``, ``causality``: the outputs, then
+        the inputs, then the local variables, each in model-description order.
+    """
+    rank = {"output": 0, "input": 1, "local": 2}
+    found = [v for v in info.variables.values() if v.causality in rank and v.type == "Real"]
+    return [{"name": v.name, "unit": variable_unit(v), "description": v.description or "",
+             "causality": v.causality}
+            for v in sorted(found, key=lambda v: rank[v.causality])]
 
 
 def check_run(info: FMUInfo, values: Mapping, signals, inputs=None):

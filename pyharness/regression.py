@@ -54,7 +54,7 @@ from .reference_routes import (THIN_FRACTION, make_reference, modelica_defaults,
                                thin)
 from .tube import (REFERENCE_DIR, ROUTES, TOLERANCE_FILE, RegressionConfig,  # noqa: F401
                    ScenarioComparison, ScenarioConfig, SignalComparison, Tolerance,
-                   compare_result, compare_signal, load_config, tube_bounds,
+                   compare_result, compare_signal, load_config, plot_tube, tube_bounds,
                    write_failure_files)
 
 __all__ = [
@@ -84,6 +84,7 @@ __all__ = [
     "thin",
     "THIN_FRACTION",
     "compare_scenario",
+    "compare_runs",
     "write_failure_files",
 ]
 
@@ -159,3 +160,66 @@ def configured_scenarios(config, scenario_dir=None):
 
 
 _all_names = configured_scenarios
+
+
+def compare_runs(reference, actual, *, results_dir="results", out_dir="regression_out",
+                 signals=None, tolerance=None, actual_dir=None):
+    """Compare two runs with the regression's tube: ``actual`` against ``reference``.
+
+    Parameters
+    ----------
+    reference, actual : str
+        Result names (``NAME.csv`` + ``NAME.json``).
+    results_dir : path-like
+        Folder of ``reference`` (and of ``actual`` unless ``actual_dir``).
+    out_dir : path-like
+        Where one tube plot per compared signal goes
+        (``REF_vs_ACTUAL.SIGNAL.png``), plus the diff CSV of failed signals.
+    signals : sequence of str, optional
+        Compared signals; default every signal both runs recorded.
+    tolerance : Tolerance, optional
+        Default: the ``[defaults]`` of ``tests/reference_results/tolerances.toml``.
+    actual_dir : path-like, optional
+
+    Returns
+    -------
+    ScenarioComparison
+        ``files`` lists the plots and the diff CSV.
+
+    Raises
+    ------
+    RegressionError
+        No signal in common, or a requested signal one run does not have.
+    """
+    from .results import read_result
+    ra = read_result(reference, results_dir)
+    rb = read_result(actual, actual_dir if actual_dir is not None else results_dir)
+    if signals is None:
+        signals = [s for s in ra.signals if s in rb.signals]
+        if not signals:
+            raise RegressionError(f"runs '{reference}' and '{actual}' have no signal in "
+                                  f"common")
+    else:
+        for s in signals:
+            for r in (ra, rb):
+                if s not in r.signals:
+                    raise RegressionError(f"run '{r.name}' ({r.csv_path}) has no signal "
+                                          f"'{s}'")
+    tol = tolerance if tolerance is not None else load_config().defaults
+    name = f"{reference}_vs_{actual}"
+    cfg = ScenarioConfig(name, tuple(signals), "scipy", None, {s: tol for s in signals})
+    cmp = compare_result(name, ra.time, ra.signals, rb.time, rb.signals, cfg)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    units = {**ra.units, **{k: v for k, v in rb.units.items() if v}}
+    files = list(write_failure_files(cmp, out, units)) if not cmp.passed else []
+    for s in cmp.signals:
+        if s.time is None:
+            continue
+        # every signal gets its plot, named after the two runs (a failed one replaces the
+        # plot write_failure_files made with the generic labels)
+        p = plot_tube(name, s, out, units.get(s.name, ""), labels=(reference, actual))
+        if p not in files:
+            files.append(p)
+    cmp.files = files
+    return cmp

@@ -81,10 +81,30 @@ def _check_size(scenario, interval, n_columns, max_values):
                           f"record fewer signals"], source=where)
 
 
+def _with_changes(scenario, signals, stop_time):
+    import dataclasses
+    import math
+    where = str(scenario.path) if scenario.path else f"scenario '{scenario.name}'"
+    changes = {}
+    if signals is not None:
+        sig = tuple(signals)
+        if not sig or len(set(sig)) != len(sig) or "time" in sig:
+            raise CheckError(["signals: give one or more distinct variable names (not "
+                              "'time')"], source=where)
+        changes["signals"] = sig
+    if stop_time is not None:
+        if isinstance(stop_time, bool) or not isinstance(stop_time, (int, float)) \
+                or not math.isfinite(stop_time) or stop_time <= scenario.start_time:
+            raise CheckError([f"stop time {stop_time!r} must be a number after the start "
+                              f"time {scenario.start_time:g} s"], source=where)
+        changes["stop_time"] = float(stop_time)
+    return dataclasses.replace(scenario, **changes)
+
+
 def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_dir=None,
                  scenario_dir=None, write=True, parameter_sets=None, fmu_info=None,
                  instance=None, name=None, fmu_instance=None, unzipdir=None, fmu_log=None,
-                 max_values=MAX_RESULT_VALUES):
+                 max_values=MAX_RESULT_VALUES, signals=None, stop_time=None):
     """Run one scenario and (by default) write its CSV and JSON.
 
     Parameters
@@ -125,6 +145,12 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     max_values : int or None
         Refuse a run whose result would hold more values (samples times
         columns) than this; None: no limit.
+    signals : sequence of str, optional
+        Record these variables instead of the scenario's ``signals`` (any
+        output or local variable of the FMU; ``pyharness list SCENARIO
+        --signals`` lists them).
+    stop_time : float, optional
+        End time [s] instead of the scenario's.
 
     Returns
     -------
@@ -150,6 +176,8 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     if not isinstance(scenario, Scenario):
         scenario = _sc.load_scenario(scenario, sdir, parameter_sets=sets,
                                      known_fmus=_sc.known_fmu_stems(fdir) or None)
+    if signals is not None or stop_time is not None:
+        scenario = _with_changes(scenario, signals, stop_time)
     info = fmu_info if fmu_info is not None else read_fmu(fdir / f"{scenario.fmu}.fmu")
     check_model(info, scenario.fmu)
     if instance is not None:

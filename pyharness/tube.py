@@ -36,7 +36,8 @@ from .results import write_csv
 
 __all__ = ["REFERENCE_DIR", "TOLERANCE_FILE", "ROUTES", "Tolerance", "ScenarioConfig",
            "RegressionConfig", "load_config", "tube_bounds", "SignalComparison",
-           "compare_signal", "ScenarioComparison", "compare_result", "write_failure_files"]
+           "compare_signal", "ScenarioComparison", "compare_result", "write_failure_files",
+           "plot_tube"]
 
 REFERENCE_DIR = _sc.REPO_ROOT / "tests" / "reference_results"
 """Folder of the committed reference results."""
@@ -530,6 +531,31 @@ def write_failure_files(comparison: ScenarioComparison, out_dir, units=None):
 
 
 def _plot_failure(scenario, s: SignalComparison, out: Path, unit=""):
+    return plot_tube(scenario, s, out, unit)
+
+
+def plot_tube(name, s: SignalComparison, out: Path, unit="", *, labels=("reference", "actual"),
+              path=None):
+    """The tube plot of one compared signal: reference, tube and actual above, the
+    difference and the tube's half-widths below, failing stretches shaded.
+
+    Parameters
+    ----------
+    name : str
+        Comparison name (title and default file name ``OUT/NAME.SIGNAL.png``).
+    s : SignalComparison
+    out : Path
+    unit : str
+    labels : (str, str)
+        Legend names of the reference and the actual curve (e.g. two run names).
+    path : Path, optional
+        File to write instead of the default.
+
+    Returns
+    -------
+    Path
+    """
+    ref_label, act_label = labels
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -537,8 +563,8 @@ def _plot_failure(scenario, s: SignalComparison, out: Path, unit=""):
                                   gridspec_kw={"height_ratios": [3, 1.3]})
     ax.fill_between(s.time, s.lower, s.upper, color="tab:blue", alpha=0.25, lw=0,
                     label="tolerance tube")
-    ax.plot(s.time, s.reference, color="tab:blue", lw=1.2, label="reference")
-    ax.plot(s.time, s.actual, color="tab:red", lw=1.0, ls="--", label="actual")
+    ax.plot(s.time, s.reference, color="tab:blue", lw=1.2, label=ref_label)
+    ax.plot(s.time, s.actual, color="tab:red", lw=1.0, ls="--", label=act_label)
     bad = (s.actual < s.lower) | (s.actual > s.upper) | ~np.isfinite(s.actual)
     # failing stretches as shaded spans: markers on every sample would bury the curves
     idx = np.flatnonzero(bad)
@@ -551,7 +577,8 @@ def _plot_failure(scenario, s: SignalComparison, out: Path, unit=""):
                              label=(f"outside the tube ({int(bad.sum())} samples)"
                                     if k == 0 and axis is ax else None))
     ax.set_ylabel(f"{s.name} [{unit}]" if unit else s.name)
-    ax.set_title(f"{scenario}: {s.name} fails the reference tube "
+    verdict = "within" if s.passed else "outside"
+    ax.set_title(f"{name}: {s.name} {verdict} the tube around {ref_label}\n"
                  f"(atol {s.tolerance.atol:g}, rtol {s.tolerance.rtol:g}, "
                  f"dt {s.tolerance.dt:g} s)", fontsize=10)
     ax.legend(loc="best", fontsize=8)
@@ -560,13 +587,13 @@ def _plot_failure(scenario, s: SignalComparison, out: Path, unit=""):
     ax2.fill_between(s.time, s.lower - s.reference, s.upper - s.reference, color="tab:blue",
                      alpha=0.25, lw=0, label="tube around the reference")
     ax2.plot(s.time, s.actual - s.reference, color="tab:red", lw=0.9,
-             label="actual - reference")
+             label=f"{act_label} - {ref_label}")
     ax2.set_xlabel("time [s]")
     ax2.set_ylabel(f"difference [{unit}]" if unit else "difference")
     ax2.legend(loc="best", fontsize=8)
     ax2.grid(alpha=0.3)
     fig.tight_layout()
-    p = out / f"{scenario}.{s.name}.png"
+    p = Path(path) if path is not None else out / f"{name}.{s.name}.png"
     fig.savefig(p, dpi=90)
     plt.close(fig)
     return p
