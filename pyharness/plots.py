@@ -148,6 +148,53 @@ def _finish(fig, axes, t):
     return fig
 
 
+SPIKE_WINDOW = 0.02
+"""Fraction of a run's span at its start inside which a spike is an initial transient."""
+
+SPIKE_FACTOR = 3.0
+"""An initial transient is kept off scale when it reaches farther than this many times
+the half-range of the rest of the curve from the rest's centre."""
+
+
+def _clip_initial_transient(ax, t, unit=""):
+    """Scale ``ax`` to the curves after the initial transient, when that transient would
+    flatten them (a t = 0 torque of -172 N.m against a +-5 N.m run), and say so.
+
+    Returns
+    -------
+    bool
+        True when the axis was rescaled.
+    """
+    t = np.asarray(t, dtype=float)
+    if len(t) < 10:
+        return False
+    t_cut = t[0] + SPIKE_WINDOW * (t[-1] - t[0])
+    early, late = [], []
+    for ln in ax.get_lines():
+        x, y = np.asarray(ln.get_xdata(), float), np.asarray(ln.get_ydata(), float)
+        if len(x) != len(y) or len(x) < 2:
+            continue  # axhline and the like
+        ok = np.isfinite(y)
+        early.append(y[ok & (x <= t_cut)])
+        late.append(y[ok & (x > t_cut)])
+    if not early or not any(len(e) for e in early) or not any(len(v) for v in late):
+        return False
+    e, v = np.concatenate(early), np.concatenate(late)
+    lo, hi = float(v.min()), float(v.max())
+    mid, half = 0.5 * (lo + hi), max(0.5 * (hi - lo), 1e-12 * max(1.0, abs(lo), abs(hi)))
+    reach = float(np.max(np.abs(e - mid)))
+    if reach <= SPIKE_FACTOR * half:
+        return False
+    pad = 0.08 * (hi - lo) if hi > lo else 0.5
+    ax.set_ylim(lo - pad, hi + pad)
+    worst = float(e[np.argmax(np.abs(e - mid))])
+    u = f" {unit}" if unit else ""
+    ax.annotate(f"off scale before t = {t_cut:.3g} s: initial transient to {worst:.4g}{u}",
+                xy=(0.01, 0.02 if worst < mid else 0.93), xycoords="axes fraction",
+                fontsize=7, color="dimgray")
+    return True
+
+
 def _title(meta, name):
     d = meta.get("description") or ""
     return f"{name}: {d}" if len(d) < 70 else f"{name}\n{d[:110]}{'...' if len(d) > 110 else ''}"
@@ -217,6 +264,8 @@ def arm_figures(name, t, sig, meta):
             ax.set_ylabel(f"motor {k} voltage [V]")
         axes[0].set_title(title + "\ncontroller outputs", fontsize=10)
         axes[-1].set_xlabel("time [s]")
+        for ax in axes:
+            _clip_initial_transient(ax, t, "V")
         figs["control"] = _finish(fig, axes, t)
 
     ctc = "tau_ctc1" in sig
@@ -231,6 +280,9 @@ def arm_figures(name, t, sig, meta):
         axes[1].plot(t, 1e3 * sig["tau_ctc2"], color=_C2, lw=1.2, label="tau_ctc2 (motor 2)")
         axes[1].set_ylabel("computed torque\non the rotor [mN m]")
     axes[-1].set_xlabel("time [s]")
+    _clip_initial_transient(axes[0], t, "N m")
+    if ctc:
+        _clip_initial_transient(axes[1], t, "mN m")
     figs["torques"] = _finish(fig, axes, t)
 
     if "tau_d1" in sig:

@@ -165,3 +165,27 @@ def test_real_results_produce_the_full_set(tmp_path):
     assert "arm_ctc_ffc_unstructured_arm.gif" in names
     gif = tmp_path / "plots" / "arm_ctc_ffc_unstructured_arm.gif"
     assert gif.stat().st_size < 2_000_000
+
+
+def test_an_initial_torque_spike_is_kept_off_scale(tmp_path):
+    # one t = 0 sample of -172 N.m (OTC's first step) must not flatten a +-1 N.m torque
+    sig = _arm_result(tmp_path)
+    sig["tau1"][0] = -172.0
+    write_csv(tmp_path / "arm_syn.csv", T, sig)
+    t, s, meta = plots.load_result("arm_syn", tmp_path)
+    ax = plots.figures_for("arm_syn", t, s, meta)["torques"].axes[0]
+    lo, hi = ax.get_ylim()
+    assert -1.3 < lo < -1.0 and 1.0 < hi < 1.3  # the sine's +-1 with a margin
+    notes = [c.get_text() for c in ax.texts]
+    assert any("initial transient to -172 N m" in n for n in notes), notes
+    # the data itself is untouched: the spike is still the first sample of the line
+    assert _line(ax, "tau1 (shoulder)").get_ydata()[0] == -172.0
+
+
+def test_no_spike_no_rescaling(tmp_path):
+    _arm_result(tmp_path)
+    t, s, meta = plots.load_result("arm_syn", tmp_path)
+    ax = plots.figures_for("arm_syn", t, s, meta)["torques"].axes[0]
+    assert not ax.texts
+    lo, hi = ax.get_ylim()
+    assert lo <= -1.0 and hi >= 1.0
