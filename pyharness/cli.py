@@ -141,11 +141,20 @@ def _fmt(x, unit=""):
 def _print_metrics(m):
     if not m:
         return
+    print("  tracking errors |qm_ref - qm| in rad; ss = mean over the second half of each "
+          "complete hold / move cruise")
     for name, mm in m["motors"].items():
-        print(f"  {name}: ss hold {_fmt(mm['ss_hold'])} rad, ss move {_fmt(mm['ss_move'])} "
-              f"rad, rms {_fmt(mm['rms'])} rad, peak after disturbance "
-              f"{_fmt(mm['peak_after_disturbance'])} rad, recovery "
-              f"{_fmt(mm['recovery_time'], ' s')} (band {_fmt(mm['band'])} rad)")
+        line = (f"  {name}: ss hold {_fmt(mm['ss_hold'])}, ss move up "
+                f"{_fmt(mm.get('ss_move_up'))} / down {_fmt(mm.get('ss_move_down'))} "
+                f"(both {_fmt(mm['ss_move'])}), rms {_fmt(mm['rms'])}")
+        if m.get("disturbance_start") is not None:
+            rec = mm["recovery_time"]
+            back = ("never (outside at the end)" if rec is None else
+                    "at once (never left it)" if rec == 0 else f"after {rec:.4g} s")
+            line += (f"; after the disturbance at {m['disturbance_start']:g} s: worst "
+                     f"{_fmt(mm['peak_after_disturbance'])}, into |e| <= "
+                     f"{_fmt(mm['band'])} {back}")
+        print(line)
 
 
 # =====================================================================

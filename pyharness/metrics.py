@@ -17,6 +17,10 @@ steady-state error in move phases (Table 4.1 "vertical part")
     The same over the constant-velocity cruise of each complete move (the
     move without its two blends, where a steady tracking lag exists): the
     mean of ``e`` over the last ``fraction`` of the cruise, averaged over moves.
+    Also per direction (``ss_move_up``: moves from ``ref_offset`` towards
+    ``ref_offset + ref_amplitude``, ``ss_move_down``: back), since gravity makes
+    them differ (a PD arm lags more on the way up than down, computed torque
+    removes that offset), and each move's mean signed error.
 RMS error
     ``sqrt(integral(e^2 dt) / duration)`` over the whole record (trapezoids).
 peak error after the disturbance
@@ -77,6 +81,9 @@ class Phase:
         ``(begin, end)`` of the steady-state window [s].
     complete : bool
         Whether the phase ends within the record.
+    direction : str or None
+        Moves: ``"up"`` (from ``offset`` towards ``offset + amplitude``) or
+        ``"down"``; None for holds.
     """
 
     kind: str
@@ -84,6 +91,7 @@ class Phase:
     end: float
     window: tuple
     complete: bool
+    direction: str | None = None
 
 
 @dataclass
@@ -98,10 +106,14 @@ class MotorMetrics:
     band: float | None
     hold_phases: list = field(default_factory=list)
     move_phases: list = field(default_factory=list)
+    ss_move_up: float | None = None
+    ss_move_down: float | None = None
 
     def as_dict(self):
         """Plain ``dict`` (JSON-ready)."""
-        return {"ss_hold": self.ss_hold, "ss_move": self.ss_move, "rms": self.rms,
+        return {"ss_hold": self.ss_hold, "ss_move": self.ss_move,
+                "ss_move_up": self.ss_move_up, "ss_move_down": self.ss_move_down,
+                "rms": self.rms,
                 "peak_after_disturbance": self.peak_after_disturbance,
                 "recovery_time": self.recovery_time, "band": self.band,
                 "hold_phases": self.hold_phases, "move_phases": self.move_phases}
@@ -122,8 +134,9 @@ class TrackingMetrics:
     motors: dict
     disturbance_start: float | None
     definition: str = ("ss_* = mean |ref - actual| over the last half of each complete "
-                       "hold / move cruise, averaged over phases; rms over the record; "
-                       "peak and recovery (into |e| <= band) after dist_startTime")
+                       "hold / move cruise, averaged over phases (ss_move_up/_down: over "
+                       "the moves of one direction); rms over the record; peak = worst "
+                       "|e| and recovery (into |e| <= band) after dist_startTime")
 
     def as_dict(self):
         """Plain ``dict`` (JSON-ready)."""
@@ -200,8 +213,11 @@ def phases(t, ref: PickAndPlace, fraction=0.5):
         run = np.zeros(len(t), dtype=bool)
         run[lo:hi] = True
         mask = run & (t >= w0 - 1e-12) & (t <= w1 + 1e-12)
+        direction = None
+        if kind == "move":  # segment 1 leaves the offset, segment 3 returns to it
+            direction = "up" if (s == 1) == (ref.amplitude >= 0) else "down"
         out.append((Phase(kind, float(start), float(end), (float(w0), float(w1)),
-                          bool(complete)), mask))
+                          bool(complete), direction), mask))
     return out
 
 
@@ -221,14 +237,21 @@ def steady_state_errors(t, err, ref: PickAndPlace, fraction=0.5):
     ss_hold, ss_move : float or None
         Means over complete phases (``None`` if there is none).
     hold_phases, move_phases : list of dict
-        ``start``, ``end``, ``window`` and ``error`` of each phase used.
+        ``start``, ``end``, ``window``, ``error`` (mean ``|err|``) and
+        ``signed_error`` (mean ``err``) of each phase used; moves also
+        ``direction`` (``"up"``/``"down"``).
     """
-    e = np.abs(np.asarray(err, dtype=float))
+    signed = np.asarray(err, dtype=float)
+    e = np.abs(signed)
     per = {"hold": [], "move": []}
     for ph, mask in phases(t, ref, fraction):
         if ph.complete and mask.any() and ph.end > ph.start:
-            per[ph.kind].append({"start": ph.start, "end": ph.end, "window": list(ph.window),
-                                 "error": float(np.mean(e[mask]))})
+            row = {"start": ph.start, "end": ph.end, "window": list(ph.window),
+                   "error": float(np.mean(e[mask])),
+                   "signed_error": float(np.mean(signed[mask]))}
+            if ph.kind == "move":
+                row["direction"] = ph.direction
+            per[ph.kind].append(row)
 
     def avg(lst):
         return float(np.mean([p["error"] for p in lst])) if lst else None
@@ -322,7 +345,11 @@ def motor_metrics(t, ref_signal, actual, ref: PickAndPlace, *, disturbance_start
         peak = peak_after(t, err, disturbance_start)
         if band is not None:
             rec = recovery_time(t, err, disturbance_start, band)
-    return MotorMetrics(ss_h, ss_m, rms_error(t, err), peak, rec, band, hp, mp)
+    def by_direction(d):
+        e = [p["error"] for p in mp if p.get("direction") == d]
+        return float(np.mean(e)) if e else None
+    return MotorMetrics(ss_h, ss_m, rms_error(t, err), peak, rec, band, hp, mp,
+                        by_direction("up"), by_direction("down"))
 
 
 def tracking_metrics(t, signals, parameters, *, motors=(("qm1_ref", "qm1"),

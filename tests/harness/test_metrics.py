@@ -117,3 +117,32 @@ def test_no_disturbance_gives_no_peak():
     assert m.motors["qm1"].peak_after_disturbance is None
     assert m.motors["qm1"].ss_hold == 0.0
     assert m.motors["qm1"].band == pytest.approx(0.2)   # 2 % of the 10 rad amplitude
+
+
+def test_up_and_down_moves_are_reported_apart():
+    # a PD arm lags by +0.105 rad on the way up and -0.026 rad on the way down: the mean of
+    # the two (0.0655) hides the gravity offset, the per-direction figures show it
+    y = REF(T)[0]
+    err = np.zeros_like(T)
+    ups = downs = 0
+    for ph, mask in mx.phases(T, REF):
+        if ph.kind == "move":
+            err[mask] = 0.105 if ph.direction == "up" else -0.026
+            ups += ph.complete and ph.direction == "up"
+            downs += ph.complete and ph.direction == "down"
+    assert (ups, downs) == (2, 2)  # 0-10 s: up at 1 s and 6 s, down at 3.5 s and 8.5 s
+    m = mx.tracking_metrics(T, {"qm1_ref": y, "qm1": y - err}, PARAMS).motors["qm1"]
+    assert m.ss_move_up == pytest.approx(0.105, abs=1e-12)
+    assert m.ss_move_down == pytest.approx(0.026, abs=1e-12)
+    assert m.ss_move == pytest.approx((0.105 + 0.026) / 2, abs=1e-12)
+    signs = {p["direction"]: np.sign(p["signed_error"]) for p in m.move_phases}
+    assert signs == {"up": 1.0, "down": -1.0}
+    d = m.as_dict()
+    assert d["ss_move_up"] == m.ss_move_up and d["ss_move_down"] == m.ss_move_down
+
+
+def test_a_negative_amplitude_swaps_the_directions():
+    params = dict(PARAMS, ref_amplitude=-10.0)
+    ref = mx.trajectory_from_parameters(params)
+    first_move = next(p for p, _ in mx.phases(T, ref) if p.kind == "move")
+    assert first_move.direction == "down"
