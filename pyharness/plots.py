@@ -240,13 +240,18 @@ def arm_figures(name, t, sig, meta):
         axes[-1].set_xlabel("time [s]")
         figs["errors"] = _finish(fig, axes, t)
     else:
-        fig, ax = plt.subplots(figsize=(9, 4.5))
-        ax.plot(t, np.degrees(sig["q1"]), color=_C1, label="q1 (shoulder)")
-        ax.plot(t, np.degrees(sig["q2"]), color=_C2, label="q2 (elbow)")
-        ax.set_ylabel("joint angle [deg]")
-        ax.set_xlabel("time [s]")
-        ax.set_title(title + "\njoint angles (open loop)", fontsize=10)
-        figs["angles"] = _finish(fig, ax, t)
+        # one panel per joint, as the thesis's figures 2.13 (shoulder) and 2.14 (elbow):
+        # the elbow turns through hundreds of degrees while the shoulder swings within
+        # 90, so a shared axis would flatten the shoulder's swing
+        fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        for ax, k, c, joint, fig_no in ((axes[0], 1, _C1, "shoulder", "2.13"),
+                                        (axes[1], 2, _C2, "elbow", "2.14")):
+            ax.plot(t, np.degrees(sig[f"q{k}"]), color=c,
+                    label=f"q{k} ({joint}; thesis figure {fig_no})")
+            ax.set_ylabel(f"{joint} angle q{k} [deg]")
+        axes[0].set_title(title + "\njoint angles (open loop)", fontsize=10)
+        axes[-1].set_xlabel("time [s]")
+        figs["angles"] = _finish(fig, axes, t)
 
     has_ff = "u_ff1" in sig
     ctrl = [n for n in ("u_pd1", "u_pd2") if n in sig and refs]

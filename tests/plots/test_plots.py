@@ -189,3 +189,19 @@ def test_no_spike_no_rescaling(tmp_path):
     assert not ax.texts
     lo, hi = ax.get_ylim()
     assert lo <= -1.0 and hi >= 1.0
+
+
+def test_open_loop_angles_in_two_panels_as_figures_2_13_and_2_14(tmp_path):
+    # the elbow turns hundreds of degrees, the shoulder swings within 90: one panel each
+    q1, q2 = -1.4 * (1 - np.exp(-T)), 0.8 * T
+    sig = {"q1": q1, "q2": q2, "qm1_ref": 0 * T, "qm2_ref": 0 * T, "tau1": 0 * T,
+           "tau2": 0 * T}
+    sig["x_ee"], sig["y_ee"] = forward_kinematics(np.vstack([q1, q2]))
+    write_csv(tmp_path / "ol.csv", T, sig)
+    t, s, meta = plots.load_result("ol", tmp_path)
+    ax1, ax2 = plots.figures_for("ol", t, s, meta)["angles"].axes
+    np.testing.assert_allclose(_line(ax1, "q1 (shoulder; thesis figure 2.13)").get_ydata(),
+                               np.degrees(q1))
+    np.testing.assert_allclose(_line(ax2, "q2 (elbow; thesis figure 2.14)").get_ydata(),
+                               np.degrees(q2))
+    assert ax1.get_ylim()[1] - ax1.get_ylim()[0] < 100  # not the elbow's 460 degrees
