@@ -3,7 +3,7 @@
 The master steps FMI 2.0 Co-Simulation FMUs (fmpy's ``FMU2Slave``) from
 ``start_time`` to ``stop_time`` with one communication step ``h``; between
 steps it copies each connected output to the input it feeds, and the input
-is held constant over the next step (zero-order hold). Two orders are offered:
+is held constant over the next step (zero-order hold). Three methods are offered:
 
 ``"gauss-seidel"`` (default)
     The FMUs step one after the other in ``order``; an FMU sees the outputs
@@ -16,23 +16,22 @@ is held constant over the next step (zero-order hold). Two orders are offered:
     are saved at ``t`` (``fmi2GetFMUstate``), every FMU steps with its inputs held at a
     guess ``u``, the outputs ``y(t + h)`` that feed them are read, and while
     ``|y - u| > iteration_tolerance * (1 + |u|)`` the states are restored and the step is
-    repeated with the next guess (fixed-point iteration with Aitken's dynamic relaxation,
-    as in partitioned fluid-structure coupling). The accepted step holds each input at the
-    value its source has at the end of the step, so an algebraic loop across FMUs (an
-    output that depends directly on an input fed by the other FMU's directly dependent
-    output) is solved at every communication point instead of delayed by a step. Needs
-    FMUs that can save and restore their state (``canGetAndSetFMUstate``). The tolerance
-    must stay above the noise of the FMUs' own solutions: a repeated step with inputs
-    changed by 1e-8 may take another number of internal solver steps (measured on
-    ``cosim/arm_ctc_measured.toml``: 1e-10 is reached at the FMUs' tolerance 1e-6, where
-    a 1 ms step is one internal step, but not at 1e-8).
+    repeated with the next guess (Newton's method with a finite-difference Jacobian of
+    the coupling, kept across steps). The accepted step holds each input at the value its
+    source has at the end of the step, so an algebraic loop across FMUs (an output that
+    depends directly on an input fed by the other FMU's directly dependent output) is
+    solved at every communication point instead of delayed by a step; the start time is
+    solved the same way without stepping. Needs FMUs that can save and restore their
+    state (``canGetAndSetFMUstate``). The tolerance must stay above the noise of the FMUs'
+    own solutions: a repeated step with inputs changed by 1e-8 may take another number of
+    internal solver steps (measured on ``cosim/arm_ctc_measured.toml``: 1e-10 is reached
+    at the FMUs' tolerance 1e-6, where a 1 ms step is one internal step, not at 1e-8).
 
-Both are first-order accurate in ``h`` (the held input differs from the
+All three are first-order accurate in ``h`` (the held input differs from the
 exact one by O(h)), so halving the step roughly halves the coupling error.
-The first two do not iterate a step: an algebraic loop across FMUs (an output
-that depends directly on an input fed by the other FMU's directly dependent
-output) is evaluated with a one-step delay and can make the coupling
-unstable; use ``"iterative"`` or keep such loops inside one FMU.
+The first two do not iterate a step: an algebraic loop across FMUs is evaluated
+with a one-step delay and can make the coupling unstable; use ``"iterative"``
+or keep such loops inside one FMU.
 
 Initialization: every FMU is instantiated, its parameters are set, and
 ``init_iterations`` sweeps of output -> input copies are made in
@@ -45,7 +44,7 @@ Configuration file (TOML, ``cosim/NAME.toml``)
 ----------------------------------------------
 Top level: ``description`` (str), ``start_time`` (s, default 0),
 ``stop_time`` (s, required), ``step`` (s, required, communication step),
-``method`` (``"gauss-seidel"`` or ``"jacobi"``), ``order`` (list of FMU
+``method`` (``"gauss-seidel"``, ``"jacobi"`` or ``"iterative"``), ``order`` (list of FMU
 names, default the order of ``[fmus.*]``), ``init_iterations`` (int >= 1,
 default 3), ``relative_tolerance`` (passed to every FMU's
 ``fmi2SetupExperiment``), ``output_interval`` (s, a multiple of ``step``;
@@ -60,7 +59,7 @@ default every step), ``max_iterations`` (int >= 1, default 50) and
 name -> value, applied last; an unconnected input may be given a constant
 value here).
 
-Parameters are checked with :func:`pyharness.runner.check_run` (unknown
+Parameters are checked with :func:`pyharness.fmu.check_run` (unknown
 names with close matches, unsettable variables, out-of-range physical
 quantities) before any FMU is instantiated.
 """
@@ -68,24 +67,23 @@ quantities) before any FMU is instantiated.
 from __future__ import annotations
 
 import ctypes
-import difflib
 import math
-import shutil
 import time as _time
-import tomllib
-import zipfile
-from dataclasses import dataclass, field
-from datetime import datetime, timezone
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
 
 import numpy as np
 
 from . import scenarios as _sc
-from .cli import command
-from .runner import (FMUInfo, Result, SimulationError, _LogCollector, _coerce, _default,
-                     _unit, _versions, check_run, read_fmu, write_results)
-from .scenarios import ScenarioError
+from .fmu import (FMUInfo, FMUInstance, LogCollector, LogRouter, check_run, default_value,
+                  fmi_call_exception, read_fmu, variable_unit)
+from .results import MAX_RESULT_VALUES, Result, timestamp, versions, write_results
+from .errors import (CosimConfigError, CosimIterationError, CosimStepError,  # noqa: F401
+                     MissingFileError, NotCoSimulationError, SimulationError)
+from .cosim_config import (DEFAULT_COSIM_DIR, METHODS, CosimConfig, FMUSpec,  # noqa: F401
+                           _check_connections, _num, _parameter_values, _resolve_ref, _split,
+                           config_from_data, load_config)
 
 __all__ = [
     "CosimConfigError",
@@ -97,415 +95,16 @@ __all__ = [
     "DEFAULT_COSIM_DIR",
     "load_config",
     "config_from_data",
+    "RunPlan",
+    "plan_run",
+    "run_metadata",
     "run_cosim",
     "cosimulate",
 ]
 
-METHODS = ("gauss-seidel", "jacobi", "iterative")
-"""Coupling orders the master offers."""
-
-DEFAULT_COSIM_DIR = _sc.REPO_ROOT / "cosim"
-"""Folder of the co-simulation configuration files."""
-
-
-class CosimConfigError(ScenarioError):
-    """A co-simulation cannot start as configured (bad key, connection, parameter).
-
-    Raised before any FMU steps; ``problems`` lists every problem found.
-    """
-
-
-class NotCoSimulationError(CosimConfigError):
-    """An FMU of the co-simulation has no Co-Simulation interface (or is not FMI 2.0)."""
-
-
-class _NotConverged(RuntimeError):
-    """The iterative method's repetitions of a step did not make the coupled values agree
-    (reported as a CosimStepError naming the time)."""
-
-
-class CosimStepError(SimulationError):
-    """An FMU failed during the co-simulation.
-
-    Attributes
-    ----------
-    fmu : str
-        Name of the failing FMU in the configuration.
-    time_reached : float
-        Communication point at which the failing call started [s].
-    log : list of str
-        That FMU's log messages.
-    """
-
-    def __init__(self, name, fmu, time_reached, stop_time, cause, log):
-        super().__init__(name, time_reached, stop_time, cause, log)
-        self.fmu = fmu
-        tail = " | ".join(self.log[-5:]) if self.log else "(no FMU log messages)"
-        self.args = (f"co-simulation '{name}': FMU '{fmu}' failed at "
-                     f"t = {time_reached:.6g} s (of {stop_time:g} s): {cause}; "
-                     f"FMU log: {tail}",)
-
-
-# ------------------------------------------------------------ configuration
-
-@dataclass(frozen=True)
-class FMUSpec:
-    """One FMU of a co-simulation.
-
-    Attributes
-    ----------
-    name : str
-        Name used in connections and signals (no dots).
-    path : Path
-        The ``.fmu`` file.
-    parameters : dict
-        Name -> value, applied after the parameter sets.
-    parameter_sets : tuple of str
-        Names of ``scenarios/parameter_sets.toml`` applied in order.
-    """
-
-    name: str
-    path: Path
-    parameters: Mapping = field(default_factory=dict)
-    parameter_sets: tuple = ()
-
-
-@dataclass
-class CosimConfig:
-    """A validated co-simulation configuration (see the module docstring).
-
-    Attributes
-    ----------
-    name : str
-    fmus : dict of str to FMUSpec
-        In declaration order.
-    connections : list of (str, str)
-        ``("fmu.output", "fmu.input")`` pairs.
-    step : float
-        Communication step [s].
-    stop_time, start_time : float
-        [s].
-    signals : dict of str to str
-        Result column -> ``"fmu.variable"``.
-    method : str
-        One of :data:`METHODS`.
-    order : list of str
-        Stepping order (Gauss-Seidel); every FMU once.
-    init_iterations : int
-    relative_tolerance : float or None
-    output_interval : float or None
-        [s]; ``None`` records every step.
-    max_iterations : int
-        ``"iterative"``: new guesses of a step's coupled values (Newton updates) before
-        the run fails; the passes that build a Jacobian are not counted.
-    iteration_tolerance : float
-        ``"iterative"``: relative agreement of the coupled values that accepts a step.
-    description : str
-    path : Path or None
-        The configuration file, if read from one.
-    """
-
-    name: str
-    fmus: dict
-    connections: list
-    step: float
-    stop_time: float
-    start_time: float = 0.0
-    signals: dict = field(default_factory=dict)
-    method: str = "gauss-seidel"
-    order: list = field(default_factory=list)
-    init_iterations: int = 3
-    relative_tolerance: float | None = None
-    output_interval: float | None = None
-    description: str = ""
-    path: Path | None = None
-    max_iterations: int = 50
-    iteration_tolerance: float = 1e-10
-
-
-_TOP_KEYS = {"name", "description", "start_time", "stop_time", "step", "method", "order",
-             "init_iterations", "relative_tolerance", "output_interval", "fmus",
-             "connections", "signals", "max_iterations", "iteration_tolerance"}
-_FMU_KEYS = {"fmu", "parameters", "parameter_sets"}
-
-
-def _num(v):
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-
-
-def _close_text(name, candidates):
-    m = difflib.get_close_matches(name, list(candidates), n=3, cutoff=0.6)
-    return f" (close matches: {', '.join(repr(x) for x in m)})" if m else " (no close match)"
-
-
-def _check_keys(data, allowed, where, problems):
-    for k in data:
-        if k not in allowed:
-            problems.append(f"{where}unknown key '{k}'{_close_text(k, sorted(allowed))}")
-
-
-def config_from_data(data, *, name="cosim", base_dir=None, fmu_dir=None, path=None):
-    """Validate a parsed configuration (a dict as read from TOML).
-
-    Parameters
-    ----------
-    data : mapping
-    name : str
-        Result name when ``data`` has no ``name`` key.
-    base_dir : path-like, optional
-        Folder against which ``.fmu`` paths are resolved (the file's folder).
-    fmu_dir : path-like, optional
-        Folder of FMUs named by stem; default ``fmus/``.
-    path : path-like, optional
-        Recorded as the configuration's source.
-
-    Returns
-    -------
-    CosimConfig
-
-    Raises
-    ------
-    CosimConfigError
-        With every schema problem found.
-    """
-    problems = []
-    if not isinstance(data, Mapping):
-        raise CosimConfigError("the configuration must be a table", source=str(path or name))
-    _check_keys(data, _TOP_KEYS, "", problems)
-    base = Path(base_dir) if base_dir else Path.cwd()
-    fdir = Path(fmu_dir or _sc.DEFAULT_FMU_DIR)
-
-    # the scenario files' number check, so both formats report problems alike
-    for key, required, positive in (("stop_time", True, True), ("step", True, True),
-                                    ("start_time", False, False),
-                                    ("relative_tolerance", False, True),
-                                    ("output_interval", False, True),
-                                    ("iteration_tolerance", False, True)):
-        _sc._check_number(data, key, problems, required=required, positive=positive,
-                          nonnegative=not positive)
-    method = data.get("method", "gauss-seidel")
-    if method not in METHODS:
-        problems.append(f"key 'method' = {method!r}: expected one of {', '.join(METHODS)}")
-    init_it = data.get("init_iterations", 3)
-    if not isinstance(init_it, int) or isinstance(init_it, bool) or init_it < 1:
-        problems.append(f"key 'init_iterations' = {init_it!r}: expected an integer >= 1")
-    max_it = data.get("max_iterations", 50)
-    if not isinstance(max_it, int) or isinstance(max_it, bool) or max_it < 1:
-        problems.append(f"key 'max_iterations' = {max_it!r}: expected an integer >= 1")
-
-    fmus = {}
-    raw_fmus = data.get("fmus")
-    if not isinstance(raw_fmus, Mapping) or not raw_fmus:
-        problems.append("missing or empty table 'fmus' ([fmus.NAME] with fmu = ...)")
-        raw_fmus = {}
-    for fname, spec in raw_fmus.items():
-        where = f"fmus.{fname}: "
-        if "." in fname or not fname:
-            problems.append(f"{where}an FMU name must be non-empty and have no '.'")
-            continue
-        if not isinstance(spec, Mapping):
-            problems.append(f"{where}expected a table")
-            continue
-        _check_keys(spec, _FMU_KEYS, where, problems)
-        ref = spec.get("fmu")
-        if not isinstance(ref, str) or not ref:
-            problems.append(f"{where}missing key 'fmu' (file stem in fmus/ or a .fmu path)")
-            continue
-        p = Path(ref)
-        fpath = (p if p.is_absolute() else base / p) if ref.endswith(".fmu") \
-            else fdir / f"{ref}.fmu"
-        params = spec.get("parameters", {})
-        if not isinstance(params, Mapping):
-            problems.append(f"{where}'parameters' must be a table of name = value")
-            params = {}
-        sets = spec.get("parameter_sets", [])
-        if not isinstance(sets, list) or not all(isinstance(s, str) for s in sets):
-            problems.append(f"{where}'parameter_sets' must be a list of set names")
-            sets = []
-        fmus[fname] = FMUSpec(fname, fpath, dict(params), tuple(sets))
-
-    connections = []
-    raw_conn = data.get("connections", [])
-    if not isinstance(raw_conn, list):
-        problems.append("'connections' must be a list of [\"fmu.output\", \"fmu.input\"]")
-        raw_conn = []
-    for c in raw_conn:
-        if (not isinstance(c, (list, tuple)) or len(c) != 2
-                or not all(isinstance(x, str) for x in c)):
-            problems.append(f"connection {c!r}: expected a pair [\"fmu.output\", \"fmu.input\"]")
-            continue
-        connections.append((c[0], c[1]))
-
-    raw_sig = data.get("signals", [])
-    if isinstance(raw_sig, list) and all(isinstance(s, str) for s in raw_sig):
-        signals = {s: s for s in raw_sig}
-    elif isinstance(raw_sig, Mapping) and all(isinstance(s, str) for s in raw_sig.values()):
-        signals = dict(raw_sig)
-    else:
-        problems.append("'signals' must be a list of \"fmu.variable\" or a table "
-                        "column = \"fmu.variable\"")
-        signals = {}
-
-    order = data.get("order", list(fmus))
-    if not isinstance(order, list) or sorted(order) != sorted(fmus):
-        problems.append(f"'order' = {order!r} must name every FMU ({', '.join(fmus)}) once")
-        order = list(fmus)
-
-    if problems:
-        raise CosimConfigError(problems, source=str(path or name))
-    cfg = CosimConfig(name=data.get("name", name), fmus=fmus, connections=connections,
-                      step=float(data["step"]), stop_time=float(data["stop_time"]),
-                      start_time=float(data.get("start_time", 0.0)), signals=signals,
-                      method=method, order=list(order), init_iterations=init_it,
-                      relative_tolerance=(float(data["relative_tolerance"])
-                                          if "relative_tolerance" in data else None),
-                      output_interval=(float(data["output_interval"])
-                                       if "output_interval" in data else None),
-                      description=data.get("description", ""),
-                      path=Path(path) if path else None, max_iterations=max_it,
-                      iteration_tolerance=float(data.get("iteration_tolerance", 1e-10)))
-    _check_times(cfg)
-    return cfg
-
-
-def _check_times(cfg):
-    problems = []
-    if cfg.stop_time <= cfg.start_time:
-        problems.append(f"stop_time {cfg.stop_time:g} s must be after start_time "
-                        f"{cfg.start_time:g} s")
-    if cfg.output_interval is not None:
-        m = cfg.output_interval / cfg.step
-        if abs(m - round(m)) > 1e-9 * max(1.0, m) or round(m) < 1:
-            problems.append(f"output_interval {cfg.output_interval:g} s must be a multiple "
-                            f"of the step {cfg.step:g} s")
-    if problems:
-        raise CosimConfigError(problems, source=cfg.name)
-
-
-def load_config(path_or_name, *, cosim_dir=None, fmu_dir=None):
-    """Read and validate a co-simulation configuration file.
-
-    Parameters
-    ----------
-    path_or_name : path-like or str
-        A ``.toml`` path, or a file stem in ``cosim_dir``.
-    cosim_dir : path-like, optional
-        Default ``cosim/`` of the repository.
-    fmu_dir : path-like, optional
-        Folder of the FMUs named by stem; default ``fmus/``.
-
-    Returns
-    -------
-    CosimConfig
-
-    Raises
-    ------
-    FileNotFoundError
-        No such file.
-    CosimConfigError
-        The file is not valid TOML or does not match the schema.
-    """
-    p = Path(path_or_name)
-    if not p.is_file():
-        cand = Path(cosim_dir or DEFAULT_COSIM_DIR) / f"{path_or_name}.toml"
-        if not cand.is_file():
-            known = sorted(x.stem for x in Path(cosim_dir or DEFAULT_COSIM_DIR).glob("*.toml"))
-            raise FileNotFoundError(f"co-simulation config '{path_or_name}' not found "
-                                    f"(known: {', '.join(known) or 'none'})")
-        p = cand
-    try:
-        data = tomllib.loads(p.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise CosimConfigError(f"not valid TOML: {exc}", source=str(p)) from None
-    return config_from_data(data, name=p.stem, base_dir=p.parent, fmu_dir=fmu_dir, path=p)
-
-
-# ------------------------------------------------------------------ checks
-
-def _split(ref):
-    fmu, sep, var = ref.partition(".")
-    return (fmu, var) if sep and var else (fmu, None)
-
-
-def _resolve_ref(ref, infos, problems, what):
-    """(fmu, variable) of ``"fmu.var"``, or None after recording a problem."""
-    fmu, var = _split(ref)
-    if var is None:
-        problems.append(f"{what} '{ref}': expected 'fmu.variable'")
-        return None
-    if fmu not in infos:
-        problems.append(f"{what} '{ref}': unknown FMU '{fmu}'{_close_text(fmu, infos)}")
-        return None
-    if var not in infos[fmu].variables:
-        problems.append(f"{what} '{ref}': FMU '{fmu}' has no variable '{var}'"
-                        f"{_close_text(var, infos[fmu].variables)}")
-        return None
-    return fmu, infos[fmu].variables[var]
-
-
-def _check_connections(cfg, infos):
-    problems, resolved, fed = [], [], {}
-    for src, dst in cfg.connections:
-        a = _resolve_ref(src, infos, problems, "connection source")
-        b = _resolve_ref(dst, infos, problems, "connection destination")
-        if a is None or b is None:
-            continue
-        ca, cb = a[1].causality, b[1].causality
-        pair = f"connection ('{src}', '{dst}')"
-        if ca == "input" and cb == "input":
-            problems.append(f"{pair} connects two inputs; the source must be an output")
-            continue
-        if ca == "output" and cb == "output":
-            problems.append(f"{pair} connects two outputs; the destination must be an input")
-            continue
-        if ca != "output":
-            problems.append(f"{pair}: source '{src}' is not an output (causality {ca})")
-            continue
-        if cb != "input":
-            problems.append(f"{pair}: destination '{dst}' is not an input (causality {cb})")
-            continue
-        if a[0] == b[0]:
-            problems.append(f"{pair} connects an FMU to itself; close the loop inside "
-                            f"the model")
-            continue
-        if a[1].type != "Real" or b[1].type != "Real":
-            problems.append(f"{pair}: only Real variables can be connected "
-                            f"({a[1].type} -> {b[1].type})")
-            continue
-        if dst in fed:
-            problems.append(f"input '{dst}' is fed twice (from '{fed[dst]}' and '{src}')")
-            continue
-        ua, ub = _unit(a[1]), _unit(b[1])
-        if ua and ub and ua != ub:
-            problems.append(f"{pair}: units differ ({ua} -> {ub})")
-            continue
-        fed[dst] = src
-        resolved.append((a[0], a[1], b[0], b[1]))
-    return problems, resolved, fed
 
 
 # ------------------------------------------------------------------ slaves
-
-class _LogRouter:
-    """fmi2 logger shared by every FMU of a run; files messages by instance name."""
-
-    def __init__(self):
-        self.collectors = {}
-        self._cfunc = None
-
-    def __call__(self, env, instance_name, status, category, message):
-        name = instance_name.decode(errors="replace") if isinstance(instance_name, bytes) \
-            else str(instance_name)
-        targets = [self.collectors[name]] if name in self.collectors \
-            else list(self.collectors.values())
-        for c in targets:
-            c(env, instance_name, status, category, message)
-
-    def c_function(self, ctype):
-        if self._cfunc is None:
-            self._cfunc = ctype(self)
-        return self._cfunc
-
 
 class _Slave:
     """One instantiated FMU and the value references the master uses."""
@@ -513,9 +112,9 @@ class _Slave:
     def __init__(self, name, info: FMUInfo):
         self.name = name
         self.info = info
-        self.log = _LogCollector()
-        self.fmu = None
-        self.unzipdir = None
+        self.log = LogCollector()  # replaced by the instance's own once open
+        self.instance = None   # pyharness.fmu.FMUInstance
+        self.fmu = None        # its fmpy FMU2Slave
         self.out_vrs = []      # outputs that feed connections
         self.in_vrs = []       # inputs fed by connections
         self.in_src = []       # (slave, index in its out_vrs) per input
@@ -523,52 +122,15 @@ class _Slave:
         self.out_values = []   # last values read of out_vrs
 
     def open(self, tolerance, start_time, stop_time, router):
-        import fmpy
-        from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE,
-                               fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
-                               fmi2CallbackLoggerTYPE)
-        from fmpy import calloc, free
-        from ctypes import byref
-        md = self.info.model_description
-        self.unzipdir = fmpy.extract(str(self.info.path))
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=self.unzipdir,
-                             modelIdentifier=md.coSimulation.modelIdentifier,
-                             instanceName=self.name)
-        # the callback structure must outlive the instance: keep it on self.
-        # fmpy's variadic-formatting proxy keeps ONE Python logger for the whole process
-        # (the last one registered), so every slave gets the same router, which hands
-        # each message to the collector of the instance name it carries.
-        router.collectors[self.name] = self.log
-        cb = fmi2CallbackFunctions()
-        cb.logger = router.c_function(fmi2CallbackLoggerTYPE)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:
-            from fmpy.logging import addLoggerProxy
-            addLoggerProxy(byref(cb))
-        except Exception:  # the proxy only formats variadic messages; raw ones still arrive
-            pass
-        self._callbacks = cb
-        self.fmu.instantiate(callbacks=cb, loggingOn=False)
+        self.instance = FMUInstance(self.info, "CoSimulation", instance_name=self.name,
+                                    router=router)
+        self.log = self.instance.log
+        self.fmu = self.instance.fmu
         self.fmu.setupExperiment(tolerance=tolerance, startTime=start_time,
                                  stopTime=stop_time)
 
     def set_values(self, values):
-        by_type = {}
-        for name, value in values.items():
-            var = self.info.variables[name]
-            by_type.setdefault(var.type, ([], []))
-            by_type[var.type][0].append(var.valueReference)
-            by_type[var.type][1].append(_coerce(var, value))
-        for t, (vrs, vals) in by_type.items():
-            if t == "Real":
-                self.fmu.setReal(vrs, vals)
-            elif t in ("Integer", "Enumeration"):
-                self.fmu.setInteger(vrs, vals)
-            elif t == "Boolean":
-                self.fmu.setBoolean(vrs, vals)
-            else:
-                self.fmu.setString(vrs, vals)
+        self.instance.set_values(values)
 
     def read_outputs(self):
         if self.out_vrs:
@@ -588,37 +150,11 @@ class _Slave:
         return max(abs(a - b) / (1.0 + abs(b)) for a, b in zip(vals, prev))
 
     def close(self):
-        if self.fmu is not None:
-            try:
-                self.fmu.terminate()
-            except Exception:  # terminate after a failed step may be refused; free anyway
-                pass
-            try:
-                self.fmu.freeInstance()
-            except Exception:
-                pass
+        if self.instance is not None:
+            self.instance.terminate_quietly()
+            self.instance.close()
+            self.instance = None
             self.fmu = None
-        if self.unzipdir:
-            shutil.rmtree(self.unzipdir, ignore_errors=True)
-            self.unzipdir = None
-
-
-def _parameter_values(cfg, sets):
-    out, origin = {}, {}
-    problems = []
-    for name, spec in cfg.fmus.items():
-        vals, org = {}, {}
-        for sname in spec.parameter_sets:
-            if sname not in sets:
-                problems.append(f"fmus.{name}: unknown parameter set '{sname}'"
-                                f"{_close_text(sname, sets)}")
-                continue
-            for k, v in sets[sname].values.items():
-                vals[k], org[k] = v, f"set {sname}"
-        for k, v in spec.parameters.items():
-            vals[k], org[k] = v, "config"
-        out[name], origin[name] = vals, org
-    return out, origin, problems
 
 
 # ------------------------------------------------------------------ master
@@ -677,7 +213,7 @@ def plan_run(cfg, *, step=None, method=None, stop_time=None, scenario_dir=None,
 
     Raises
     ------
-    CosimConfigError, NotCoSimulationError, FMUNotFoundError
+    CosimConfigError, NotCoSimulationError, MissingFileError
         As :func:`run_cosim`, before any FMU is instantiated.
     """
     h = float(step if step is not None else cfg.step)
@@ -685,7 +221,8 @@ def plan_run(cfg, *, step=None, method=None, stop_time=None, scenario_dir=None,
     meth = method or cfg.method
     problems = []
     if not (_num(h) and h > 0):
-        problems.append(f"step {h!r} must be a positive number")
+        problems.append(f"step {h!r} s must be a positive number"
+                        + (" (--step)" if step is not None else ""))
     if meth not in METHODS:
         problems.append(f"method {meth!r}: expected one of {', '.join(METHODS)}")
     if t_stop <= cfg.start_time:
@@ -699,7 +236,7 @@ def plan_run(cfg, *, step=None, method=None, stop_time=None, scenario_dir=None,
         else:
             record_every = int(round(m))
     if problems:
-        raise CosimConfigError(problems, source=cfg.name)
+        raise CosimConfigError(problems, source=str(cfg.path) if cfg.path else cfg.name)
 
     # --- read every FMU and check everything before instantiating any
     infos = {}
@@ -753,12 +290,19 @@ def plan_run(cfg, *, step=None, method=None, stop_time=None, scenario_dir=None,
     n_steps = int(math.floor((t_stop - cfg.start_time) / h + 1e-9))
     # a last, shorter step reaches stop_time when it is not a multiple of the step
     last_short = (t_stop - (cfg.start_time + n_steps * h)) > 1e-9 * max(1.0, t_stop)
-    return RunPlan(h, t_stop, meth, record_every, n_steps,
-                   n_steps + (1 if last_short else 0), infos, resolved, values, origin,
-                   sig_targets)
+    n_total = n_steps + (1 if last_short else 0)
+    n_rec = n_total // record_every + 1 + (1 if n_total % record_every else 0)
+    if n_rec * (len(sig_targets) + 1) > MAX_RESULT_VALUES:
+        raise CosimConfigError([f"the run would record {n_rec:.3g} samples of "
+                                f"{len(sig_targets) + 1} columns, more than the "
+                                f"{MAX_RESULT_VALUES:.3g} values allowed: raise the step or "
+                                f"output_interval"],
+                               source=str(cfg.path) if cfg.path else cfg.name)
+    return RunPlan(h, t_stop, meth, record_every, n_steps, n_total, infos, resolved, values,
+                   origin, sig_targets)
 
 
-def run_metadata(cfg, plan, master, *, n_samples, wall, logs):
+def run_metadata(cfg, plan, master, *, n_samples, wall, logs, name=None):
     """The ``metadata`` of a co-simulation result (every engine writes the same keys).
 
     Parameters
@@ -772,23 +316,27 @@ def run_metadata(cfg, plan, master, *, n_samples, wall, logs):
         Wall time of the run [s].
     logs : dict of str to list
         FMU name -> last log messages.
+    name : str, optional
+        The result's name (default the configuration's).
     """
     all_params = {}
-    for name, info in plan.infos.items():
+    for fname, info in plan.infos.items():
         for v in info.variables.values():
             if v.causality == "parameter":
-                all_params[f"{name}.{v.name}"] = plan.values[name].get(v.name, _default(v))
+                all_params[f"{fname}.{v.name}"] = plan.values[fname].get(v.name,
+                                                                         default_value(v))
     return {
         "scenario": cfg.name,
+        "name": name or cfg.name,
         "kind": "co-simulation",
         "description": cfg.description,
         "config_file": str(cfg.path) if cfg.path else None,
-        "fmus": {name: {"file": info.path.name, "sha256": info.sha256,
-                        "exporter": info.generation_tool,
-                        "model_name": info.model_description.modelName,
-                        "guid": info.model_description.guid,
-                        "fmi_version": info.model_description.fmiVersion}
-                 for name, info in plan.infos.items()},
+        "fmus": {fname: {"file": info.path.name, "sha256": info.sha256,
+                         "exporter": info.generation_tool,
+                         "model_name": info.model_description.modelName,
+                         "guid": info.model_description.guid,
+                         "fmi_version": info.model_description.fmiVersion}
+                 for fname, info in plan.infos.items()},
         "master": {"step": plan.step, "start_time": cfg.start_time,
                    "stop_time": plan.stop_time, "n_steps": plan.n_total,
                    "record_every": plan.record_every,
@@ -798,18 +346,18 @@ def run_metadata(cfg, plan, master, *, n_samples, wall, logs):
         "parameter_origin": {f"{n}.{k}": o for n, org in plan.origin.items()
                              for k, o in org.items()},
         "signals": {col: ref for col, ref in cfg.signals.items()},
-        "units": {col: _unit(var) for col, _, var in plan.signals},
+        "units": {col: variable_unit(var) for col, _, var in plan.signals},
         "n_samples": int(n_samples),
-        "versions": _versions(),
+        "versions": versions(),
         "wall_time_s": wall,
-        "timestamp_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+        "timestamp_utc": timestamp(),
         "fmu_log": logs,
         "metrics": None,
     }
 
 
 def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, write=False,
-              fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None):
+              fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None, name=None):
     """Run a co-simulation with a fixed communication step.
 
     Parameters
@@ -818,20 +366,23 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
         A configuration, or a file (path or stem in ``cosim/``).
     step : float, optional
         Communication step [s]; overrides the configuration's.
-    method : {"gauss-seidel", "jacobi"}, optional
+    method : {"gauss-seidel", "jacobi", "iterative"}, optional
         Overrides the configuration's.
     stop_time : float, optional
         [s]; overrides the configuration's.
     out_dir : path-like, optional
         Where ``NAME.csv`` and ``NAME.json`` go when ``write``; default ``results/``.
     write : bool
-        Write the result through :func:`pyharness.runner.write_results`.
+        Write the result through :func:`pyharness.results.write_results`.
     fmu_dir, cosim_dir : path-like, optional
         Folders of the FMUs and of the configuration files.
     scenario_dir : path-like, optional
         Folder holding ``parameter_sets.toml``; default ``scenarios/``.
     overrides : mapping, optional
         ``"fmu.parameter"`` -> value, applied after the configuration's values.
+    name : str, optional
+        Name of the result (file stem of its CSV and JSON); default the
+        configuration's name.
 
     Returns
     -------
@@ -846,20 +397,23 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
         Bad configuration, unknown or misdirected connection, unknown
         signal or parameter, out-of-range value (before any FMU steps).
     NotCoSimulationError
-        An FMU without a Co-Simulation interface.
+        An FMU without a Co-Simulation interface (or, for ``"iterative"``, without
+        state save and restore).
     CosimStepError
-        An FMU call failed during initialization or a step (FMU, time, log).
-    FMUNotFoundError
+        An FMU call failed during initialization or a step, or the iterative method's
+        coupled values did not agree (FMU, time, log).
+    MissingFileError
         An FMU file is missing.
     """
     if not isinstance(config, CosimConfig):
         config = load_config(config, cosim_dir=cosim_dir, fmu_dir=fmu_dir)
     cfg = config
+    result_name = name or cfg.name
     plan = plan_run(cfg, step=step, method=method, stop_time=stop_time,
                     scenario_dir=scenario_dir, overrides=overrides)
     h, t_stop, meth, record_every = plan.step, plan.stop_time, plan.method, plan.record_every
     infos, resolved, values = plan.infos, plan.resolved, plan.values
-    sig_targets = plan.signals
+    n_steps, n_total = plan.n_steps, plan.n_total
 
     # --- wiring
     slaves = {n: _Slave(n, infos[n]) for n in cfg.fmus}
@@ -874,13 +428,12 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
         d.in_vrs.append(dvar.valueReference)
         d.in_src.append((s, src_index[key]))
     rec = []  # (column, slave, index into its rec_vrs)
-    for col, fname, var in sig_targets:
+    for col, fname, var in plan.signals:
         sl = slaves[fname]
         rec.append((col, sl, len(sl.rec_vrs)))
         sl.rec_vrs.append(var.valueReference)
     order = [slaves[n] for n in cfg.order]
 
-    n_steps, n_total = plan.n_steps, plan.n_total
     n_rec = n_total // record_every + 1 + (1 if n_total % record_every else 0)
     t_rec = np.empty(n_rec)
     data = np.empty((n_rec, len(rec)))
@@ -899,9 +452,9 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
 
     def fail(exc):
         sl = current[0]
-        name = sl.name if sl else "?"
+        fname = sl.name if sl else "?"
         log = sl.log.messages if sl else []
-        return CosimStepError(cfg.name, name, current[1], t_stop,
+        return CosimStepError(cfg.name, fname, current[1], t_stop,
                               f"{type(exc).__name__}: {exc}", log)
 
     def sweep():
@@ -920,6 +473,58 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
     iterations = []
     saved = {}
     newton = {"A": None, "jacobians": 0}
+
+    def set_coupled(u):
+        for sl in order:
+            if sl.in_vrs:
+                current[0] = sl
+                sl.fmu.setReal(sl.in_vrs, [float(u[n]) for n in in_index[sl.name]])
+
+    def read_coupled():
+        for sl in order:
+            current[0] = sl
+            sl.read_outputs()
+        return np.array([src.out_values[i] for _d, _j, src, i in links])
+
+    def agree(u, r):
+        return bool(np.all(np.abs(r) <= cfg.iteration_tolerance * (1.0 + np.abs(u))))
+
+    def hold(u):
+        for sl in order:   # the inputs now hold what the sources give
+            sl._last_in = [float(u[n]) for n in in_index[sl.name]]
+
+    def solve_at_start():
+        """The coupled values at the start time: an algebraic loop across FMUs solved by
+        Newton's method on the outputs read after setting the inputs (no step is taken);
+        the number of evaluations."""
+        def g_of(u):
+            set_coupled(u)
+            return read_coupled()
+        u = np.array([src.out_values[i] for _d, _j, src, i in links])
+        g = g_of(u)
+        evals = 1
+        for k in range(cfg.max_iterations + 1):
+            r = g - u
+            if agree(u, r):
+                break
+            if k == cfg.max_iterations:
+                worst = float(np.max(np.abs(r) / (1.0 + np.abs(u))))
+                raise CosimIterationError(f"the coupled values at the start time did not agree "
+                                    f"after {k} Newton steps (largest relative difference "
+                                    f"{worst:.3g} > iteration_tolerance "
+                                    f"{cfg.iteration_tolerance:g})")
+            cols = []
+            for j in range(len(u)):
+                du = 1e-6 * (1.0 + abs(u[j]))
+                up = u.copy()
+                up[j] += du
+                cols.append((g_of(up) - g) / du)
+            evals += len(u)
+            u = u - np.linalg.solve(np.column_stack(cols) - np.eye(len(u)), r)
+            g = g_of(u)
+            evals += 1
+        hold(u)
+        return evals
 
     def step_iteratively(t, hk):
         """One communication step repeated until the held inputs u equal their sources'
@@ -942,35 +547,25 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
                 sl.fmu.fmi2SetFMUstate(sl.fmu.component, saved[sl.name])
 
         def g_of(u):
-            for sl in order:
-                if sl.in_vrs:
-                    current[0] = sl
-                    sl.fmu.setReal(sl.in_vrs, [float(u[n]) for n in in_index[sl.name]])
+            set_coupled(u)
             for sl in order:
                 current[0] = sl
                 sl.fmu.doStep(t, hk)
-            for sl in order:
-                current[0] = sl
-                sl.read_outputs()
-            return np.array([src.out_values[i] for _d, _j, src, i in links])
-
-        def converged(u, r):
-            return bool(np.all(np.abs(r) <= cfg.iteration_tolerance * (1.0 + np.abs(u))))
+            return read_coupled()
 
         u = np.array([src.out_values[i] for _d, _j, src, i in links])
         g = g_of(u)
         r = g - u
         passes, updates = 1, 0
-        while not converged(u, r):
+        while not agree(u, r):
             if updates >= cfg.max_iterations:
                 worst = float(np.max(np.abs(r) / (1.0 + np.abs(u))))
-                raise _NotConverged(
+                raise CosimIterationError(
                     f"the coupled values did not agree after {updates} new guesses "
-                    f"({passes} passes of the step) "
-                    f"(largest relative difference {worst:.3g} > iteration_tolerance "
-                    f"{cfg.iteration_tolerance:g}); the FMUs' results may not be smooth "
-                    f"in their inputs at this level (their solvers' internal steps): raise "
-                    f"iteration_tolerance or max_iterations")
+                    f"({passes} passes of the step) (largest relative difference "
+                    f"{worst:.3g} > iteration_tolerance {cfg.iteration_tolerance:g}); the "
+                    f"FMUs' results may not be smooth in their inputs at this level (their "
+                    f"solvers' internal steps): raise iteration_tolerance or max_iterations")
             if newton["A"] is None:
                 cols = []
                 for j in range(len(u)):
@@ -994,51 +589,10 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
             if np.max(np.abs(r_new)) > 0.1 * np.max(np.abs(r)):
                 newton["A"] = None             # slow: a fresh Jacobian next time
             u, r = u_new, r_new
-        for sl in order:   # the inputs hold what the sources give
-            sl._last_in = [float(u[n]) for n in in_index[sl.name]]
+        hold(u)
         return passes
 
-    def solve_at_start():
-        """The coupled values at the start time, where an algebraic loop across FMUs is
-        solved by Newton's method on the outputs read after setting the inputs (no step
-        is taken); the number of evaluations."""
-        def g_of(u):
-            for sl in order:
-                if sl.in_vrs:
-                    current[0] = sl
-                    sl.fmu.setReal(sl.in_vrs, [float(u[n]) for n in in_index[sl.name]])
-            for sl in order:
-                current[0] = sl
-                sl.read_outputs()
-            return np.array([src.out_values[i] for _d, _j, src, i in links])
-        u = np.array([src.out_values[i] for _d, _j, src, i in links])
-        g = g_of(u)
-        evals = 1
-        for k in range(cfg.max_iterations + 1):
-            r = g - u
-            if np.all(np.abs(r) <= cfg.iteration_tolerance * (1.0 + np.abs(u))):
-                break
-            if k == cfg.max_iterations:
-                worst = float(np.max(np.abs(r) / (1.0 + np.abs(u))))
-                raise _NotConverged(f"the coupled values at the start time did not agree "
-                                    f"after {k} Newton steps (largest relative difference "
-                                    f"{worst:.3g} > iteration_tolerance "
-                                    f"{cfg.iteration_tolerance:g})")
-            cols = []
-            for j in range(len(u)):
-                du = 1e-6 * (1.0 + abs(u[j]))
-                up = u.copy()
-                up[j] += du
-                cols.append((g_of(up) - g) / du)
-            evals += len(u)
-            u = u - np.linalg.solve(np.column_stack(cols) - np.eye(len(u)), r)
-            g = g_of(u)
-            evals += 1
-        for sl in order:
-            sl._last_in = [float(u[n]) for n in in_index[sl.name]]
-        return evals
-
-    router = _LogRouter()
+    router = LogRouter()
     t0 = _time.perf_counter()
     init_sweeps = 0
     try:
@@ -1102,9 +656,7 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
                     sl.write_inputs()
                 current[0] = None
                 record(t)
-    except CosimConfigError:
-        raise
-    except Exception as exc:  # fmpy raises plain Exception subclasses (FMICallException)
+    except (fmi_call_exception(), CosimIterationError) as exc:
         err = fail(exc)
         for sl in slaves.values():
             sl.close()
@@ -1114,7 +666,7 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
             if sl.name in saved and sl.fmu is not None:
                 try:
                     sl.fmu.fmi2FreeFMUstate(sl.fmu.component, ctypes.byref(saved[sl.name]))
-                except Exception:  # freeing after a failed step may be refused; close anyway
+                except fmi_call_exception():  # refused after a failed step; close anyway
                     pass
         saved.clear()
     wall = _time.perf_counter() - t0
@@ -1134,9 +686,9 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
                       passes_mean=float(np.mean(iterations)) if iterations else 0.0,
                       passes_max=int(max(iterations)) if iterations else 0,
                       jacobians=newton["jacobians"])
-    meta = run_metadata(cfg, plan, master,
-                        n_samples=len(t_arr), wall=wall, logs=logs)
-    result = Result(cfg.name, t_arr, signals, meta)
+    meta = run_metadata(cfg, plan, master, n_samples=len(t_arr), wall=wall, logs=logs,
+                        name=result_name)
+    result = Result(result_name, t_arr, signals, meta)
     if write:
         write_results(result, out_dir or _sc.REPO_ROOT / "results")
     return result
@@ -1188,94 +740,3 @@ def cosimulate(fmus, connections, *, step, stop_time, signals=(), parameters=Non
         raise CosimConfigError(f"parameters for unknown FMU(s) {', '.join(sorted(unknown))}",
                                source=name)
     return run_cosim(config_from_data(data, name=name), **kwargs)
-
-
-# ------------------------------------------------------------------ CLI
-
-def _parse_overrides(items):
-    from .cli import _parse_sets
-    return _parse_sets(items)
-
-
-@command("cosim", "couple Co-Simulation FMUs with a fixed communication step "
-                  "(config in cosim/*.toml); write DIR/NAME.csv and DIR/NAME.json")
-class CosimCommand:
-    """``python -m pyharness cosim CONFIG [--step H] [--method M] [--out DIR]``."""
-
-    @staticmethod
-    def setup(p):
-        """Define the arguments.
-
-        Parameters
-        ----------
-        p : argparse.ArgumentParser
-        """
-        p.add_argument("config", help="configuration file (.toml path or stem in cosim/)")
-        p.add_argument("--step", type=float, default=None,
-                       help="communication step in s (default: the config's)")
-        p.add_argument("--method", choices=METHODS, default=None,
-                       help="coupling order (default: the config's)")
-        p.add_argument("--stop-time", type=float, default=None, help="end time in s")
-        p.add_argument("--set", dest="sets", action="append", metavar="FMU.PARAM=VALUE",
-                       help="override one parameter of one FMU (repeatable)")
-        p.add_argument("--out", default="results", help="result folder (default results/)")
-        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
-        p.add_argument("--cosim-dir", default=None,
-                       help="folder of the configuration files (default cosim/)")
-        p.add_argument("--engine", choices=("builtin", "ecos"), default="builtin",
-                       help="builtin: the project's master (Gauss-Seidel or Jacobi, "
-                            "initialization sweeps); ecos: the ecos engine (Jacobi)")
-        p.add_argument("--processes", action="store_true",
-                       help="with --engine ecos: every FMU in a process of its own")
-        p.add_argument("--export-ssp", metavar="FILE.ssp", default=None,
-                       help="write the system as an SSP 1.0 archive instead of running it")
-
-    @staticmethod
-    def run(args):
-        """Run the co-simulation and print where the result went.
-
-        Parameters
-        ----------
-        args : argparse.Namespace
-
-        Returns
-        -------
-        int
-            Exit code 0.
-        """
-        if args.export_ssp is not None:
-            from .ssp import write_ssp
-            if args.sets or args.step or args.method or args.stop_time:
-                raise CosimConfigError("--export-ssp writes the configuration as it is; "
-                                       "--set, --step, --method and --stop-time do not "
-                                       "apply", source=str(args.config))
-            path = write_ssp(args.config, args.export_ssp, fmu_dir=args.fmu_dir,
-                             cosim_dir=args.cosim_dir)
-            with zipfile.ZipFile(path) as z:
-                n = len(z.namelist())
-            print(f"{args.config}: SSP 1.0 archive -> {path} ({n} files)")
-            return 0
-        if args.engine == "ecos":
-            if args.method not in (None, "jacobi"):
-                raise CosimConfigError("ecos couples the FMUs in Jacobi order only; "
-                                       "use --engine builtin for gauss-seidel",
-                                       source=str(args.config))
-            from .ecos_engine import run_ecos
-            r = run_ecos(args.config, step=args.step, stop_time=args.stop_time,
-                         processes=args.processes, out_dir=args.out, write=True,
-                         fmu_dir=args.fmu_dir, cosim_dir=args.cosim_dir,
-                         overrides=_parse_overrides(args.sets))
-        else:
-            if args.processes:
-                raise CosimConfigError("--processes needs --engine ecos",
-                                       source=str(args.config))
-            r = run_cosim(args.config, step=args.step, method=args.method,
-                          stop_time=args.stop_time, out_dir=args.out, write=True,
-                          fmu_dir=args.fmu_dir, cosim_dir=args.cosim_dir,
-                          overrides=_parse_overrides(args.sets))
-        m = r.metadata["master"]
-        print(f"{r.scenario}: {m['n_steps']} steps of {m['step']:g} s ({m['engine']}, "
-              f"{m['method']}{', one process per FMU' if m.get('processes') else ''}) to "
-              f"t = {r.time[-1]:g} s in {r.metadata['wall_time_s']:.2f} s -> "
-              f"{r.csv_path}, {r.json_path}")
-        return 0

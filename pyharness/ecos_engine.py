@@ -33,16 +33,13 @@ from pathlib import Path
 
 import numpy as np
 
-from .cosim import CosimConfig, CosimStepError, load_config, plan_run, run_metadata
-from .runner import Result, write_results
-from .scenarios import ScenarioError
 from . import scenarios as _sc
+from .cosim import plan_run, run_metadata
+from .cosim_config import CosimConfig, load_config
+from .errors import CosimConfigError, CosimStepError, EcosUnavailableError
+from .results import Result, write_results
 
-__all__ = ["EcosUnavailableError", "run_ecos", "load_ecospy"]
-
-
-class EcosUnavailableError(ScenarioError):
-    """ecospy (or its TBB runtime, or its proxy executable) cannot be loaded."""
+__all__ = ["EcosUnavailableError", "run_ecos", "simulate_on_ecos", "load_ecospy"]
 
 
 _ECOSPY = None
@@ -94,7 +91,8 @@ def _last_error(ecospy):
 
 
 def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None,
-             write=False, fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None):
+             write=False, fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None,
+             name=None):
     """Run a co-simulation on ecos.
 
     Parameters
@@ -105,7 +103,7 @@ def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None
         Override the configuration's communication step and end time [s].
     processes : bool
         Run every FMU in a process of its own (ecos's proxyfmu).
-    out_dir, write, fmu_dir, cosim_dir, scenario_dir, overrides
+    out_dir, write, fmu_dir, cosim_dir, scenario_dir, overrides, name
         As in :func:`pyharness.cosim.run_cosim`.
 
     Returns
@@ -129,7 +127,6 @@ def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None
     plan = plan_run(cfg, step=step, method="jacobi", stop_time=stop_time,
                     scenario_dir=scenario_dir, overrides=overrides)
     if plan.n_total != plan.n_steps:
-        from .cosim import CosimConfigError
         raise CosimConfigError(f"stop_time {plan.stop_time:g} s is not a multiple of the "
                                f"step {plan.step:g} s; ecos steps with one fixed step only",
                                source=cfg.name)
@@ -143,18 +140,18 @@ def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None
     sim = None
     t0 = _time.perf_counter()
     try:
-        for name, spec in cfg.fmus.items():
+        for fname, spec in cfg.fmus.items():
             uri = str(Path(spec.path).resolve())
             if processes:
                 uri = f"proxyfmu://localhost?file={uri}"
-            ss.add_model(name, uri)
+            ss.add_model(fname, uri)
         for sname, svar, dname, dvar in plan.resolved:
             ss.make_real_connection(f"{sname}::{svar.name}", f"{dname}::{dvar.name}")
         params = {}
-        for name, vals in plan.values.items():
+        for fname, vals in plan.values.items():
             for k, v in vals.items():
-                var = plan.infos[name].variables[k]
-                params[f"{name}::{k}"] = (bool(v) if var.type == "Boolean" else
+                var = plan.infos[fname].variables[k]
+                params[f"{fname}::{k}"] = (bool(v) if var.type == "Boolean" else
                                           int(v) if var.type in ("Integer", "Enumeration")
                                           else float(v))
         if params:
@@ -198,8 +195,83 @@ def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None
                                     "processes": bool(processes),
                                     "ecos_version": repr(ecospy.EcosLib.version()),
                                     "engine_time_s": float(t)},
-                        n_samples=k_rec, wall=wall, logs={})
-    result = Result(cfg.name, t_rec[:k_rec].copy(), signals, meta)
+                        n_samples=k_rec, wall=wall, logs={}, name=name)
+    result = Result(name or cfg.name, t_rec[:k_rec].copy(), signals, meta)
     if write:
         write_results(result, out_dir or _sc.REPO_ROOT / "results")
     return result
+
+
+def simulate_on_ecos(fmu, *, stop_time, step, names, parameters=None, start_time=0.0,
+                     processes=False):
+    """One FMU alone on ecos (no connections), sampled after every communication step.
+
+    Parameters
+    ----------
+    fmu : path-like
+        A Co-Simulation FMU.
+    stop_time, step : float
+        [s]; ``stop_time - start_time`` must be a whole number of steps.
+    names : sequence of str
+        Variables to record (Real, Integer or Boolean).
+    parameters : mapping, optional
+        Name -> value, set by ecos before initialization.
+    start_time : float
+    processes : bool
+        Run the FMU in a process of its own.
+
+    Returns
+    -------
+    t : numpy.ndarray
+        The communication points as ecos reports them (ecos accumulates ``t += step``).
+    values : numpy.ndarray
+        ``[len(t), len(names)]``.
+
+    Raises
+    ------
+    ValueError
+        The time span is not a whole number of steps.
+    CosimStepError
+        ecos failed.
+    """
+    n = (stop_time - start_time) / step
+    if abs(n - round(n)) > 1e-9 * max(1.0, n):
+        raise ValueError(f"{stop_time - start_time:g} s is not a whole number of steps of "
+                         f"{step:g} s")
+    n = int(round(n))
+    ecospy = load_ecospy()
+    import fmpy
+    md = fmpy.read_model_description(str(fmu))
+    types = {v.name: v.type for v in md.modelVariables}
+    uri = str(Path(fmu).resolve())
+    if processes:
+        uri = f"proxyfmu://localhost?file={uri}"
+    ss = ecospy.EcosSimulationStructure()
+    sim = None
+    t = start_time
+    try:
+        ss.add_model("m", uri)
+        if parameters:
+            ss.add_parameter_set("p", {f"m::{k}": v for k, v in parameters.items()})
+        sim = ecospy.EcosSimulation(structure=ss, step_size=step)
+        sim.init(start_time=start_time, parameter_set="p" if parameters else None)
+        get = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool,
+               "Enumeration": sim.get_integer}
+        read = [(f"m::{k}", get.get(types.get(k), sim.get_real)) for k in names]
+        ts = np.empty(n + 1)
+        ys = np.empty((n + 1, len(names)))
+        ts[0] = sim.get_time()
+        ys[0] = [g(i) for i, g in read]
+        for k in range(1, n + 1):
+            t = sim.step(1)
+            ts[k] = t
+            ys[k] = [g(i) for i, g in read]
+        sim.terminate()
+    except Exception as exc:  # ecospy raises plain Exception with the engine's last error
+        raise CosimStepError(Path(fmu).stem, "ecos", t, stop_time,
+                             f"{exc} {_last_error(ecospy)}".strip(), []) from exc
+    finally:
+        if sim is not None:
+            sim.free()
+        ss.free()
+    return ts, ys

@@ -28,7 +28,6 @@ end-effector trace.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import matplotlib
@@ -37,7 +36,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
 import numpy as np  # noqa: E402
 
-from .cli import command  # noqa: E402
+from .errors import PlotError  # noqa: E402
 
 __all__ = [
     "PlotError",
@@ -49,6 +48,8 @@ __all__ = [
     "plot_scenario",
     "animate_arm",
     "plot_all",
+    "signal_figure",
+    "plot_signals",
     "desired_path",
     "DEFAULT_GIF_SCENARIO",
 ]
@@ -57,10 +58,6 @@ DEFAULT_GIF_SCENARIO = "arm_ctc_ffc_unstructured"
 """Scenario animated by ``python -m pyharness plot`` unless told otherwise."""
 
 _C1, _C2 = "tab:blue", "tab:orange"
-
-
-class PlotError(ValueError):
-    """A result cannot be plotted (missing file or signals)."""
 
 
 def load_result(name, results_dir="results"):
@@ -83,15 +80,13 @@ def load_result(name, results_dir="results"):
     PlotError
         If the CSV does not exist.
     """
-    from .regression import read_csv
+    from .results import read_result
     d = Path(results_dir)
     csv = d / f"{name}.csv"
     if not csv.is_file():
-        raise PlotError(f"no result {csv} (run `python -m pyharness run {name}`)")
-    t, sig = read_csv(csv)
-    js = d / f"{name}.json"
-    meta = json.loads(js.read_text()) if js.is_file() else {}
-    return t, sig, meta
+        raise PlotError(f"no result {csv} (run `pyharness run {name}`)")
+    r = read_result(name, d)
+    return r.time, r.signals, r.metadata
 
 
 def _param(meta, *names, default=None):
@@ -160,6 +155,53 @@ def _finish(fig, axes, t):
     return fig
 
 
+SPIKE_WINDOW = 0.02
+"""Fraction of a run's span at its start inside which a spike is an initial transient."""
+
+SPIKE_FACTOR = 3.0
+"""An initial transient is kept off scale when it reaches farther than this many times
+the half-range of the rest of the curve from the rest's centre."""
+
+
+def _clip_initial_transient(ax, t, unit=""):
+    """Scale ``ax`` to the curves after the initial transient, when that transient would
+    flatten them (a t = 0 torque of -172 N.m against a +-5 N.m run), and say so.
+
+    Returns
+    -------
+    bool
+        True when the axis was rescaled.
+    """
+    t = np.asarray(t, dtype=float)
+    if len(t) < 10:
+        return False
+    t_cut = t[0] + SPIKE_WINDOW * (t[-1] - t[0])
+    early, late = [], []
+    for ln in ax.get_lines():
+        x, y = np.asarray(ln.get_xdata(), float), np.asarray(ln.get_ydata(), float)
+        if len(x) != len(y) or len(x) < 2:
+            continue  # axhline and the like
+        ok = np.isfinite(y)
+        early.append(y[ok & (x <= t_cut)])
+        late.append(y[ok & (x > t_cut)])
+    if not early or not any(len(e) for e in early) or not any(len(v) for v in late):
+        return False
+    e, v = np.concatenate(early), np.concatenate(late)
+    lo, hi = float(v.min()), float(v.max())
+    mid, half = 0.5 * (lo + hi), max(0.5 * (hi - lo), 1e-12 * max(1.0, abs(lo), abs(hi)))
+    reach = float(np.max(np.abs(e - mid)))
+    if reach <= SPIKE_FACTOR * half:
+        return False
+    pad = 0.08 * (hi - lo) if hi > lo else 0.5
+    ax.set_ylim(lo - pad, hi + pad)
+    worst = float(e[np.argmax(np.abs(e - mid))])
+    u = f" {unit}" if unit else ""
+    ax.annotate(f"off scale before t = {t_cut:.3g} s: initial transient to {worst:.4g}{u}",
+                xy=(0.01, 0.02 if worst < mid else 0.93), xycoords="axes fraction",
+                fontsize=7, color="dimgray")
+    return True
+
+
 def _title(meta, name):
     d = meta.get("description") or ""
     return f"{name}: {d}" if len(d) < 70 else f"{name}\n{d[:110]}{'...' if len(d) > 110 else ''}"
@@ -205,13 +247,18 @@ def arm_figures(name, t, sig, meta):
         axes[-1].set_xlabel("time [s]")
         figs["errors"] = _finish(fig, axes, t)
     else:
-        fig, ax = plt.subplots(figsize=(9, 4.5))
-        ax.plot(t, np.degrees(sig["q1"]), color=_C1, label="q1 (shoulder)")
-        ax.plot(t, np.degrees(sig["q2"]), color=_C2, label="q2 (elbow)")
-        ax.set_ylabel("joint angle [deg]")
-        ax.set_xlabel("time [s]")
-        ax.set_title(title + "\njoint angles (open loop)", fontsize=10)
-        figs["angles"] = _finish(fig, ax, t)
+        # one panel per joint, as the thesis's figures 2.13 (shoulder) and 2.14 (elbow):
+        # the elbow turns through hundreds of degrees while the shoulder swings within
+        # 90, so a shared axis would flatten the shoulder's swing
+        fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        for ax, k, c, joint, fig_no in ((axes[0], 1, _C1, "shoulder", "2.13"),
+                                        (axes[1], 2, _C2, "elbow", "2.14")):
+            ax.plot(t, np.degrees(sig[f"q{k}"]), color=c,
+                    label=f"q{k} ({joint}; thesis figure {fig_no})")
+            ax.set_ylabel(f"{joint} angle q{k} [deg]")
+        axes[0].set_title(title + "\njoint angles (open loop)", fontsize=10)
+        axes[-1].set_xlabel("time [s]")
+        figs["angles"] = _finish(fig, axes, t)
 
     has_ff = "u_ff1" in sig
     ctrl = [n for n in ("u_pd1", "u_pd2") if n in sig and refs]
@@ -229,6 +276,8 @@ def arm_figures(name, t, sig, meta):
             ax.set_ylabel(f"motor {k} voltage [V]")
         axes[0].set_title(title + "\ncontroller outputs", fontsize=10)
         axes[-1].set_xlabel("time [s]")
+        for ax in axes:
+            _clip_initial_transient(ax, t, "V")
         figs["control"] = _finish(fig, axes, t)
 
     ctc = "tau_ctc1" in sig
@@ -243,6 +292,9 @@ def arm_figures(name, t, sig, meta):
         axes[1].plot(t, 1e3 * sig["tau_ctc2"], color=_C2, lw=1.2, label="tau_ctc2 (motor 2)")
         axes[1].set_ylabel("computed torque\non the rotor [mN m]")
     axes[-1].set_xlabel("time [s]")
+    _clip_initial_transient(axes[0], t, "N m")
+    if ctc:
+        _clip_initial_transient(axes[1], t, "mN m")
     figs["torques"] = _finish(fig, axes, t)
 
     if "tau_d1" in sig:
@@ -471,6 +523,102 @@ def plot_scenario(name, results_dir="results", out_dir=None, dpi=100):
     return paths
 
 
+def signal_figure(signals, runs, *, tmin=None, tmax=None, logy=False):
+    """One panel per signal, one line per run, on a shared time axis.
+
+    Parameters
+    ----------
+    signals : sequence of str
+        Recorded variables (columns of the runs' CSVs).
+    runs : mapping of str to (t, signals, meta)
+        Run name -> what :func:`load_result` returns.
+    tmin, tmax : float, optional
+        Time window [s]; default the runs' whole span.
+    logy : bool
+        Plot ``|value|`` on a logarithmic axis (errors decaying over decades).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    PlotError
+        A run without one of the signals, or an empty time window.
+    """
+    from .errors import close_matches
+    for run, (t, sig, meta) in runs.items():
+        for s in signals:
+            if s not in sig:
+                close = close_matches(s, sig)
+                raise PlotError(f"run '{run}' has no signal '{s}'"
+                                + (f" (close matches: {close})" if close else "")
+                                + "; record it with `pyharness run SCENARIO --signals ...`")
+    t0 = min(float(r[0][0]) for r in runs.values()) if tmin is None else float(tmin)
+    t1 = max(float(r[0][-1]) for r in runs.values()) if tmax is None else float(tmax)
+    if not t1 > t0:
+        raise PlotError(f"empty time window: tmin {t0:g} s is not before tmax {t1:g} s")
+    fig, axes = plt.subplots(len(signals), 1, figsize=(9, 2.6 * len(signals) + 0.8),
+                             sharex=True, squeeze=False)
+    for ax, s in zip(axes[:, 0], signals):
+        unit = ""
+        for run, (t, sig, meta) in runs.items():
+            keep = (t >= t0) & (t <= t1)
+            if not keep.any():
+                raise PlotError(f"run '{run}' has no samples between {t0:g} and {t1:g} s")
+            y = np.abs(sig[s][keep]) if logy else sig[s][keep]
+            ax.plot(t[keep], y, lw=1.2, label=run)
+            unit = unit or (meta.get("units") or {}).get(s, "")
+        if logy:
+            ax.set_yscale("log")
+        label = f"|{s}|" if logy else s
+        ax.set_ylabel(f"{label} [{unit}]" if unit else label)
+        ax.grid(alpha=0.3, which="both" if logy else "major")
+        if len(runs) > 1:
+            ax.legend(loc="best", fontsize=8)
+    axes[-1, 0].set_xlabel("time [s]")
+    axes[-1, 0].set_xlim(t0, t1)
+    names = list(runs)
+    title = names[0] if len(names) == 1 else f"{len(names)} runs: {', '.join(names)}"
+    fig.suptitle(title if len(title) <= 90 else title[:87] + "...", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def plot_signals(signals, runs, results_dir="results", out_path=None, *, tmin=None,
+                 tmax=None, logy=False, dpi=100):
+    """Plot recorded signals of one or several runs into one PNG.
+
+    Parameters
+    ----------
+    signals : sequence of str
+    runs : sequence of str
+        Result names in ``results_dir``.
+    results_dir : path-like
+    out_path : path-like, optional
+        Default ``<results_dir>/plots/<first run>[_and_N]_<signals>.png``.
+    tmin, tmax, logy, dpi
+        See :func:`signal_figure`.
+
+    Returns
+    -------
+    Path
+    """
+    if not signals or not runs:
+        raise PlotError("give at least one signal and one run")
+    data = {r: load_result(r, results_dir) for r in runs}
+    fig = signal_figure(list(signals), data, tmin=tmin, tmax=tmax, logy=logy)
+    if out_path is None:
+        stem = runs[0] + (f"_and_{len(runs) - 1}" if len(runs) > 1 else "")
+        tag = "_".join(s.replace("/", "_") for s in signals)
+        out_path = Path(results_dir) / "plots" / f"{stem}_{tag[:60]}.png"
+    out_path = Path(out_path)
+    out_path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out_path, dpi=dpi)
+    plt.close(fig)
+    return out_path
+
+
 def animate_arm(name, results_dir="results", out_path=None, *, duration=5.0, fps=12,
                 dpi=70):
     """GIF of the arm moving: both links, the end-effector trace, the desired path.
@@ -571,27 +719,3 @@ def plot_all(names=None, results_dir="results", out_dir=None, gif=DEFAULT_GIF_SC
     if gif and gif in names and (rdir / f"{gif}.csv").is_file():
         paths.append(animate_arm(gif, rdir, out / f"{gif}_arm.gif"))
     return paths
-
-
-@command("plot", "draw the thesis figures (PNGs) and an arm animation (GIF) from results")
-class PlotCommand:
-    """``python -m pyharness plot [SCENARIO ...] [--results DIR] [--out DIR] [--gif NAME]``."""
-
-    @staticmethod
-    def setup(p):
-        p.add_argument("scenarios", nargs="*",
-                       help="scenario names (default: every result in --results)")
-        p.add_argument("--results", default="results", help="result folder (default results/)")
-        p.add_argument("--out", default=None, help="plot folder (default RESULTS/plots)")
-        p.add_argument("--gif", default=DEFAULT_GIF_SCENARIO,
-                       help=f"scenario to animate (default {DEFAULT_GIF_SCENARIO}; "
-                            f"'none' for no animation)")
-
-    @staticmethod
-    def run(args):
-        gif = None if str(args.gif).lower() == "none" else args.gif
-        paths = plot_all(args.scenarios or None, args.results, args.out, gif=gif)
-        for p in paths:
-            print(p)
-        print(f"{len(paths)} files written")
-        return 0

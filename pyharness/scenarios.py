@@ -47,6 +47,8 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Iterable, Mapping
 
+from .errors import MissingFileError, ScenarioError, SchemaError, close_matches
+
 __all__ = [
     "ScenarioError",
     "SchemaError",
@@ -70,32 +72,6 @@ DEFAULT_SCENARIO_DIR = REPO_ROOT / "scenarios"
 DEFAULT_FMU_DIR = REPO_ROOT / "fmus"
 PARAMETER_SETS_FILE = "parameter_sets.toml"
 _FMU_LIST = REPO_ROOT / "modelica" / "fmus.toml"
-
-
-class ScenarioError(ValueError):
-    """A scenario cannot be used as written.
-
-    Parameters
-    ----------
-    problems : list of str
-        Every problem found; the message joins them on one line.
-    source : str, optional
-        File (or scenario name) the problems belong to.
-    """
-
-    def __init__(self, problems, source=None):
-        self.problems = list(problems) if not isinstance(problems, str) else [problems]
-        self.source = source
-        head = f"{source}: " if source else ""
-        if len(self.problems) == 1:
-            msg = head + self.problems[0]
-        else:
-            msg = head + f"{len(self.problems)} problems: " + "; ".join(self.problems)
-        super().__init__(msg)
-
-
-class SchemaError(ScenarioError):
-    """A scenario or parameter-set file does not match its schema."""
 
 
 @dataclass(frozen=True)
@@ -249,6 +225,13 @@ def validate_scenario_data(data, *, known_fmus=None, known_sets=None, stem=None)
             problems.append("key 'start_time': must be smaller than stop_time")
     _check_number(data, "relative_tolerance", problems, positive=True)
     _check_number(data, "output_interval", problems, positive=True)
+    if _is_number(data.get("output_interval")) and _is_number(data.get("stop_time")) \
+            and _is_number(data.get("start_time", 0.0)) and data["output_interval"] > 0:
+        span = data["stop_time"] - data.get("start_time", 0.0)
+        if span > 0 and data["output_interval"] > span:
+            problems.append(f"key 'output_interval': {data['output_interval']:g} s is longer "
+                            f"than the run ({span:g} s from start_time to stop_time); the "
+                            f"result would hold only its first and last sample")
     if "interface" in data and data["interface"] not in ("cs", "me"):
         problems.append(f"key 'interface': expected 'cs' or 'me', got {data['interface']!r}")
 
@@ -423,13 +406,8 @@ def _expand_set(name, spec):
 # ------------------------------------------------------------------ loading
 
 def _read_toml(path: Path):
-    try:
-        with open(path, "rb") as f:
-            return tomllib.load(f)
-    except tomllib.TOMLDecodeError as exc:
-        raise SchemaError([f"not valid TOML: {exc}"], source=str(path)) from None
-    except FileNotFoundError:
-        raise FileNotFoundError(f"{path}: no such file") from None
+    from .tomlfile import read_toml
+    return read_toml(path, SchemaError)
 
 
 def load_parameter_sets(scenario_dir=None):
@@ -530,7 +508,7 @@ def load_scenario(path_or_name, scenario_dir=None, *, known_fmus=None,
         if not p.is_file():
             names = [q.stem for q in sdir.glob("*.toml") if q.name != PARAMETER_SETS_FILE]
             close = _close(str(path_or_name), names)
-            raise FileNotFoundError(
+            raise MissingFileError(
                 f"no scenario '{path_or_name}' in {sdir}"
                 + (f" (did you mean {close}?)" if close else
                    f" (known: {', '.join(sorted(names)) or 'none'})"))
@@ -647,7 +625,5 @@ def resolve_parameters(scenario, parameter_sets, *, extra_sets=(), overrides=Non
     return values, origin
 
 
-def _close(name: str, candidates: Iterable[str], n: int = 3) -> str:
-    import difflib
-    matches = difflib.get_close_matches(name, list(candidates), n=n, cutoff=0.6)
-    return ", ".join(f"'{m}'" for m in matches)
+def _close(name: str, candidates: Iterable[str]) -> str:
+    return close_matches(name, candidates)

@@ -38,10 +38,11 @@ import zipfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from .cosim import CosimConfig, CosimConfigError, _parameter_values, load_config
-from .runner import read_fmu
 from . import scenarios as _sc
-from .units import UnitError, base_unit
+from .cosim_config import CosimConfig, _parameter_values, load_config
+from .errors import CosimConfigError, SSPExportError, UnitError
+from .fmu import read_fmu
+from .units import base_unit
 
 __all__ = ["SSPExportError", "write_ssp", "ANNOTATION_TYPE"]
 
@@ -53,10 +54,6 @@ _NS = ('xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
        'xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"')
 _TYPES = ("Real", "Integer", "Boolean", "String")
 _TOOL = "pyharness"
-
-
-class SSPExportError(CosimConfigError):
-    """The configuration cannot be written as a valid SSP archive."""
 
 
 def _num(v):

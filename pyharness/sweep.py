@@ -65,31 +65,34 @@ sample``, then the parameters, then the metrics. ``status`` is ``ok`` or
 solver failure with the time reached, ...). Rows are appended and flushed as
 runs finish; rerunning the same sweep skips every ``run_id`` already in the
 table with the same scenario and parameter values, so an interrupted sweep
-resumes where it stopped. Rows that do not belong to the current design
-(changed ranges, seed or size) are dropped with a :class:`SweepWarning`.
+resumes where it stopped. A table holding rows of another design (changed
+ranges, seed, size, scenario or metrics) is refused and left untouched;
+``--restart`` (``restart=True``) copies it to ``NAME.csv.bak`` and starts a
+new one.
 """
 
 from __future__ import annotations
 
 import csv
-import io
-import itertools
 import math
 import os
-import re
+import shutil
 import sys
-import tempfile
 import threading
 import time as _time
-import tomllib
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Mapping
-
-import numpy as np
 
 from . import scenarios as _sc
+from .errors import SweepError, SweepWarning
+from .sweep_design import (BACKENDS, BASE_COLUMNS, DEFAULT_SWEEP_DIR,  # noqa: F401
+                           DEFAULT_TIMEOUT, SIGNAL_STATS, TRACKING_KEYS, ParameterRange,
+                           SweepSpec, _default_metrics, _is_number, _metric_problems,
+                           load_sweep, parse_range, parse_space, unit_design)
+from .sweep_table import SweepResult, _fmt, _write_rows_atomic, read_table  # noqa: F401
+from .sweep_worker import (_init_process_worker, _one_line, peak_memory_kb,  # noqa: F401
+                           worker_clear_cache, worker_run, worker_stats)
 
 __all__ = [
     "SweepError",
@@ -116,821 +119,6 @@ __all__ = [
     "peak_memory_kb",
 ]
 
-BACKENDS = ("processes", "dask", "serial")
-"""Accepted values of ``backend``."""
-
-BASE_COLUMNS = ("run_id", "status", "error", "wall_time", "scenario", "sample")
-"""First columns of every sweep table."""
-
-TRACKING_KEYS = ("ss_hold", "ss_move", "rms", "peak_after_disturbance", "recovery_time")
-"""Per-motor keys of :class:`pyharness.metrics.MotorMetrics` collected by sweeps."""
-
-SIGNAL_STATS = ("peak_abs", "max", "min", "mean", "rms", "final")
-"""Statistics of a recorded signal usable as ``{stat}_{signal}`` metrics."""
-
-DEFAULT_SWEEP_DIR = _sc.REPO_ROOT / "sweeps"
-_MOTORS = ("qm1", "qm2")
-DEFAULT_TIMEOUT = 300.0
-"""Default wall time allowed for one run [s] (a 10 s arm scenario takes < 1 s)."""
-_ERROR_CHARS = 600  # a solver failure carries the FMU log tail; keep the table readable
-
-
-class SweepError(ValueError):
-    """A sweep cannot be run as specified (bad file, range, name or metric)."""
-
-
-class SweepWarning(UserWarning):
-    """Something in a sweep was adjusted (e.g. stale rows dropped on resume)."""
-
-
-# ================================================================ the space
-
-@dataclass(frozen=True)
-class ParameterRange:
-    """The range of one swept parameter.
-
-    Attributes
-    ----------
-    name : str
-    percent : float or None
-        Relative half-width in percent (``±percent`` around the nominal).
-    low, high : float or None
-        Absolute bounds.
-    values : tuple of float or None
-        Explicit levels.
-    """
-
-    name: str
-    percent: float | None = None
-    low: float | None = None
-    high: float | None = None
-    values: tuple | None = None
-
-    def bounds(self, nominal):
-        """Absolute ``(low, high)`` for a nominal value.
-
-        Parameters
-        ----------
-        nominal : float or None
-
-        Returns
-        -------
-        (float, float)
-        """
-        if self.values is not None:
-            return min(self.values), max(self.values)
-        if self.percent is not None:
-            if nominal is None or nominal == 0:
-                raise SweepError(f"parameter '{self.name}': a ±{self.percent:g}% range needs "
-                                 f"a non-zero nominal value (got {nominal!r}); give "
-                                 f"[low, high] instead")
-            a, b = nominal * (1 - self.percent / 100), nominal * (1 + self.percent / 100)
-            return min(a, b), max(a, b)
-        return self.low, self.high
-
-    def value_at(self, u, nominal):
-        """The parameter value at unit coordinate ``u`` in [0, 1].
-
-        Explicit levels are picked by the bin ``u`` falls into.
-        """
-        if self.values is not None:
-            k = min(int(u * len(self.values)), len(self.values) - 1)
-            return float(self.values[k])
-        lo, hi = self.bounds(nominal)
-        return float(lo + u * (hi - lo))
-
-
-_PCT_RE = re.compile(r"^\s*(?:±|\+-|\+/-)\s*([0-9]*\.?[0-9]+(?:[eE][-+]?\d+)?)\s*%\s*$")
-
-
-def _is_number(x):
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
-
-
-def parse_range(name, spec):
-    """Parse one range of a sweep space.
-
-    Parameters
-    ----------
-    name : str
-    spec : str, sequence or mapping
-        ``"±30%"``, ``"+-30%"``, ``{"percent": 30}``, ``[low, high]``,
-        ``{"low": a, "high": b}`` or ``{"values": [...]}``.
-
-    Returns
-    -------
-    ParameterRange
-
-    Raises
-    ------
-    SweepError
-    """
-    if isinstance(spec, ParameterRange):
-        return spec
-    where = f"parameter '{name}'"
-    if isinstance(spec, str):
-        m = _PCT_RE.match(spec)
-        if not m:
-            raise SweepError(f"{where}: cannot read range {spec!r} (expected e.g. '±30%', "
-                             f"[low, high] or {{values = [...]}})")
-        return _percent(name, float(m.group(1)))
-    if isinstance(spec, Mapping):
-        keys = set(spec)
-        if keys == {"percent"}:
-            if not _is_number(spec["percent"]):
-                raise SweepError(f"{where}: 'percent' must be a number")
-            return _percent(name, float(spec["percent"]))
-        if keys == {"low", "high"}:
-            return _absolute(name, spec["low"], spec["high"])
-        if keys == {"values"}:
-            vals = spec["values"]
-            if (isinstance(vals, (str, bytes)) or not hasattr(vals, "__len__") or not vals
-                    or not all(_is_number(v) for v in vals)):
-                raise SweepError(f"{where}: 'values' must be a non-empty array of numbers")
-            return ParameterRange(name, values=tuple(float(v) for v in vals))
-        raise SweepError(f"{where}: a range table has exactly one of 'percent', "
-                         f"'low'+'high' or 'values' (got keys {sorted(keys)})")
-    if isinstance(spec, (list, tuple)) and len(spec) == 2:
-        return _absolute(name, spec[0], spec[1])
-    raise SweepError(f"{where}: cannot read range {spec!r} (expected e.g. '±30%', "
-                     f"[low, high] or {{values = [...]}})")
-
-
-def _percent(name, pct):
-    if not 0 <= pct < 100:
-        raise SweepError(f"parameter '{name}': percent must be in [0, 100), got {pct:g}")
-    return ParameterRange(name, percent=pct)
-
-
-def _absolute(name, lo, hi):
-    if not (_is_number(lo) and _is_number(hi)):
-        raise SweepError(f"parameter '{name}': [low, high] must be two finite numbers, "
-                         f"got {[lo, hi]!r}")
-    if lo > hi:
-        raise SweepError(f"parameter '{name}': low {lo!r} > high {hi!r}")
-    return ParameterRange(name, low=float(lo), high=float(hi))
-
-
-def parse_space(space):
-    """Parse a whole sweep space.
-
-    Parameters
-    ----------
-    space : mapping of str to range spec
-
-    Returns
-    -------
-    list of ParameterRange
-        In the order of ``space``.
-    """
-    if not isinstance(space, Mapping) or not space:
-        raise SweepError("the sweep space must be a non-empty table of parameter ranges")
-    return [parse_range(k, v) for k, v in space.items()]
-
-
-def unit_design(ranges, n, method="lhs", seed=0):
-    """Sample points in the unit cube of the ranges.
-
-    Parameters
-    ----------
-    ranges : sequence of ParameterRange
-    n : int
-        LHS: number of samples; grid: levels per parameter without ``values``.
-    method : {"lhs", "grid"}
-    seed : int
-
-    Returns
-    -------
-    numpy.ndarray
-        Shape ``(samples, len(ranges))``, entries in [0, 1].
-    """
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise SweepError(f"number of samples must be an integer >= 1, got {n!r}")
-    d = len(ranges)
-    if method == "lhs":
-        from scipy.stats import qmc
-        try:
-            sampler = qmc.LatinHypercube(d, rng=seed)
-        except TypeError:  # scipy < 1.15 calls it seed
-            sampler = qmc.LatinHypercube(d, seed=seed)
-        return sampler.random(int(n))
-    if method == "grid":
-        axes = []
-        for r in ranges:
-            k = len(r.values) if r.values is not None else int(n)
-            # bin centres for explicit levels, so that value_at() picks each level once
-            axes.append((np.arange(k) + 0.5) / k if r.values is not None
-                        else (np.linspace(0.0, 1.0, k) if k > 1 else np.array([0.5])))
-        return np.array(list(itertools.product(*axes)), dtype=float).reshape(-1, d)
-    raise SweepError(f"method must be 'lhs' or 'grid', got {method!r}")
-
-
-# ============================================================ sweep files
-
-@dataclass(frozen=True)
-class SweepSpec:
-    """A parsed sweep file (see the module docstring).
-
-    Attributes
-    ----------
-    name : str
-    scenarios : tuple of str
-    ranges : tuple of ParameterRange
-    method : str
-    samples : int
-    seed : int
-    parameter_sets : tuple of str
-    fixed : dict
-    metrics : tuple of str or None
-    out : str or None
-    description : str
-    path : Path or None
-    timeout : float
-    """
-
-    name: str
-    scenarios: tuple
-    ranges: tuple
-    method: str = "lhs"
-    samples: int = 3
-    seed: int = 0
-    parameter_sets: tuple = ()
-    fixed: Mapping = field(default_factory=dict)
-    metrics: tuple | None = None
-    out: str | None = None
-    description: str = ""
-    path: Path | None = None
-    timeout: float = 300.0
-
-
-_SWEEP_KEYS = {"description", "scenario", "method", "samples", "seed", "parameter_sets",
-               "fixed", "metrics", "out", "parameters", "timeout"}
-
-
-def load_sweep(path):
-    """Read and check a sweep file.
-
-    Parameters
-    ----------
-    path : path-like
-        A ``.toml`` file, or a name looked up in ``sweeps/``.
-
-    Returns
-    -------
-    SweepSpec
-
-    Raises
-    ------
-    SweepError
-        Listing every problem of the file.
-    FileNotFoundError
-    """
-    p = Path(path)
-    if p.suffix != ".toml" and not p.is_file():
-        p = DEFAULT_SWEEP_DIR / f"{path}.toml"
-    if not p.is_file():
-        raise FileNotFoundError(f"{p}: no such sweep file")
-    try:
-        data = tomllib.loads(p.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise SweepError(f"{p}: not valid TOML: {exc}") from None
-    problems = []
-    for k in sorted(set(data) - _SWEEP_KEYS):
-        problems.append(f"unknown key '{k}'")
-    scen = data.get("scenario")
-    if isinstance(scen, str):
-        scen = [scen]
-    if not (isinstance(scen, list) and scen and all(isinstance(s, str) for s in scen)):
-        problems.append("key 'scenario': expected a scenario name or an array of names")
-    method = data.get("method", "lhs")
-    if method not in ("lhs", "grid"):
-        problems.append(f"key 'method': expected 'lhs' or 'grid', got {method!r}")
-    samples = data.get("samples", 3 if method == "grid" else None)
-    if isinstance(samples, bool) or not isinstance(samples, int) or samples < 1:
-        problems.append(f"key 'samples': expected an integer >= 1, got {samples!r}")
-    seed = data.get("seed", 0)
-    if isinstance(seed, bool) or not isinstance(seed, int):
-        problems.append(f"key 'seed': expected an integer, got {seed!r}")
-    sets = data.get("parameter_sets", [])
-    if not (isinstance(sets, list) and all(isinstance(s, str) for s in sets)):
-        problems.append("key 'parameter_sets': expected an array of strings")
-    fixed = data.get("fixed", {})
-    if not isinstance(fixed, dict) or not all(
-            _is_number(v) or isinstance(v, bool) for v in fixed.values()):
-        problems.append("key 'fixed': expected a table of numbers or booleans")
-    metrics = data.get("metrics")
-    if metrics is not None and not (isinstance(metrics, list) and metrics
-                                    and all(isinstance(m, str) for m in metrics)):
-        problems.append("key 'metrics': expected a non-empty array of strings")
-    timeout = data.get("timeout", DEFAULT_TIMEOUT)
-    if not (_is_number(timeout) and timeout > 0):
-        problems.append(f"key 'timeout': expected a number > 0, got {timeout!r}")
-    out = data.get("out")
-    if out is not None and not isinstance(out, str):
-        problems.append("key 'out': expected a string")
-    ranges = []
-    params = data.get("parameters")
-    if not isinstance(params, dict) or not params:
-        problems.append("table 'parameters': required, one range per swept parameter")
-    else:
-        for k, v in params.items():
-            try:
-                ranges.append(parse_range(k, v))
-            except SweepError as exc:
-                problems.append(str(exc))
-    if problems:
-        raise SweepError(f"{p}: " + "; ".join(problems))
-    return SweepSpec(name=p.stem, scenarios=tuple(scen), ranges=tuple(ranges),
-                     method=method, samples=int(samples), seed=int(seed),
-                     parameter_sets=tuple(sets), fixed=dict(fixed),
-                     metrics=tuple(metrics) if metrics else None, out=out,
-                     description=str(data.get("description", "")), path=p,
-                     timeout=float(timeout))
-
-
-# ============================================================ metrics
-
-def _metric_kind(name):
-    """``("tracking", motor, key)`` or ``("signal", stat, signal)`` or None."""
-    for motor in _MOTORS:
-        for key in TRACKING_KEYS:
-            if name == f"{motor}_{key}":
-                return ("tracking", motor, key)
-    for stat in sorted(SIGNAL_STATS, key=len, reverse=True):
-        if name.startswith(stat + "_") and len(name) > len(stat) + 1:
-            return ("signal", stat, name[len(stat) + 1:])
-    return None
-
-
-def _default_metrics(scenario):
-    out = []
-    if scenario.metrics.get("trajectory") == "pick_and_place":
-        out += [f"{m}_{k}" for m in _MOTORS for k in TRACKING_KEYS
-                if m in scenario.signals and f"{m}_ref" in scenario.signals]
-    out += [f"peak_abs_{s}" for s in ("tau1", "tau2") if s in scenario.signals]
-    return out
-
-
-def _metric_problems(name, scenario):
-    kind = _metric_kind(name)
-    if kind is None:
-        return [f"metric '{name}': not a tracking metric ({', '.join(TRACKING_KEYS)} of "
-                f"{'/'.join(_MOTORS)}) nor {{stat}}_{{signal}} with stat in "
-                f"{', '.join(SIGNAL_STATS)}"]
-    if kind[0] == "tracking":
-        motor = kind[1]
-        if scenario.metrics.get("trajectory") != "pick_and_place":
-            return [f"metric '{name}': scenario '{scenario.name}' has no tracking metrics "
-                    f"(no [metrics] trajectory = \"pick_and_place\")"]
-        if motor not in scenario.signals or f"{motor}_ref" not in scenario.signals:
-            return [f"metric '{name}': scenario '{scenario.name}' does not record "
-                    f"{motor} and {motor}_ref"]
-        return []
-    if kind[2] not in scenario.signals:
-        return [f"metric '{name}': signal '{kind[2]}' is not recorded by scenario "
-                f"'{scenario.name}'"]
-    return []
-
-
-def _compute_metrics(result, names):
-    tm = (result.metadata.get("metrics") or {}).get("motors", {})
-    out = {}
-    for name in names:
-        kind = _metric_kind(name)
-        if kind[0] == "tracking":
-            v = tm.get(kind[1], {}).get(kind[2])
-        else:
-            x = result.signals[kind[2]]
-            stat = kind[1]
-            if stat == "peak_abs":
-                v = np.max(np.abs(x))
-            elif stat == "max":
-                v = np.max(x)
-            elif stat == "min":
-                v = np.min(x)
-            elif stat == "mean":
-                v = np.mean(x)
-            elif stat == "final":
-                v = x[-1]
-            else:
-                from .metrics import rms_error
-                v = rms_error(result.time, x)
-        out[name] = None if v is None else float(v)
-    return out
-
-
-# ============================================================ worker side
-
-class _Instance:
-    """One extracted and instantiated FMU of a worker."""
-
-    def __init__(self, info, fmi_type):
-        import fmpy
-        from fmpy.simulation import instantiate_fmu
-        from .runner import LogCollector
-        self.info = info
-        self.fmi_type = fmi_type
-        self.unzipdir = fmpy.extract(str(info.path))
-        self.log = LogCollector()
-        self.runs = 0
-        self.created = 0
-        self.dirty = False
-        self._instantiate = lambda: instantiate_fmu(
-            self.unzipdir, info.model_description, fmi_type=fmi_type, logger=self.log)
-        self.fmu = self._instantiate()
-        self.created = 1
-        self.serial = _next_serial()
-        _register_cleanup(self)
-
-    def ready(self):
-        """Reset after a previous run; a fresh instance if the FMU refuses."""
-        if not self.dirty:
-            return
-        try:
-            self.fmu.reset()
-        except Exception:  # fmpy raises a plain Exception on a non-OK fmi2Status
-            try:
-                self.fmu.freeInstance()
-            except Exception:
-                pass  # the old instance is unusable either way
-            self.fmu = self._instantiate()
-            self.created += 1
-            self.serial = _next_serial()
-        self.dirty = False
-
-    def close(self):
-        """Free the instance once: a second fmi2FreeInstance would free freed memory
-        (worker_clear_cache and the exit finalizer may both get here)."""
-        import shutil
-        fmu, self.fmu = self.fmu, None
-        if fmu is not None:
-            try:
-                fmu.freeInstance()
-            except Exception:
-                pass  # at exit: nothing left to report to
-        if self.unzipdir:
-            shutil.rmtree(self.unzipdir, ignore_errors=True)
-
-
-_SERIAL = itertools.count(1)
-_LOCAL = threading.local()
-_PREP_LOCK = threading.Lock()
-_PREPARED = {}   # (scenario path, scenario dir, fmu path, mtime) -> (scenario, sets, info)
-_ALL_INSTANCES = []
-_STATS_LOCK = threading.Lock()
-
-
-def _next_serial():
-    return next(_SERIAL)
-
-
-def _register_cleanup(inst):
-    # multiprocessing's finalizers run in pool and Dask worker processes too,
-    # where atexit handlers do not (they leave through os._exit)
-    from multiprocessing import util
-    with _STATS_LOCK:
-        _ALL_INSTANCES.append(inst)
-    util.Finalize(inst, inst.close, exitpriority=10)
-
-
-def _instances():
-    d = getattr(_LOCAL, "instances", None)
-    if d is None:
-        d = _LOCAL.instances = {}
-    return d
-
-
-def _prepared(task):
-    from .runner import read_fmu
-    sdir = Path(task["scenario_dir"])
-    fdir = Path(task["fmu_dir"])
-    spath = Path(task["scenario_path"])
-    st = spath.stat()
-    key0 = (str(spath), st.st_mtime_ns, str(sdir), str(fdir))
-    with _PREP_LOCK:
-        hit = _PREPARED.get(key0)
-        if hit is not None:
-            scen, sets, info, fst = hit
-            try:
-                now = info.path.stat()
-                if (now.st_mtime_ns, now.st_size) == fst:
-                    return scen, sets, info
-            except FileNotFoundError:
-                pass
-        sets = _sc.load_parameter_sets(sdir)
-        scen = _sc.load_scenario(spath, sdir, parameter_sets=sets, known_fmus=None)
-        info = read_fmu(fdir / f"{scen.fmu}.fmu")
-        now = info.path.stat()
-        _PREPARED[key0] = (scen, sets, info, (now.st_mtime_ns, now.st_size))
-        return scen, sets, info
-
-
-def _instance_for(scen, info):
-    key = (str(info.path), scen.fmi_type, info.sha256)
-    d = _instances()
-    inst = d.get(key)
-    if inst is None:
-        # a rebuilt FMU (new hash) replaces the old instance of the same path
-        for k in [k for k in d if k[0] == key[0]]:
-            d.pop(k).close()
-        inst = d[key] = _Instance(info, scen.fmi_type)
-    return inst
-
-
-def _one_line(text):
-    text = " ".join(str(text).split())
-    return text if len(text) <= _ERROR_CHARS else text[:_ERROR_CHARS - 3] + "..."
-
-
-def worker_run(task):
-    """Run one sweep run in this process (the task function of every backend).
-
-    Parameters
-    ----------
-    task : dict
-        ``run_id``, ``sample``, ``scenario``, ``scenario_path``,
-        ``scenario_dir``, ``fmu_dir``, ``extra_sets``, ``values`` (the
-        overrides of this run: fixed values and sampled parameters),
-        ``params`` (names of the swept parameters) and ``metrics``.
-
-    Returns
-    -------
-    row : dict
-        The table row (see :data:`BASE_COLUMNS`).
-    worker : dict
-        ``pid`` and ``instance`` (serial number of the FMU instance used).
-    """
-    from .runner import CheckError, SimulationError, run_scenario
-    t0 = _time.perf_counter()
-    row = {"run_id": task["run_id"], "status": "ok", "error": "", "wall_time": None,
-           "scenario": task["scenario"], "sample": task["sample"]}
-    row.update({p: task["values"][p] for p in task["params"]})
-    row.update({m: None for m in task["metrics"]})
-    serial = None
-    inst = None
-    try:
-        scen, sets, info = _prepared(task)
-        inst = _instance_for(scen, info)
-        inst.ready()
-        serial = inst.serial
-        try:
-            res = run_scenario(scen, overrides=task["values"],
-                               extra_sets=tuple(task["extra_sets"]), write=False,
-                               parameter_sets=sets, fmu_info=info, fmu_instance=inst.fmu,
-                               unzipdir=inst.unzipdir, fmu_log=inst.log)
-        finally:
-            inst.runs += 1
-        row.update(_compute_metrics(res, task["metrics"]))
-        inst.dirty = True
-    except CheckError as exc:
-        # refused before the FMU was touched: the instance stays clean
-        row["status"], row["error"] = "failed", _one_line(f"refused: {exc}")
-    except SimulationError as exc:
-        if inst is not None:
-            inst.dirty = True
-        row["status"], row["error"] = "failed", _one_line(f"simulation failed: {exc}")
-    except Exception as exc:  # any other failure of one run must not end the sweep
-        if inst is not None:
-            inst.dirty = True
-        row["status"], row["error"] = "failed", _one_line(f"{type(exc).__name__}: {exc}")
-    row["wall_time"] = _time.perf_counter() - t0
-    return row, {"pid": os.getpid(), "instance": serial}
-
-
-def peak_memory_kb():
-    """Peak and current resident set size of this process.
-
-    Returns
-    -------
-    dict
-        ``vmhwm_kb`` (peak RSS) and ``vmrss_kb`` (current RSS); from
-        ``/proc/self/status`` where present, else ``resource.getrusage``
-        (peak only).
-    """
-    out = {"vmhwm_kb": None, "vmrss_kb": None}
-    try:
-        with open("/proc/self/status") as f:
-            for line in f:
-                if line.startswith(("VmHWM:", "VmRSS:")):
-                    key, val = line.split(":", 1)
-                    out[key.lower() + "_kb"] = int(val.split()[0])
-    except OSError:
-        import resource
-        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-        out["vmhwm_kb"] = peak // 1024 if sys.platform == "darwin" else peak
-    return out
-
-
-def worker_stats():
-    """The FMU instances of this process and its memory.
-
-    Returns
-    -------
-    dict
-        ``pid``, ``vmhwm_kb``, ``vmrss_kb`` and ``instances``: a list with,
-        for each cached FMU instance, ``fmu`` (path), ``fmi_type``, ``runs``
-        and ``created`` (how many times it had to be instantiated).
-    """
-    with _STATS_LOCK:
-        live = [i for i in _ALL_INSTANCES if getattr(i, "unzipdir", None)]
-        cached = {id(i) for d in [_instances()] for i in d.values()}
-        inst = [{"fmu": str(i.info.path), "fmi_type": i.fmi_type, "runs": i.runs,
-                 "created": i.created, "cached_in_this_thread": id(i) in cached}
-                for i in live]
-    return {"pid": os.getpid(), **peak_memory_kb(), "instances": inst}
-
-
-def worker_clear_cache():
-    """Free this process's FMU instances (their extracted folders are deleted).
-
-    Returns
-    -------
-    int
-        Number of instances freed.
-    """
-    with _STATS_LOCK:
-        insts = list(_ALL_INSTANCES)
-        _ALL_INSTANCES.clear()
-    for i in insts:
-        i.close()
-        i.unzipdir = None
-    _instances().clear()
-    with _PREP_LOCK:
-        _PREPARED.clear()
-    return len(insts)
-
-
-def _init_process_worker(tasks):
-    """Initializer of the process pool: ignore Ctrl-C, open the FMUs once."""
-    import signal
-    # the parent handles Ctrl-C: it stops submitting and records what finished
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    for task in tasks:
-        try:
-            scen, _, info = _prepared(task)
-            _instance_for(scen, info)
-        except Exception:
-            pass  # the run itself reports the problem in its row
-
-
-# ============================================================ the table
-
-def _fmt(v):
-    if v is None:
-        return ""
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, float):
-        return repr(v) if math.isfinite(v) else ("nan" if v != v else repr(v))
-    return str(v)
-
-
-def _parse_cell(col, text):
-    if col in ("status", "error", "scenario"):
-        return text
-    if col in ("run_id", "sample"):
-        return int(text)
-    if text == "":
-        return None
-    if text in ("true", "false"):
-        return text == "true"
-    return float(text)
-
-
-def read_table(path):
-    """Read a sweep table.
-
-    A last line cut off by an interruption (no final newline) is ignored.
-
-    Parameters
-    ----------
-    path : path-like
-
-    Returns
-    -------
-    columns : list of str
-    rows : list of dict
-        Values typed: ``run_id``/``sample`` int, metrics and parameters float
-        (``None`` where empty), the rest str.
-    """
-    text = Path(path).read_text()
-    if text and not text.endswith("\n"):
-        text = text[:text.rfind("\n") + 1]
-    reader = csv.reader(io.StringIO(text))
-    try:
-        columns = next(reader)
-    except StopIteration:
-        return [], []
-    rows = []
-    for rec in reader:
-        if len(rec) != len(columns):
-            continue  # a damaged line is treated as not finished
-        try:
-            rows.append({c: _parse_cell(c, x) for c, x in zip(columns, rec)})
-        except ValueError:
-            continue
-    return columns, rows
-
-
-def _write_rows_atomic(path, columns, rows):
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", newline="") as f:
-            w = csv.writer(f, lineterminator="\n")
-            w.writerow(columns)
-            for r in rows:
-                w.writerow([_fmt(r.get(c)) for c in columns])
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-@dataclass
-class SweepResult:
-    """The table of a sweep and how it was produced.
-
-    Attributes
-    ----------
-    path : Path
-        The CSV table.
-    columns : list of str
-    rows : list of dict
-        Every run of the design, sorted by ``run_id`` (typed as in
-        :func:`read_table`).
-    params : list of str
-    metrics : list of str
-    skipped : int
-        Runs found finished in the table and not redone.
-    executed : int
-        Runs done by this call.
-    pending : int
-        Runs of the design still missing (``max_runs`` or an interruption).
-    workers : dict
-        pid -> ``{"runs": n, "instances": set of instance serial numbers}``
-        of the runs done by this call.
-    wall_time : float
-        Of this call [s].
-    parquet_path : Path or None
-    """
-
-    path: Path
-    columns: list
-    rows: list
-    params: list
-    metrics: list
-    skipped: int = 0
-    executed: int = 0
-    pending: int = 0
-    workers: dict = field(default_factory=dict)
-    wall_time: float = 0.0
-    parquet_path: Path | None = None
-
-    @property
-    def n_ok(self):
-        """Number of successful runs."""
-        return sum(r["status"] == "ok" for r in self.rows)
-
-    @property
-    def failed(self):
-        """The rows of failed runs."""
-        return [r for r in self.rows if r["status"] != "ok"]
-
-    def column(self, name, status="ok"):
-        """One column as a float array.
-
-        Parameters
-        ----------
-        name : str
-        status : str or None
-            Only rows with this status (``None``: all rows).
-
-        Returns
-        -------
-        numpy.ndarray
-            ``nan`` where the value is missing.
-        """
-        return np.array([np.nan if r.get(name) is None else r[name] for r in self.rows
-                         if status is None or r["status"] == status], dtype=float)
-
-    def to_pandas(self):
-        """The table as a ``pandas.DataFrame``.
-
-        Raises
-        ------
-        ImportError
-            If pandas is not installed (it is optional).
-        """
-        try:
-            import pandas as pd
-        except ImportError:
-            raise ImportError("SweepResult.to_pandas() needs pandas, which is not "
-                              "installed; use SweepResult.rows or .column()") from None
-        return pd.DataFrame(self.rows, columns=self.columns)
-
-
 # ============================================================ planning
 
 @dataclass
@@ -953,7 +141,7 @@ def _scenario_path(name, sdir):
 
 
 def _plan(scenarios, ranges, n, method, seed, extra_sets, fixed, metrics, sdir, fdir):
-    from .runner import check_run, read_fmu, _default
+    from .fmu import check_run, default_value as _default, read_fmu
     if isinstance(scenarios, str) or not isinstance(scenarios, (list, tuple)):
         scenarios = [scenarios]
     if not scenarios:
@@ -1035,12 +223,33 @@ def _same_run(row, task):
     return True
 
 
-def _resume(path, plan, retry_failed):
-    """Rows already done, and whether the table must be rewritten first."""
+def _backup_path(path):
+    """``NAME.csv.bak``, or ``NAME.csv.<UTC time>.bak`` when that exists already."""
+    bak = path.with_name(path.name + ".bak")
+    if bak.exists():
+        stamp = _time.strftime("%Y%m%dT%H%M%S", _time.gmtime())
+        bak = path.with_name(f"{path.name}.{stamp}.bak")
+    return bak
+
+
+def _resume(path, plan, retry_failed, restart=False):
+    """Rows already done, and whether the table must be rewritten first.
+
+    A table with rows of another design (changed ranges, seed, size or
+    scenario) is refused unless ``restart``; then it is copied to a backup
+    and the sweep starts a new table.
+    """
     if not path.is_file() or path.stat().st_size == 0:
         return {}, True
     raw = path.read_text()
     columns, rows = read_table(path)
+    if restart:
+        if rows:
+            bak = _backup_path(path)
+            shutil.copy2(path, bak)
+            warnings.warn(f"{path}: --restart: the {len(rows)} earlier row(s) are kept in "
+                          f"{bak}; the table starts anew", SweepWarning, stacklevel=3)
+        return {}, True
     by_id = {t["run_id"]: t for t in plan.tasks}
     done, stale = {}, 0
     for r in rows:
@@ -1051,11 +260,14 @@ def _resume(path, plan, retry_failed):
         if retry_failed and r["status"] != "ok":
             continue
         done[r["run_id"]] = r
-    if stale:
-        warnings.warn(f"{path}: {stale} row(s) do not belong to this sweep's design "
-                      f"(changed ranges, seed, size or scenario) and were dropped",
-                      SweepWarning, stacklevel=3)
-    rewrite = (stale > 0 or columns != plan.columns or len(done) != len(rows)
+    if stale or (rows and columns != plan.columns):
+        what = (f"{stale} of its {len(rows)} row(s) belong" if stale
+                else "its columns belong")
+        raise SweepError(f"{path}: {what} to another design (changed ranges, seed, size, "
+                         f"scenario or metrics); nothing was touched. Run again with "
+                         f"--restart (restart=True) to start a new table, the old one "
+                         f"kept as {_backup_path(path).name}, or give another --out")
+    rewrite = (columns != plan.columns or len(done) != len(rows)
                or not raw.endswith("\n"))
     return done, rewrite
 
@@ -1267,7 +479,7 @@ def run_sweep(scenario, space, *, n=None, method="lhs", seed=0, backend="process
               workers=2, out=None, client=None, name=None, extra_sets=(), fixed=None,
               metrics=None, fmu_dir=None, scenario_dir=None, progress=None,
               max_runs=None, retry_failed=False, parquet=False, callback=None,
-              timeout=DEFAULT_TIMEOUT):
+              timeout=DEFAULT_TIMEOUT, restart=False):
     """Run a parameter sweep and write its table.
 
     Parameters
@@ -1305,6 +517,10 @@ def run_sweep(scenario, space, *, n=None, method="lhs", seed=0, backend="process
         Do at most this many of the missing runs (the rest on a later call).
     retry_failed : bool
         Redo runs recorded as failed instead of keeping them.
+    restart : bool
+        Start a new table when ``out`` holds rows of another design (the
+        old table is copied to ``NAME.csv.bak`` first); without it such a
+        table is refused and left untouched.
     parquet : bool
         Also write ``NAME.parquet`` at the end (needs pyarrow).
     callback : callable, optional
@@ -1321,8 +537,9 @@ def run_sweep(scenario, space, *, n=None, method="lhs", seed=0, backend="process
     Raises
     ------
     SweepError
-        Bad space, backend, metric, unknown parameter name or a fixed value
-        the runner refuses; raised before any run.
+        Bad space, backend, metric, unknown parameter name, a fixed value
+        the runner refuses, or a table of another design without
+        ``restart``; raised before any run.
     """
     t_start = _time.perf_counter()
     if backend not in BACKENDS:
@@ -1352,7 +569,7 @@ def run_sweep(scenario, space, *, n=None, method="lhs", seed=0, backend="process
     path = Path(out)
     path.parent.mkdir(parents=True, exist_ok=True)
 
-    done, rewrite = _resume(path, plan, retry_failed)
+    done, rewrite = _resume(path, plan, retry_failed, restart)
     if rewrite:
         _write_rows_atomic(path, plan.columns, sorted(done.values(),
                                                       key=lambda r: r["run_id"]))
@@ -1427,7 +644,8 @@ def _write_parquet(path):
 
 def run_sweep_file(path, *, backend="processes", workers=2, out=None, client=None,
                    fmu_dir=None, scenario_dir=None, progress=None, max_runs=None,
-                   retry_failed=False, parquet=False, callback=None, timeout=None):
+                   retry_failed=False, parquet=False, callback=None, timeout=None,
+                   restart=False):
     """Run the sweep of a sweep file.
 
     Parameters
@@ -1435,7 +653,7 @@ def run_sweep_file(path, *, backend="processes", workers=2, out=None, client=Non
     path : path-like
         The ``.toml`` file (or its name in ``sweeps/``).
     backend, workers, out, client, fmu_dir, scenario_dir, progress, max_runs,
-    retry_failed, parquet, callback, timeout
+    retry_failed, parquet, callback, timeout, restart
         As for :func:`run_sweep`; ``out`` and ``timeout`` override the file's.
 
     Returns
@@ -1460,82 +678,5 @@ def run_sweep_file(path, *, backend="processes", workers=2, out=None, client=Non
                      fixed=spec.fixed, metrics=spec.metrics, fmu_dir=fmu_dir,
                      scenario_dir=sdir, progress=progress, max_runs=max_runs,
                      retry_failed=retry_failed, parquet=parquet, callback=callback,
-                     timeout=spec.timeout if timeout is None else timeout)
-
-
-# ============================================================ command line
-
-class SweepCommand:
-    """``python -m pyharness sweep FILE.toml [--backend B] [--workers N] [--out PATH]``."""
-
-    @staticmethod
-    def setup(p):
-        p.add_argument("file", help="sweep file (sweeps/NAME.toml, or a name in sweeps/)")
-        p.add_argument("--backend", choices=BACKENDS, default="processes",
-                       help="processes (default), dask (LocalCluster, or --scheduler) "
-                            "or serial")
-        p.add_argument("--workers", type=int, default=2,
-                       help="worker processes (default 2)")
-        p.add_argument("--out", default=None,
-                       help="result table (default: the file's 'out', else "
-                            "results/sweeps/NAME.csv)")
-        p.add_argument("--scheduler", default=None,
-                       help="address of a running Dask scheduler (implies --backend dask)")
-        p.add_argument("--max-runs", type=int, default=None,
-                       help="do at most this many of the missing runs")
-        p.add_argument("--timeout", type=float, default=None,
-                       help="wall time allowed for one run in s (default: the file's, "
-                            "else 300)")
-        p.add_argument("--retry-failed", action="store_true",
-                       help="redo runs recorded as failed")
-        p.add_argument("--parquet", action="store_true",
-                       help="also write NAME.parquet (needs pyarrow)")
-        p.add_argument("--no-progress", action="store_true", help="no progress bar")
-        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
-        p.add_argument("--scenario-dir", default=None,
-                       help="folder of the scenario files (default scenarios/)")
-
-    @staticmethod
-    def run(args):
-        client = None
-        backend = args.backend
-        if args.scheduler:
-            from dask.distributed import Client
-            client, backend = Client(args.scheduler), "dask"
-        try:
-            r = run_sweep_file(args.file, backend=backend, workers=args.workers,
-                               out=args.out, client=client, fmu_dir=args.fmu_dir,
-                               scenario_dir=args.scenario_dir,
-                               progress=False if args.no_progress else None,
-                               max_runs=args.max_runs, retry_failed=args.retry_failed,
-                               parquet=args.parquet, timeout=args.timeout)
-        except KeyboardInterrupt:
-            print("interrupted: the finished runs are in the table; run the same command "
-                  "again to resume", file=sys.stderr)
-            return 130
-        finally:
-            if client is not None:
-                client.close()
-        n_fail = len(r.failed)
-        print(f"{len(r.rows)} runs in {r.path}: {r.n_ok} ok, {n_fail} failed "
-              f"({r.executed} run now in {r.wall_time:.1f} s, {r.skipped} already done"
-              + (f", {r.pending} still missing" if r.pending else "") + ")")
-        for row in r.failed[:10]:
-            print(f"  run {row['run_id']} ({row['scenario']}): {row['error'][:200]}")
-        if n_fail > 10:
-            print(f"  ... and {n_fail - 10} more failed runs")
-        return 0
-
-
-def _register_command():
-    # Register with the command line only when it is the importer
-    # (pyharness.cli imports this module from _COMMAND_MODULES). Importing
-    # pyharness.cli from here would load the whole exporter into every sweep
-    # worker, and make sweeps fail whenever the exporter does not import.
-    cli = sys.modules.get("pyharness.cli")
-    if cli is not None and hasattr(cli, "command") and "sweep" not in cli.SUBCOMMANDS:
-        cli.command("sweep", "run a parameter sweep file (grid or Latin hypercube) and "
-                             "write one table with the metrics of every run")(SweepCommand)
-
-
-_register_command()
+                     timeout=spec.timeout if timeout is None else timeout,
+                     restart=restart)

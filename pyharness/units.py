@@ -14,14 +14,12 @@ import math
 import re
 from dataclasses import dataclass
 
+from .errors import UnitError
+
 __all__ = ["BASE", "BaseUnit", "UnitError", "base_unit"]
 
 BASE = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
 """The exponents of a base unit, in the order of FMI 2.0 and SSP 1.0."""
-
-
-class UnitError(ValueError):
-    """A unit string that is not a product of known symbols."""
 
 
 @dataclass(frozen=True)

@@ -100,7 +100,7 @@ def test_cli_engine_ecos_writes_the_same_result(tmp_path, capsys):
     from pyharness.regression import read_csv
     import json
     assert main(["cosim", "arm_pd", "--engine", "ecos", "--stop-time", "1.0",
-                 "--out", str(tmp_path)]) == 0
+                 "--out", str(tmp_path), "--name", "arm_pd"]) == 0
     assert "(ecos, jacobi)" in capsys.readouterr().out
     t, got = read_csv(tmp_path / "arm_pd.csv")
     meta = json.loads((tmp_path / "arm_pd.json").read_text())

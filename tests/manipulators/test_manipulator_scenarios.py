@@ -69,7 +69,8 @@ def test_pd_gains_follow_the_design(robot_name):
     from fmpy import read_model_description
     from manipulators_helpers import fmu_path
     md = read_model_description(str(fmu_path(stem)))
-    start = {v.name: float(v.start) for v in md.modelVariables if v.start is not None}
+    start = {v.name: float(v.start) for v in md.modelVariables
+             if v.start is not None and v.type == "Real"}
     got_p = np.array([start[f"pd_Kp[{i}]"] for i in range(1, len(Kp) + 1)])
     got_d = np.array([start[f"pd_Kd[{i}]"] for i in range(1, len(Kd) + 1)])
     assert np.allclose(got_p, Kp, rtol=1e-4) and np.allclose(got_d, Kd, rtol=1e-4)

@@ -196,3 +196,43 @@ def test_manipulator_result_gives_joint_figures_and_desired_path(tmp_path):
     assert np.allclose(desired, p[:len(desired)] - 0.01, atol=1e-12)
     actual = np.array(lines["end-effector"].get_data_3d()).T
     assert np.allclose(actual, p, atol=1e-12)
+
+
+def test_an_initial_torque_spike_is_kept_off_scale(tmp_path):
+    # one t = 0 sample of -172 N.m (OTC's first step) must not flatten a +-1 N.m torque
+    sig = _arm_result(tmp_path)
+    sig["tau1"][0] = -172.0
+    write_csv(tmp_path / "arm_syn.csv", T, sig)
+    t, s, meta = plots.load_result("arm_syn", tmp_path)
+    ax = plots.figures_for("arm_syn", t, s, meta)["torques"].axes[0]
+    lo, hi = ax.get_ylim()
+    assert -1.3 < lo < -1.0 and 1.0 < hi < 1.3  # the sine's +-1 with a margin
+    notes = [c.get_text() for c in ax.texts]
+    assert any("initial transient to -172 N m" in n for n in notes), notes
+    # the data itself is untouched: the spike is still the first sample of the line
+    assert _line(ax, "tau1 (shoulder)").get_ydata()[0] == -172.0
+
+
+def test_no_spike_no_rescaling(tmp_path):
+    _arm_result(tmp_path)
+    t, s, meta = plots.load_result("arm_syn", tmp_path)
+    ax = plots.figures_for("arm_syn", t, s, meta)["torques"].axes[0]
+    assert not ax.texts
+    lo, hi = ax.get_ylim()
+    assert lo <= -1.0 and hi >= 1.0
+
+
+def test_open_loop_angles_in_two_panels_as_figures_2_13_and_2_14(tmp_path):
+    # the elbow turns hundreds of degrees, the shoulder swings within 90: one panel each
+    q1, q2 = -1.4 * (1 - np.exp(-T)), 0.8 * T
+    sig = {"q1": q1, "q2": q2, "qm1_ref": 0 * T, "qm2_ref": 0 * T, "tau1": 0 * T,
+           "tau2": 0 * T}
+    sig["x_ee"], sig["y_ee"] = forward_kinematics(np.vstack([q1, q2]))
+    write_csv(tmp_path / "ol.csv", T, sig)
+    t, s, meta = plots.load_result("ol", tmp_path)
+    ax1, ax2 = plots.figures_for("ol", t, s, meta)["angles"].axes
+    np.testing.assert_allclose(_line(ax1, "q1 (shoulder; thesis figure 2.13)").get_ydata(),
+                               np.degrees(q1))
+    np.testing.assert_allclose(_line(ax2, "q2 (elbow; thesis figure 2.14)").get_ydata(),
+                               np.degrees(q2))
+    assert ax1.get_ylim()[1] - ax1.get_ylim()[0] < 100  # not the elbow's 460 degrees

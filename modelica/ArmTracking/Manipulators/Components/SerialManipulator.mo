@@ -11,6 +11,7 @@ model SerialManipulator
   parameter Real G[n](each unit="1") = ones(n) "Gear ratios (motor speed / joint speed)";
   parameter Real B[n](each unit="N.m.s/rad") = zeros(n) "Motor viscous friction, motor side (G^2 B at the joint)";
   parameter Real Tc[n, 2](each unit="N.m") = zeros(n, 2) "Motor Coulomb friction, motor side, {for qd > 0, for qd < 0} (|G| Tc at the joint)";
+  parameter Boolean coulomb = true "Coulomb friction Tc acts in the motion (false: a frictionless-at-rest motion; Tc is still a parameter for the functions)";
   parameter Real gravity[3](each unit="m/s2") = {0, 0, -9.81} "Gravity acceleration in the base frame";
   parameter Real q_start[n] = zeros(n) "Initial joint coordinates (rad or m)";
   parameter Real qd_start[n] = zeros(n) "Initial joint velocities";
@@ -26,7 +27,7 @@ equation
   der(q) = qd;
   der(qd) = qdd;
   M = Functions.inertiaMatrix(dh, sigma, m, r, I, Jm, G, q);
-  h = Functions.rne(dh, sigma, m, r, I, Jm, G, B, Tc, gravity, q, qd, zeros(n));
+  h = Functions.rne(dh, sigma, m, r, I, Jm, G, B, if coulomb then Tc else zeros(n, 2), gravity, q, qd, zeros(n));
   M*qdd + h = tau;
   T_ee = Functions.forwardKinematics(dh, sigma, q);
   p_ee = T_ee[1:3, 4];
