@@ -10,6 +10,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 MODELS = {
     "training": "ArmTracking.Examples.PerceptronTraining",
+    "lm_training": "ArmTracking.Examples.PerceptronLMTraining",
     "otc": "ArmTracking.Scenarios.ArmOTC",
     "fel": "ArmTracking.Scenarios.ArmFEL",
     "otc_online": "ArmTracking.Scenarios.ArmOTCOnline",

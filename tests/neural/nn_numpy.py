@@ -92,3 +92,62 @@ def thesis_output(x, e, n_iter, alpha=0.1):
     for _ in range(n_iter):
         w = train_step(w, x, e, alpha)
     return forward(w, x)
+
+
+# ---------------------------------------------------------------- Levenberg-Marquardt
+# Written from the textbook statement (Hagan et al., Neural Network Design, ch. 12;
+# Marquardt 1963), not from the Modelica functions: the weights are packed into one
+# vector, the Jacobian is formed with NumPy outer products and the damped normal
+# equations are solved by numpy.linalg.solve.
+
+def pack(w):
+    """The 17 weights as one vector ``[W1 row by row, b1, W2 row by row, b2]``."""
+    W1, b1, W2, b2 = w
+    return np.concatenate([np.ravel(W1), b1, np.ravel(W2), b2]).astype(float)
+
+
+def unpack(v):
+    """Inverse of :func:`pack`."""
+    v = np.asarray(v, float)
+    return v[:6].reshape(3, 2), v[6:9], v[9:15].reshape(2, 3), v[15:17]
+
+
+def jacobian(w, x):
+    """``dy/dw`` (2, 17) of the network at ``w`` for input ``x``, from the chain rule."""
+    W1, b1, W2, b2 = w
+    x = np.asarray(x, float)
+    a1 = logsig(W1 @ x + b1)
+    D = np.diag(a1 * (1 - a1))
+    dy_dn1 = W2 @ D                                   # (2, 3)
+    dW1 = np.einsum("ki,j->kij", dy_dn1, x).reshape(2, 6)
+    dW2 = np.kron(np.eye(2), a1)                      # y_k = sum_i W2[k, i] a1[i]
+    return np.hstack([dW1, dy_dn1, dW2, np.eye(2)])
+
+
+def lm_step(w, x, e, mu, beta=10.0, mu_min=1e-6, mu_max=1e10):
+    """One Levenberg-Marquardt trial towards the target ``forward(w, x) + e``.
+
+    Returns
+    -------
+    (tuple of numpy.ndarray, float)
+        The weights (the trial's if it lowered the squared error, else ``w``) and the next mu.
+    """
+    e = np.asarray(e, float)
+    J = jacobian(w, x)
+    target = forward(w, x) + e
+    dw = np.linalg.solve(J.T @ J + mu * np.eye(17), J.T @ e)
+    trial = unpack(pack(w) + dw)
+    r = target - forward(trial, x)
+    if r @ r < e @ e:
+        return trial, max(mu / beta, mu_min)
+    return tuple(np.array(a, float) for a in w), min(mu * beta, mu_max)
+
+
+def thesis_output_lm(x, e, n_iter, mu0=0.01, beta=10.0, mu_min=1e-6, mu_max=1e10):
+    """Thesis mode with LM: from the initial weights, ``n_iter`` trials towards y0 + e."""
+    w = initial_weights()
+    target = forward(w, x) + np.asarray(e, float)
+    mu = mu0
+    for _ in range(n_iter):
+        w, mu = lm_step(w, x, target - forward(w, x), mu, beta, mu_min, mu_max)
+    return forward(w, x)

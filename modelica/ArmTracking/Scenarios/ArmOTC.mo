@@ -46,10 +46,13 @@ model ArmOTC
   parameter Units.Torque dist_tau1 = 2 "Disturbance torque added to joint 1's load from dist_startTime (section 4.4.1: 2; 0 = no disturbance)";
   parameter Units.Torque dist_tau2 = 2 "Disturbance torque added to joint 2's load from dist_startTime (section 4.4.1: 2; 0 = no disturbance)";
   parameter Units.Time dist_startTime = 5 "Time at which the disturbance torques are switched on";
-  parameter Integer nn_learningMode = 1 "Network learning mode: 1 thesis (Appendix D: reset + N iterations at every evaluation), 2 online (weights persist, one step every nn_Ts) [1]";
+  parameter Integer nn_learningMode = 1 "Network learning mode: 1 thesis (Appendix D: reset + N steepest-descent iterations at every evaluation), 2 online (weights persist, one step every nn_Ts), 3 thesis with N Levenberg-Marquardt trials, 4 online with one Levenberg-Marquardt trial every nn_Ts [1]";
   parameter Integer nn_N = 39 "Thesis mode: backpropagation iterations per evaluation (Appendix D) [1]";
   parameter Real nn_alpha(unit="1") = 0.1 "Learning rate";
   parameter Units.Time nn_Ts = 0.001 "Online mode: sample period of the weight updates";
+  parameter Real nn_lmMu0Thesis(unit="1") = 0.01 "Mode 3: damping of the first Levenberg-Marquardt trial of every evaluation";
+  parameter Real nn_lmMuMinOnline(unit="1") = 10 "Mode 4: initial value and lower bound of the Levenberg-Marquardt damping";
+  parameter Real nn_lmBeta(unit="1") = 10 "Modes 3, 4: factor of the Levenberg-Marquardt damping adaptation";
   Components.DCMotor motor1(R=plant_R, L=plant_L, Kb=plant_K, Km=plant_K, Jm=plant_Jm, Bm=plant_Bm) "Shoulder motor";
   Components.DCMotor motor2(R=plant_R, L=plant_L, Kb=plant_K, Km=plant_K, Jm=plant_Jm, Bm=plant_Bm) "Elbow motor";
   Components.IdealGear gear1(r=plant_r1) "Shoulder gear";
@@ -72,7 +75,8 @@ model ArmOTC
   Components.TorqueSource ctcTorque2 "Adds computed torque + network torque on the elbow motor rotor";
   Controllers.FeedForward ffc1(R=ctrl_R, L=ctrl_L, Kb=ctrl_K, Km=ctrl_K, Jm=ctrl_Jm, Bm=ctrl_Bm) "Shoulder feed-forward (inverse of eq 2.30)";
   Controllers.FeedForward ffc2(R=ctrl_R, L=ctrl_L, Kb=ctrl_K, Km=ctrl_K, Jm=ctrl_Jm, Bm=ctrl_Bm) "Elbow feed-forward (inverse of eq 2.30)";
-  Neural.Perceptron nn(learningMode=nn_learningMode, N=nn_N, alpha=nn_alpha, Ts=nn_Ts)
+  Neural.Perceptron nn(learningMode=nn_learningMode, N=nn_N, alpha=nn_alpha, Ts=nn_Ts,
+    lmMu0Thesis=nn_lmMu0Thesis, lmMuMinOnline=nn_lmMuMinOnline, lmBeta=nn_lmBeta)
     "OTC network: x = joint angles, e = PD + FFC outputs, y = motor-side torques added to the computed torques";
   output Real q1(unit="rad") "Shoulder joint angle";
   output Real q2(unit="rad") "Elbow joint angle";
