@@ -266,7 +266,8 @@ def _one_line(exc):
 
 
 # Commands defined in their own modules register themselves when imported.
-_COMMAND_MODULES = ("table41", "thesis_table", "cosim", "regression", "plots", "sweep")
+_COMMAND_MODULES = ("table41", "thesis_table", "cosim", "regression", "plots", "sweep",
+                    "nn_study")
 
 
 def _load_command_modules():

@@ -1,0 +1,289 @@
+"""Studies of the neural controllers (issue 11): iterations per evaluation and learning curves.
+
+``python -m pyharness nn-study iterations``
+    Reads the table of ``sweeps/nn_iterations.toml`` (run it first with
+    ``python -m pyharness sweep sweeps/nn_iterations.toml``) and prints Table 4.1's
+    four steady-state errors of thesis-mode FEL and OTC against the number ``N`` of
+    steepest-descent iterations per evaluation, with ``N * error`` (constant when the
+    error falls as 1/N), and draws them on log-log axes.
+
+``python -m pyharness nn-study learning``
+    Runs every controller of :data:`LEARNING_SCENARIOS` over 20 periods of the
+    pick-and-place (100 s) and prints the RMS and peak tracking error of each motor
+    in each period (:func:`period_errors`), and draws them per period on a log scale.
+
+Data flow: FMU results (fmpy) or sweep tables -> NumPy metrics here -> text table and PNG.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .cli import command
+
+__all__ = [
+    "TABLE41_KEYS",
+    "LEARNING_SCENARIOS",
+    "iteration_rows",
+    "format_iteration_table",
+    "plot_iterations",
+    "period_errors",
+    "run_learning",
+    "format_learning_table",
+    "plot_learning",
+    "main",
+]
+
+TABLE41_KEYS = ("qm1_ss_hold", "qm1_ss_move", "qm2_ss_hold", "qm2_ss_move")
+"""Sweep columns of Table 4.1's four errors: shoulder hold/move, elbow hold/move [rad]."""
+
+_LABELS = ("shoulder hold", "shoulder move", "elbow hold", "elbow move")
+_THESIS = {"arm_fel": (0.04, 0.03, 0.005, 0.001), "arm_otc": (0.006, 0.006, 0.006, 0.006)}
+_THESIS_N = {"arm_fel": 40, "arm_otc": 39}
+
+LEARNING_SCENARIOS = (
+    "arm_pd_learning", "arm_ctc_ffc_learning",
+    "arm_otc_learning", "arm_fel_learning",
+    "arm_otc_online_learning", "arm_fel_online_learning",
+    "arm_otc_lm_learning", "arm_fel_lm_learning",
+    "arm_otc_lm_online_learning", "arm_fel_lm_online_learning",
+)
+"""Scenario files (``scenarios/``) of the learning curves: 20 periods, Table 3.1 plant, 2 N.m from 5 s."""
+
+
+# ============================================================ iteration study
+
+def iteration_rows(table):
+    """Table 4.1 errors of each scenario against ``nn_N``.
+
+    Parameters
+    ----------
+    table : path-like
+        Result table of ``sweeps/nn_iterations.toml``.
+
+    Returns
+    -------
+    dict of str to list of dict
+        Scenario -> rows sorted by ``nn_N``, each with ``N``, ``wall_time`` and the
+        :data:`TABLE41_KEYS` (failed runs are left out).
+    """
+    from .sweep import read_table
+    _, rows = read_table(table)
+    out = {}
+    for r in rows:
+        if r["status"] != "ok":
+            continue
+        out.setdefault(r["scenario"], []).append(
+            {"N": int(round(r["nn_N"])), "wall_time": r["wall_time"],
+             **{k: r[k] for k in TABLE41_KEYS}})
+    for v in out.values():
+        v.sort(key=lambda r: r["N"])
+    if not out:
+        raise ValueError(f"{table}: no successful run of the iteration sweep")
+    return out
+
+
+def format_iteration_table(by_scenario):
+    """Markdown table: N, the four errors, N times each error and the wall time of the run."""
+    head = ("| scenario | N | " + " | ".join(_LABELS) + " | N x sh hold | N x el move "
+            "| wall time [s] |")
+    lines = [head, "|" + "---|" * (head.count("|") - 1)]
+    for sc, rows in by_scenario.items():
+        if sc in _THESIS:
+            lines.append(f"| {sc} (thesis, N = {_THESIS_N[sc]}) | {_THESIS_N[sc]} | " +
+                         " | ".join(f"{v:g}" for v in _THESIS[sc]) + " | | | |")
+        for r in rows:
+            vals = [r[k] for k in TABLE41_KEYS]
+            lines.append(f"| {sc} | {r['N']} | " + " | ".join(f"{v:.3g}" for v in vals) +
+                         f" | {r['N'] * vals[0]:.3g} | {r['N'] * vals[3]:.3g} "
+                         f"| {r['wall_time']:.2f} |")
+    return "\n".join(lines)
+
+
+def plot_iterations(by_scenario, path):
+    """Log-log plot of the four errors against N, one panel per scenario, thesis values marked."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    names = list(by_scenario)
+    ncol = min(2, len(names))
+    nrow = math.ceil(len(names) / ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(5.8 * ncol, 4.2 * nrow), squeeze=False,
+                             sharex=True)
+    for ax in axes.flat[len(names):]:
+        ax.set_visible(False)
+    for ax, sc in zip(axes.flat, names):
+        rows = by_scenario[sc]
+        N = np.array([r["N"] for r in rows], float)
+        for k, lab, mk in zip(TABLE41_KEYS, _LABELS, "osD^"):
+            ax.loglog(N, [r[k] for r in rows], marker=mk, label=lab)
+        lm = sc.endswith("_lm")
+        if not lm:
+            ax.loglog(N, rows[-1][TABLE41_KEYS[0]] * N[-1] / N, "k:", lw=1, label="∝ 1/N")
+        base = sc.removesuffix("_lm")
+        if base in _THESIS:
+            ax.scatter([_THESIS_N[base]] * 4, _THESIS[base], marker="x", color="k", s=50,
+                       zorder=5, label=f"thesis (steepest descent, N = {_THESIS_N[base]})")
+        ax.set_title(f"{sc}: thesis mode, " +
+                     ("Levenberg-Marquardt trials" if lm else "steepest descent"))
+        ax.set_xlabel("iterations per evaluation N")
+        ax.set_ylabel("Table 4.1 steady-state error [rad]")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return Path(path)
+
+
+# ============================================================ learning curves
+
+def period_errors(t, ref, actual, period, start=0.0):
+    """RMS and peak of ``|ref - actual|`` in each complete period.
+
+    Parameters
+    ----------
+    t, ref, actual : array_like
+        Samples on an increasing time grid [s], [rad].
+    period : float
+        Length of one repetition of the reference [s].
+    start : float
+        Start of the first period [s].
+
+    Returns
+    -------
+    rms, peak : numpy.ndarray
+        One value per complete period (RMS by trapezoids over the period).
+    """
+    t = np.asarray(t, float)
+    e = np.abs(np.asarray(ref, float) - np.asarray(actual, float))
+    n = int(math.floor((t[-1] - start) / period + 1e-9))
+    rms, peak = [], []
+    for k in range(n):
+        a, b = start + k * period, start + (k + 1) * period
+        m = (t >= a - 1e-9) & (t <= b + 1e-9)
+        tt, ee = t[m], e[m]
+        rms.append(math.sqrt(np.trapezoid(ee ** 2, tt) / (tt[-1] - tt[0])))
+        peak.append(float(ee.max()))
+    return np.array(rms), np.array(peak)
+
+
+def run_learning(names=LEARNING_SCENARIOS, fmu_dir="fmus", scenario_dir=None):
+    """Run each learning-curve scenario and compute its per-period errors.
+
+    Returns
+    -------
+    dict of str to dict
+        Scenario -> ``rms``/``peak`` (arrays of shape (2, periods): shoulder, elbow),
+        ``peak_v`` (max |v1|, |v2| over the run [V]), ``wall_time`` [s], or ``error``.
+    """
+    import time
+
+    from . import scenarios as sc
+    from .runner import run_scenario
+    out = {}
+    for name in names:
+        t0 = time.time()
+        try:
+            res = run_scenario(sc.load_scenario(name, scenario_dir), fmu_dir=fmu_dir,
+                               write=False)
+        except Exception as exc:  # a controller that fails is a row of the table, not a crash
+            out[name] = {"error": " ".join(str(exc).split())[:160]}
+            continue
+        sig, par = res.signals, res.metadata["parameters"]
+        period = 2 * (par["ref_holdTime"] + par["ref_moveTime"])
+        rms, peak = zip(*(period_errors(res.time, sig[f"{m}_ref"], sig[m], period,
+                                        par["ref_startTime"]) for m in ("qm1", "qm2")))
+        out[name] = {"rms": np.array(rms), "peak": np.array(peak),
+                     "peak_v": tuple(float(np.max(np.abs(sig[v]))) for v in ("v1", "v2")),
+                     "wall_time": time.time() - t0}
+    return out
+
+
+def format_learning_table(curves, periods=(1, 2, 5, 10, 20)):
+    """Markdown table: RMS and peak error of each motor in the chosen periods, peak voltages."""
+    cols = " | ".join(f"P{p}" for p in periods)
+    lines = [f"| controller | motor | RMS: {cols} | peak: {cols} | last/first RMS | max abs v [V] |",
+             "|---|---|" + "---|" * (2 * len(periods) + 2)]
+    for name, c in curves.items():
+        if "error" in c:
+            lines.append(f"| {name} | - | FAILED: {c['error']} |")
+            continue
+        for i, motor in enumerate(("shoulder", "elbow")):
+            r, p = c["rms"][i], c["peak"][i]
+            sel = [q - 1 for q in periods if q <= len(r)]
+            lines.append(f"| {name} | {motor} | " + " | ".join(f"{r[j]:.2e}" for j in sel) +
+                         " | " + " | ".join(f"{p[j]:.2e}" for j in sel) +
+                         f" | {r[-1] / r[0]:.3g} | {c['peak_v'][i]:.3g} |")
+    return "\n".join(lines)
+
+
+def plot_learning(curves, path):
+    """RMS error per period (log scale), one panel per motor, one line per controller."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), sharey=True)
+    styles = ["-", "--", "-.", ":"]
+    for k, (name, c) in enumerate(curves.items()):
+        if "error" in c:
+            continue
+        for i, ax in enumerate(axes):
+            r = c["rms"][i]
+            ax.semilogy(np.arange(1, len(r) + 1), r, ls=styles[k % 4], marker="o", ms=3,
+                        label=name.removesuffix("_learning"))
+    for ax, motor in zip(axes, ("shoulder", "elbow")):
+        ax.set_title(f"{motor} motor: RMS tracking error per period (5 s)")
+        ax.set_xlabel("period")
+        ax.axhline(1e-3, color="k", lw=0.8, ls=":")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("RMS |qm_ref - qm| [rad]")
+    axes[1].legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return Path(path)
+
+
+# ============================================================ command line
+
+@command("nn-study", "neural-controller studies (issue 11): Table 4.1 errors against the "
+                     "iterations per evaluation (from the nn_iterations sweep), learning curves "
+                     "over 20 periods")
+class NNStudyCommand:
+    """CLI form of :func:`main`."""
+
+    @staticmethod
+    def setup(p):
+        p.add_argument("study", choices=("iterations", "learning"))
+        p.add_argument("--table", default="results/sweeps/nn_iterations.csv",
+                       help="iterations: the sweep's result table")
+        p.add_argument("--plot", help="PNG to write (default docs/figures/nn_<study>.png)")
+        p.add_argument("--fmu-dir", default="fmus", help="learning: folder of the FMUs")
+        p.add_argument("--scenarios", nargs="*", help="learning: scenario names "
+                                                      "(default: all of LEARNING_SCENARIOS)")
+
+    @staticmethod
+    def run(args):
+        return main(args.study, table=args.table, plot=args.plot, fmu_dir=args.fmu_dir,
+                    scenarios=args.scenarios)
+
+
+def main(study, table="results/sweeps/nn_iterations.csv", plot=None, fmu_dir="fmus",
+         scenarios=None):
+    """Print the study's table (Markdown) and write its plot; return the number of failures."""
+    plot = plot or f"docs/figures/nn_{study}.png"
+    if study == "iterations":
+        rows = iteration_rows(table)
+        print(format_iteration_table(rows))
+        print(f"\nplot: {plot_iterations(rows, plot)}")
+        return 0
+    curves = run_learning(scenarios or LEARNING_SCENARIOS, fmu_dir=fmu_dir)
+    print(format_learning_table(curves))
+    print(f"\nplot: {plot_learning(curves, plot)}")
+    return sum("error" in c for c in curves.values())
