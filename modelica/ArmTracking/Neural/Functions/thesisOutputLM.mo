@@ -40,6 +40,11 @@ algorithm
   (y, a1) := forward(W1, b1, W2, b2, x);
   t := y + e;
   for it in 1:N loop
+    // At round-off the remaining trials could only be rejected or change y below round-off:
+    // stop (a one-sample fit converges in a few trials; the rest would cost 17 x 17 solves).
+    if (t - y)*(t - y) <= 1e-26*(1 + t*t) then
+      break;
+    end if;
     // the residual is recomputed from the present weights: LM minimises |t - y(w)|^2
     (W1n, b1n, W2n, b2n, muN) := lmStep(W1, b1, W2, b2, x, t - y, mu, beta, muMin, muMax);
     W1 := W1n;
