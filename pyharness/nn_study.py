@@ -32,6 +32,8 @@ __all__ = [
     "plot_iterations",
     "period_errors",
     "run_learning",
+    "write_learning_csv",
+    "read_learning_csv",
     "format_learning_table",
     "plot_learning",
     "main",
@@ -204,11 +206,45 @@ def run_learning(names=LEARNING_SCENARIOS, fmu_dir="fmus", scenario_dir=None):
     return out
 
 
+def write_learning_csv(curves, path):
+    """One row per controller, motor and period: ``rms``, ``peak`` [rad] and ``peak_v`` [V]."""
+    import csv
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["scenario", "motor", "period", "rms", "peak", "peak_v", "wall_time"])
+        for name, c in curves.items():
+            if "error" in c:
+                continue
+            for i, motor in enumerate(("qm1", "qm2")):
+                for k, (r, p) in enumerate(zip(c["rms"][i], c["peak"][i])):
+                    w.writerow([name, motor, k + 1, repr(float(r)), repr(float(p)),
+                                c["peak_v"][i], round(c["wall_time"], 2)])
+    return Path(path)
+
+
+def read_learning_csv(path):
+    """Inverse of :func:`write_learning_csv` (the curves of the last ``nn-study learning``)."""
+    import csv
+    rows = list(csv.DictReader(open(path)))
+    curves = {}
+    for name in dict.fromkeys(r["scenario"] for r in rows):
+        sel = [r for r in rows if r["scenario"] == name]
+        per = {m: sorted((r for r in sel if r["motor"] == m), key=lambda r: int(r["period"]))
+               for m in ("qm1", "qm2")}
+        curves[name] = {
+            "rms": np.array([[float(r["rms"]) for r in per[m]] for m in ("qm1", "qm2")]),
+            "peak": np.array([[float(r["peak"]) for r in per[m]] for m in ("qm1", "qm2")]),
+            "peak_v": tuple(float(per[m][0]["peak_v"]) for m in ("qm1", "qm2")),
+            "wall_time": float(sel[0]["wall_time"])}
+    return curves
+
+
 def format_learning_table(curves, periods=(1, 2, 5, 10, 20)):
     """Markdown table: RMS and peak error of each motor in the chosen periods, peak voltages."""
     cols = " | ".join(f"P{p}" for p in periods)
-    lines = [f"| controller | motor | RMS: {cols} | peak: {cols} | last/first RMS | max abs v [V] |",
-             "|---|---|" + "---|" * (2 * len(periods) + 2)]
+    lines = [f"| controller | motor | RMS: {cols} | peak: {cols} | last/first RMS | max abs v [V] | wall [s] |",
+             "|---|---|" + "---|" * (2 * len(periods) + 3)]
     for name, c in curves.items():
         if "error" in c:
             lines.append(f"| {name} | - | FAILED: {c['error']} |")
@@ -216,9 +252,10 @@ def format_learning_table(curves, periods=(1, 2, 5, 10, 20)):
         for i, motor in enumerate(("shoulder", "elbow")):
             r, p = c["rms"][i], c["peak"][i]
             sel = [q - 1 for q in periods if q <= len(r)]
+            wall = f"{c['wall_time']:.1f}" if i == 0 else ""
             lines.append(f"| {name} | {motor} | " + " | ".join(f"{r[j]:.2e}" for j in sel) +
                          " | " + " | ".join(f"{p[j]:.2e}" for j in sel) +
-                         f" | {r[-1] / r[0]:.3g} | {c['peak_v'][i]:.3g} |")
+                         f" | {r[-1] / r[0]:.3g} | {c['peak_v'][i]:.3g} | {wall} |")
     return "\n".join(lines)
 
 
@@ -227,19 +264,24 @@ def plot_learning(curves, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), sharey=True)
-    styles = ["-", "--", "-.", ":"]
+    from matplotlib.ticker import MaxNLocator
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5.2), sharey=True)
+    cmap = plt.get_cmap("tab20")
     for k, (name, c) in enumerate(curves.items()):
         if "error" in c:
             continue
         for i, ax in enumerate(axes):
             r = c["rms"][i]
-            ax.semilogy(np.arange(1, len(r) + 1), r, ls=styles[k % 4], marker="o", ms=3,
+            ax.semilogy(np.arange(1, len(r) + 1), r, color=cmap(k % 20),
+                        ls="-" if k % 2 == 0 else "--", marker="os^Dv<>ph*"[k % 10], ms=3,
                         label=name.removesuffix("_learning"))
     for ax, motor in zip(axes, ("shoulder", "elbow")):
-        ax.set_title(f"{motor} motor: RMS tracking error per period (5 s)")
+        ax.set_title(f"{motor} motor: RMS tracking error per period (5 s; 2 N.m from period 2)",
+                     fontsize=10)
         ax.set_xlabel("period")
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.axhline(1e-3, color="k", lw=0.8, ls=":")
+        ax.text(1, 1.1e-3, "target 1e-3 rad", fontsize=7)
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("RMS |qm_ref - qm| [rad]")
     axes[1].legend(fontsize=7, ncol=2)
@@ -267,15 +309,17 @@ class NNStudyCommand:
         p.add_argument("--fmu-dir", default="fmus", help="learning: folder of the FMUs")
         p.add_argument("--scenarios", nargs="*", help="learning: scenario names "
                                                       "(default: all of LEARNING_SCENARIOS)")
+        p.add_argument("--reuse", action="store_true",
+                       help="learning: read results/nn_learning.csv instead of running")
 
     @staticmethod
     def run(args):
         return main(args.study, table=args.table, plot=args.plot, fmu_dir=args.fmu_dir,
-                    scenarios=args.scenarios)
+                    scenarios=args.scenarios, reuse=args.reuse)
 
 
 def main(study, table="results/sweeps/nn_iterations.csv", plot=None, fmu_dir="fmus",
-         scenarios=None):
+         scenarios=None, reuse=False, learning_csv="results/nn_learning.csv"):
     """Print the study's table (Markdown) and write its plot; return the number of failures."""
     plot = plot or f"docs/figures/nn_{study}.png"
     if study == "iterations":
@@ -283,7 +327,11 @@ def main(study, table="results/sweeps/nn_iterations.csv", plot=None, fmu_dir="fm
         print(format_iteration_table(rows))
         print(f"\nplot: {plot_iterations(rows, plot)}")
         return 0
-    curves = run_learning(scenarios or LEARNING_SCENARIOS, fmu_dir=fmu_dir)
+    if reuse:
+        curves = read_learning_csv(learning_csv)
+    else:
+        curves = run_learning(scenarios or LEARNING_SCENARIOS, fmu_dir=fmu_dir)
+        write_learning_csv(curves, learning_csv)
     print(format_learning_table(curves))
     print(f"\nplot: {plot_learning(curves, plot)}")
     return sum("error" in c for c in curves.values())
