@@ -1,7 +1,8 @@
 """``python -m pyharness table41``: Table 4.1 of the thesis with our rows beside it.
 
 For every controller (computed torque + feed-forward under the structured and
-under the unstructured uncertainty, OTC, FEL, OTC online, FEL online) the FMU
+under the unstructured uncertainty, OTC, FEL, OTC online, FEL online, and the
+Levenberg-Marquardt forms of the four networks) the FMU
 is simulated directly with fmpy and the steady-state errors of Table 4.1 are
 computed with :func:`pyharness.metrics.tracking_metrics`: per motor, the mean
 ``|qm_ref - qm|`` over the second half of every complete hold ("horizontal
@@ -47,6 +48,14 @@ CONTROLLERS = [
     ("fel", "FEL thesis mode, structured + 2 N.m", "ArmTracking_Scenarios_ArmFEL", {}),
     ("otc_online", "OTC online, structured + 2 N.m", "ArmTracking_Scenarios_ArmOTCOnline", {}),
     ("fel_online", "FEL online, structured + 2 N.m", "ArmTracking_Scenarios_ArmFELOnline", {}),
+    ("otc_lm", "OTC thesis mode, Levenberg-Marquardt", "ArmTracking_Scenarios_ArmOTC",
+     {"nn_learningMode": 3}),
+    ("fel_lm", "FEL thesis mode, Levenberg-Marquardt", "ArmTracking_Scenarios_ArmFEL",
+     {"nn_learningMode": 3}),
+    ("otc_lm_online", "OTC online, Levenberg-Marquardt (mu >= 250)",
+     "ArmTracking_Scenarios_ArmOTCOnline", {"nn_learningMode": 4, "nn_lmMuMinOnline": 250.0}),
+    ("fel_lm_online", "FEL online, Levenberg-Marquardt (mu >= 10)",
+     "ArmTracking_Scenarios_ArmFELOnline", {"nn_learningMode": 4, "nn_lmMuMinOnline": 10.0}),
 ]
 """The controllers of the table; every run uses the FMU's own defaults plus these values."""
 
