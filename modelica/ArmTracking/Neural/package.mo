@@ -1,5 +1,5 @@
 within ArmTracking;
-package Neural "Two-layer perceptron 2-3-2 of section 4.4 and Appendix D, trained by steepest-descent backpropagation (eqs 4.12-4.17): thesis mode (PerceptronThesis) and online mode (PerceptronOnline)"
+package Neural "Two-layer perceptron 2-3-2 of section 4.4 and Appendix D, trained by steepest-descent backpropagation (eqs 4.12-4.17) or by Levenberg-Marquardt (chapter 5's future work): thesis modes (PerceptronThesis, PerceptronLMThesis) and online modes (PerceptronOnline, PerceptronLMOnline)"
   annotation(Documentation(info="<html>
 <p>Network (figure 4.8, Appendix D.1): a1 = logsig(W1*x + b1) (3 hidden neurons), y = W2*a1 + b2
 (2 linear output neurons), weights W1[3,2], b1[3], W2[2,3], b2[2].</p>
@@ -22,6 +22,20 @@ is the plant's present PD output, which depends on states only), so the output i
 function y = f_N(x, e) of the present signals and nothing is carried over in time.</li>
 <li><b>2, online</b> (<code>PerceptronOnline</code>, when-sampled algorithm): the weights are discrete
 states, one step of the same rule every Ts seconds from t = 0, so what is learnt carries over.</li>
+<li><b>3, thesis with Levenberg-Marquardt</b> (<code>PerceptronLMThesis</code>): as mode 1, but the N
+iterations are Levenberg-Marquardt trials (<code>Functions.lmStep</code>) towards the target
+t = y(initial weights) + e: Jacobian J (2 x 17) of the outputs with respect to all weights and
+biases (<code>Functions.lmJacobian</code>), (J'J + mu I) dw = J'r with r = t - y(w) solved by a
+Cholesky factorisation written with loops (<code>Functions.choleskySolve</code>); a trial that lowers
+|r|^2 is kept and mu divided by beta, otherwise it is rejected and mu multiplied by beta. One
+sample is fitted exactly in a few trials, so the output is y0(x) + e: a gain of 1 on the teaching
+signal, where N steepest-descent steps that keep e fixed give c(x) N (c = 0.31 at x = 0, 0.80 at
+x = 10 rad).</li>
+<li><b>4, online with Levenberg-Marquardt</b> (<code>PerceptronLMOnline</code>): weights and mu are
+discrete states, one trial on the present sample every Ts. mu has a floor (lmMuMinOnline): one
+sample's trial takes over the share lambda/(lambda + mu) of the teaching signal (lambda the
+eigenvalue of JJ', 1.5 to 4 here), so the floor sets how aggressive the update is; mu = 1/(2 alpha)
+gives about the steepest-descent step.</li>
 </ul>
 </html>"));
 end Neural;

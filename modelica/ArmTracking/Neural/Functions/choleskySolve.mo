@@ -10,6 +10,8 @@ protected
   Real s "Running sum";
   Real w[size(A, 1)] "Solution of L w = b";
 algorithm
+  // zeros(size(A, 1), ...) rather than zeros(n, ...): the exporter asks sizes given through a
+  // protected Integer (n = size(A, 1), valid per MLS 12.4.5) to be known at export.
   L := zeros(size(A, 1), size(A, 1));
   for j in 1:n loop
     s := A[j, j];
