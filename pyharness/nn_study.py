@@ -27,6 +27,7 @@ from .cli import command
 __all__ = [
     "TABLE41_KEYS",
     "LEARNING_SCENARIOS",
+    "STUDY_DIR",
     "iteration_rows",
     "format_iteration_table",
     "plot_iterations",
@@ -53,7 +54,12 @@ LEARNING_SCENARIOS = (
     "arm_otc_lm_learning", "arm_fel_lm_learning",
     "arm_otc_lm_online_learning", "arm_fel_lm_online_learning",
 )
-"""Scenario files (``scenarios/``) of the learning curves: 20 periods, Table 3.1 plant, 2 N.m from 5 s."""
+"""Scenario files (``scenarios/studies/``) of the learning curves: 20 periods, Table 3.1 plant,
+2 N.m from 5 s. They live beside the regression scenarios, not among them: 100 s runs of
+10 s FMUs, judged by ``tests/neural`` rather than by a reference CSV."""
+
+STUDY_DIR = Path(__file__).resolve().parents[1] / "scenarios" / "studies"
+"""Folder of the study scenario files (the parameter sets stay those of ``scenarios/``)."""
 
 
 # ============================================================ iteration study
@@ -174,7 +180,7 @@ def period_errors(t, ref, actual, period, start=0.0):
     return np.array(rms), np.array(peak)
 
 
-def run_learning(names=LEARNING_SCENARIOS, fmu_dir="fmus", scenario_dir=None):
+def run_learning(names=LEARNING_SCENARIOS, fmu_dir="fmus", scenario_dir=STUDY_DIR):
     """Run each learning-curve scenario and compute its per-period errors.
 
     Returns
@@ -191,8 +197,9 @@ def run_learning(names=LEARNING_SCENARIOS, fmu_dir="fmus", scenario_dir=None):
     for name in names:
         t0 = time.time()
         try:
-            res = run_scenario(sc.load_scenario(name, scenario_dir), fmu_dir=fmu_dir,
-                               write=False)
+            spec = sc.load_scenario(Path(scenario_dir) / f"{name}.toml",
+                                    parameter_sets=sc.load_parameter_sets())
+            res = run_scenario(spec, fmu_dir=fmu_dir, write=False)
         except Exception as exc:  # a controller that fails is a row of the table, not a crash
             out[name] = {"error": " ".join(str(exc).split())[:160]}
             continue

@@ -48,14 +48,12 @@ CONTROLLERS = [
     ("fel", "FEL thesis mode, structured + 2 N.m", "ArmTracking_Scenarios_ArmFEL", {}),
     ("otc_online", "OTC online, structured + 2 N.m", "ArmTracking_Scenarios_ArmOTCOnline", {}),
     ("fel_online", "FEL online, structured + 2 N.m", "ArmTracking_Scenarios_ArmFELOnline", {}),
-    ("otc_lm", "OTC thesis mode, Levenberg-Marquardt", "ArmTracking_Scenarios_ArmOTC",
-     {"nn_learningMode": 3}),
-    ("fel_lm", "FEL thesis mode, Levenberg-Marquardt", "ArmTracking_Scenarios_ArmFEL",
-     {"nn_learningMode": 3}),
+    ("otc_lm", "OTC thesis mode, Levenberg-Marquardt", "ArmTracking_Scenarios_ArmOTCLM", {}),
+    ("fel_lm", "FEL thesis mode, Levenberg-Marquardt", "ArmTracking_Scenarios_ArmFELLM", {}),
     ("otc_lm_online", "OTC online, Levenberg-Marquardt (mu >= 250)",
-     "ArmTracking_Scenarios_ArmOTCOnline", {"nn_learningMode": 4, "nn_lmMuMinOnline": 250.0}),
+     "ArmTracking_Scenarios_ArmOTCLM", {"nn_online": True}),
     ("fel_lm_online", "FEL online, Levenberg-Marquardt (mu >= 10)",
-     "ArmTracking_Scenarios_ArmFELOnline", {"nn_learningMode": 4, "nn_lmMuMinOnline": 10.0}),
+     "ArmTracking_Scenarios_ArmFELLM", {"nn_online": True}),
 ]
 """The controllers of the table; every run uses the FMU's own defaults plus these values."""
 

@@ -15,6 +15,7 @@ MODELS = {
     "fel": "ArmTracking.Scenarios.ArmFEL",
     "otc_online": "ArmTracking.Scenarios.ArmOTCOnline",
     "fel_online": "ArmTracking.Scenarios.ArmFELOnline",
+    "fel_lm": "ArmTracking.Scenarios.ArmFELLM",
 }
 
 

@@ -23,8 +23,10 @@ def _table41(fmu, start):
 
 def _curves(fmu_dir, name, **over):
     from pyharness import scenarios as sc
+    from pyharness.nn_study import STUDY_DIR
     from pyharness.runner import run_scenario
-    res = run_scenario(sc.load_scenario(name), fmu_dir=fmu_dir, write=False, overrides=over)
+    spec = sc.load_scenario(STUDY_DIR / f"{name}.toml", parameter_sets=sc.load_parameter_sets())
+    res = run_scenario(spec, fmu_dir=fmu_dir, write=False, overrides=over)
     return np.array([period_errors(res.time, res.signals[f"{m}_ref"], res.signals[m], 5.0)[0]
                      for m in ("qm1", "qm2")])
 
@@ -71,8 +73,7 @@ def test_otc_move_error_does_not_fall_with_N(neural_fmus):
 def test_fel_thesis_lm_output_is_y0_plus_pd(neural_fmus):
     """Thesis-mode LM in the loop: at every sample the network output equals the initial
     network's output plus the PD output (NumPy forward pass on x = desired angles), to 1e-9 V."""
-    r = fmpy.simulate_fmu(str(neural_fmus["fel"]), stop_time=10, output_interval=1e-2,
-                          start_values={"nn_learningMode": 3},
+    r = fmpy.simulate_fmu(str(neural_fmus["fel_lm"]), stop_time=10, output_interval=1e-2,
                           output=["qm1_ref", "u_pd1", "u_pd2", "nn_y1", "nn_y2"])
     w0 = initial_weights()
     y0 = np.array([forward(w0, [q, q]) for q in r["qm1_ref"]])

@@ -22,7 +22,11 @@ is the plant's present PD output, which depends on states only), so the output i
 function y = f_N(x, e) of the present signals and nothing is carried over in time.</li>
 <li><b>2, online</b> (<code>PerceptronOnline</code>, when-sampled algorithm): the weights are discrete
 states, one step of the same rule every Ts seconds from t = 0, so what is learnt carries over.</li>
-<li><b>3, thesis with Levenberg-Marquardt</b> (<code>PerceptronLMThesis</code>): as mode 1, but the N
+</ul>
+<p>Levenberg-Marquardt (<code>PerceptronLM</code>, parameter <code>online</code>; scenario models
+<code>ArmFELLM</code>, <code>ArmOTCLM</code>):</p>
+<ul>
+<li><b>thesis mode</b> (<code>PerceptronLMThesis</code>): as mode 1, but the N
 iterations are Levenberg-Marquardt trials (<code>Functions.lmStep</code>) towards the target
 t = y(initial weights) + e: Jacobian J (2 x 17) of the outputs with respect to all weights and
 biases (<code>Functions.lmJacobian</code>), (J'J + mu I) dw = J'r with r = t - y(w) solved by a
@@ -31,11 +35,15 @@ Cholesky factorisation written with loops (<code>Functions.choleskySolve</code>)
 sample is fitted exactly in a few trials, so the output is y0(x) + e: a gain of 1 on the teaching
 signal, where N steepest-descent steps that keep e fixed give c(x) N (c = 0.31 at x = 0, 0.80 at
 x = 10 rad).</li>
-<li><b>4, online with Levenberg-Marquardt</b> (<code>PerceptronLMOnline</code>): weights and mu are
-discrete states, one trial on the present sample every Ts. mu has a floor (lmMuMinOnline): one
+<li><b>online mode</b> (<code>PerceptronLMOnline</code>): weights and mu are
+discrete states, one trial on the present sample every Ts. mu has a floor (muMinOnline): one
 sample's trial takes over the share lambda/(lambda + mu) of the teaching signal (lambda the
 eigenvalue of JJ', 1.5 to 4 here), so the floor sets how aggressive the update is; mu = 1/(2 alpha)
 gives about the steepest-descent step.</li>
 </ul>
+<p>The Levenberg-Marquardt networks are separate blocks (and separate scenario models on the
+partial bases <code>PartialArmFEL</code>, <code>PartialArmOTC</code>) so that <code>ArmFEL</code> and
+<code>ArmOTC</code> stay within what rumoca, the independent route of their reference results,
+compiles: rumoca refuses the Levenberg-Marquardt functions.</p>
 </html>"));
 end Neural;
