@@ -3,9 +3,10 @@
 ``python -m pyharness nn-study iterations``
     Reads the table of ``sweeps/nn_iterations.toml`` (run it first with
     ``python -m pyharness sweep sweeps/nn_iterations.toml``) and prints Table 4.1's
-    four steady-state errors of thesis-mode FEL and OTC against the number ``N`` of
-    steepest-descent iterations per evaluation, with ``N * error`` (constant when the
-    error falls as 1/N), and draws them on log-log axes.
+    four steady-state errors of thesis-mode FEL and OTC (steepest descent, and
+    Levenberg-Marquardt in ``arm_*_lm``) against the number ``N`` of iterations per
+    evaluation, with ``N * error`` (constant when the error falls as 1/N), and draws them
+    on log-log axes.
 
 ``python -m pyharness nn-study learning``
     Runs every controller of :data:`LEARNING_SCENARIOS` over 20 periods of the
@@ -192,7 +193,7 @@ def run_learning(names=LEARNING_SCENARIOS, fmu_dir="fmus", scenario_dir=STUDY_DI
     import time
 
     from . import scenarios as sc
-    from .runner import run_scenario
+    from .runner import SimulationError, run_scenario
     out = {}
     for name in names:
         t0 = time.time()
@@ -200,7 +201,8 @@ def run_learning(names=LEARNING_SCENARIOS, fmu_dir="fmus", scenario_dir=STUDY_DI
             spec = sc.load_scenario(Path(scenario_dir) / f"{name}.toml",
                                     parameter_sets=sc.load_parameter_sets())
             res = run_scenario(spec, fmu_dir=fmu_dir, write=False)
-        except Exception as exc:  # a controller that fails is a row of the table, not a crash
+        except (SimulationError, sc.ScenarioError, FileNotFoundError) as exc:
+            # a controller that fails is a row of the table, not a crash
             out[name] = {"error": " ".join(str(exc).split())[:160]}
             continue
         sig, par = res.signals, res.metadata["parameters"]
