@@ -10,10 +10,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 MODELS = {
     "training": "ArmTracking.Examples.PerceptronTraining",
+    "lm_training": "ArmTracking.Examples.PerceptronLMTraining",
     "otc": "ArmTracking.Scenarios.ArmOTC",
     "fel": "ArmTracking.Scenarios.ArmFEL",
     "otc_online": "ArmTracking.Scenarios.ArmOTCOnline",
     "fel_online": "ArmTracking.Scenarios.ArmFELOnline",
+    "fel_lm": "ArmTracking.Scenarios.ArmFELLM",
 }
 
 
