@@ -25,9 +25,12 @@ before ``ecospy``), and its ``ecos``/``proxyfmu`` executables ship without the e
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import os
+import shutil
 import sys
+import tempfile
 import time as _time
 from pathlib import Path
 
@@ -83,6 +86,27 @@ def load_ecospy():
     return ecospy
 
 
+@contextlib.contextmanager
+def _proxy_workdir(active, logs):
+    """ecos's proxyfmu child processes write ``logs/<instance>.txt`` into the current
+    folder: run them in a temporary one and keep what they wrote as the run's FMU log
+    (``logs``: instance name -> last 50 lines). Changes the process's working folder
+    while it runs."""
+    if not active:
+        yield
+        return
+    old = os.getcwd()
+    tmp = tempfile.mkdtemp(prefix="ecos_proxy_")
+    os.chdir(tmp)
+    try:
+        yield
+    finally:
+        os.chdir(old)
+        for f in sorted(Path(tmp, "logs").glob("*.txt")):
+            logs[f.stem] = f.read_text(errors="replace").splitlines()[-50:]
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
 def _last_error(ecospy):
     try:
         return ecospy.EcosLib.get_last_error()
@@ -136,66 +160,68 @@ def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None
         msg = f"{where}: {exc or ''} {_last_error(ecospy)}".strip()
         return CosimStepError(cfg.name, "ecos", t, plan.stop_time, msg, [])
 
-    ss = ecospy.EcosSimulationStructure()
-    sim = None
-    t0 = _time.perf_counter()
-    try:
-        for fname, spec in cfg.fmus.items():
-            uri = str(Path(spec.path).resolve())
-            if processes:
-                uri = f"proxyfmu://localhost?file={uri}"
-            ss.add_model(fname, uri)
-        for sname, svar, dname, dvar in plan.resolved:
-            ss.make_real_connection(f"{sname}::{svar.name}", f"{dname}::{dvar.name}")
-        params = {}
-        for fname, vals in plan.values.items():
-            for k, v in vals.items():
-                var = plan.infos[fname].variables[k]
-                params[f"{fname}::{k}"] = (bool(v) if var.type == "Boolean" else
-                                          int(v) if var.type in ("Integer", "Enumeration")
-                                          else float(v))
-        if params:
-            ss.add_parameter_set("config", params)
-        sim = ecospy.EcosSimulation(structure=ss, step_size=plan.step)
-        sim.init(start_time=cfg.start_time, parameter_set="config" if params else None)
-    except Exception as exc:  # ecospy raises plain Exception with the engine's last error
-        if sim is not None:
-            sim.free()
-        ss.free()
-        raise fail("loading the system", cfg.start_time, exc) from exc
+    logs = {}
+    with _proxy_workdir(processes, logs):
+        ss = ecospy.EcosSimulationStructure()
+        sim = None
+        t0 = _time.perf_counter()
+        try:
+            for fname, spec in cfg.fmus.items():
+                uri = str(Path(spec.path).resolve())
+                if processes:
+                    uri = f"proxyfmu://localhost?file={uri}"
+                ss.add_model(fname, uri)
+            for sname, svar, dname, dvar in plan.resolved:
+                ss.make_real_connection(f"{sname}::{svar.name}", f"{dname}::{dvar.name}")
+            params = {}
+            for fname, vals in plan.values.items():
+                for k, v in vals.items():
+                    var = plan.infos[fname].variables[k]
+                    params[f"{fname}::{k}"] = (bool(v) if var.type == "Boolean" else
+                                              int(v) if var.type in ("Integer", "Enumeration")
+                                              else float(v))
+            if params:
+                ss.add_parameter_set("config", params)
+            sim = ecospy.EcosSimulation(structure=ss, step_size=plan.step)
+            sim.init(start_time=cfg.start_time, parameter_set="config" if params else None)
+        except Exception as exc:  # ecospy raises plain Exception with the engine's last error
+            if sim is not None:
+                sim.free()
+            ss.free()
+            raise fail("loading the system", cfg.start_time, exc) from exc
 
-    ids = [(f"{fname}::{var.name}", var.type) for _col, fname, var in plan.signals]
-    getters = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool,
-               "Enumeration": sim.get_integer}
-    read = [(i, getters.get(t, sim.get_real)) for i, t in ids]
-    n_rec = plan.n_total // plan.record_every + 1
-    t_rec = np.empty(n_rec)
-    data = np.empty((n_rec, len(read)))
-    t = cfg.start_time
-    k_rec = 0
-    try:
-        t_rec[0] = t
-        data[0] = [g(i) for i, g in read]
-        k_rec = 1
-        for k in range(plan.n_total):
-            t = sim.step(1)
-            if (k + 1) % plan.record_every == 0:
-                t_rec[k_rec] = cfg.start_time + (k + 1) * plan.step
-                data[k_rec] = [g(i) for i, g in read]
-                k_rec += 1
-        sim.terminate()
-    except Exception as exc:  # as above
-        raise fail("stepping", t, exc) from exc
-    finally:
-        sim.free()
-        ss.free()
+        ids = [(f"{fname}::{var.name}", var.type) for _col, fname, var in plan.signals]
+        getters = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool,
+                   "Enumeration": sim.get_integer}
+        read = [(i, getters.get(t, sim.get_real)) for i, t in ids]
+        n_rec = plan.n_total // plan.record_every + 1
+        t_rec = np.empty(n_rec)
+        data = np.empty((n_rec, len(read)))
+        t = cfg.start_time
+        k_rec = 0
+        try:
+            t_rec[0] = t
+            data[0] = [g(i) for i, g in read]
+            k_rec = 1
+            for k in range(plan.n_total):
+                t = sim.step(1)
+                if (k + 1) % plan.record_every == 0:
+                    t_rec[k_rec] = cfg.start_time + (k + 1) * plan.step
+                    data[k_rec] = [g(i) for i, g in read]
+                    k_rec += 1
+            sim.terminate()
+        except Exception as exc:  # as above
+            raise fail("stepping", t, exc) from exc
+        finally:
+            sim.free()
+            ss.free()
     wall = _time.perf_counter() - t0
     signals = {col: data[:k_rec, j].copy() for j, (col, _, _) in enumerate(plan.signals)}
     meta = run_metadata(cfg, plan, {"engine": "ecos", "method": "jacobi",
                                     "processes": bool(processes),
                                     "ecos_version": repr(ecospy.EcosLib.version()),
                                     "engine_time_s": float(t)},
-                        n_samples=k_rec, wall=wall, logs={}, name=name)
+                        n_samples=k_rec, wall=wall, logs=logs, name=name)
     result = Result(name or cfg.name, t_rec[:k_rec].copy(), signals, meta)
     if write:
         write_results(result, out_dir or _sc.REPO_ROOT / "results")

@@ -116,3 +116,12 @@ def test_cli_refuses_gauss_seidel_on_ecos(capsys):
     from pyharness.cli import main
     assert main(["cosim", "arm_pd", "--engine", "ecos", "--method", "gauss-seidel"]) != 0
     assert "Jacobi order only" in capsys.readouterr().err
+
+
+def test_per_process_run_leaves_no_files_behind(tmp_path, monkeypatch):
+    """proxyfmu's children write logs/<instance>.txt: kept in the result, not in the cwd."""
+    monkeypatch.chdir(tmp_path)
+    r = run_ecos("arm_pd", stop_time=0.1, processes=True)
+    assert list(tmp_path.iterdir()) == []
+    assert set(r.metadata["fmu_log"]) == {"plant", "ctrl"}
+    assert any("proxyfmu" in line for line in r.metadata["fmu_log"]["plant"])
