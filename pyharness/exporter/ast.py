@@ -133,6 +133,9 @@ class ElementMod(Node):
     each: bool = False
     final: bool = False
     description: str = ""
+    # 'redeclare' / 'replaceable' in a modification (7.3): the new declaration, a Component
+    # or a short ClassDef (with its own 'replaceable' and constraining clause)
+    redeclare: Any = None
 
 
 @dataclass
@@ -152,6 +155,10 @@ class Component(Node):
     description: str = ""
     annotation: Optional[Modification] = None
     type_dims: list = field(default_factory=list)
+    # chapter 7.3: 'replaceable', 'redeclare' and the constraining clause (type Ref, Modification)
+    replaceable: bool = False
+    redeclare: bool = False
+    constraint: Optional[tuple] = None
 
 
 @dataclass
@@ -184,6 +191,14 @@ class ClassDef(Node):
     file: str = ""
     parent: Optional["ClassDef"] = field(default=None, repr=False, compare=False)
     protected_names: set = field(default_factory=set)
+    # chapter 7.3: 'replaceable', 'redeclare', the constraining clause (type Ref, Modification)
+    # and 'class extends' (7.3.1: the class extends the inherited class of its name)
+    replaceable: bool = False
+    redeclare: bool = False
+    constraint: Optional[tuple] = None
+    class_extends: bool = False
+    # the class a redeclared copy was made from (flatten.py), else None
+    origin: Optional["ClassDef"] = field(default=None, repr=False, compare=False)
 
     @property
     def full_name(self) -> str:

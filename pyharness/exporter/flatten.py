@@ -39,6 +39,8 @@ class Mod:
     each: bool = False
     final: bool = False
     line: int = 0
+    redecl: Any = None           # (new declaration AST, ctx) of a redeclaration (7.3)
+    constraint: Any = None       # (constraining-clause (Ref, Modification), ctx)
 
 
 def merge(outer: Optional[Mod], inner: Optional[Mod]) -> Optional[Mod]:
@@ -52,10 +54,22 @@ def merge(outer: Optional[Mod], inner: Optional[Mod]) -> Optional[Mod]:
         raise ModelError("final element modified (MLS 7.2.6 Final Element Modification "
                          "Prevention)", ctx.cls.file if ctx is not None and ctx.cls else None,
                          outer.line)
+    if outer.redecl is not None and inner.redecl is not None:
+        # a redeclaration replaces an earlier one: of that one only its constraining type
+        # stays (7.3.2: modifiers of the replaced declaration are not inherited)
+        return _replace(outer, constraint=outer.constraint or inner.constraint)
     out = Mod(outer.value if outer.value is not None else inner.value, dict(inner.subs),
-              outer.each or inner.each, outer.final or inner.final, outer.line or inner.line)
+              outer.each or inner.each, outer.final or inner.final, outer.line or inner.line,
+              outer.redecl or inner.redecl, outer.constraint or inner.constraint)
     for k, m in outer.subs.items():
         out.subs[k] = merge(m, inner.subs.get(k))
+    return out
+
+
+def _replace(m: Mod, **kw) -> Mod:
+    out = Mod(m.value, dict(m.subs), m.each, m.final, m.line, m.redecl, m.constraint)
+    for k, v in kw.items():
+        setattr(out, k, v)
     return out
 
 
@@ -64,7 +78,10 @@ def to_mod(m: Optional[A.Modification], ctx) -> Optional[Mod]:
         return None
     out = Mod(value=(m.value, ctx) if m.value is not None else None, line=m.line)
     for arg in m.args:
-        sub = to_mod(arg.mod, ctx) if arg.mod is not None else Mod(line=arg.line)
+        if arg.redeclare is not None:
+            sub = redeclaration_mod(arg.redeclare, ctx, arg.line)
+        else:
+            sub = to_mod(arg.mod, ctx) if arg.mod is not None else Mod(line=arg.line)
         sub.each = arg.each
         sub.final = arg.final
         # a.b.c = v is a nested modification
@@ -73,6 +90,21 @@ def to_mod(m: Optional[A.Modification], ctx) -> Optional[Mod]:
         key = arg.name[0]
         out.subs[key] = _single(out.subs[key], sub, key, ctx) if key in out.subs else sub
     return out
+
+
+def redeclaration_mod(new, ctx, line) -> Mod:
+    """The Mod of a redeclaration ``redeclare B b(x = 1)`` / ``redeclare model M = B``
+    written in ``ctx`` (its class is the scope where the new declaration's names are looked
+    up): the new declaration's own modifiers, the declaration and its constraining clause."""
+    if isinstance(new, A.ClassDef):
+        if new.parent is None:
+            new.parent = ctx.cls
+        sub = Mod(line=line)
+    else:
+        sub = to_mod(new.mod, ctx) if new.mod is not None else Mod(line=line)
+    sub.redecl = (new, ctx)
+    sub.constraint = (new.constraint, ctx) if new.constraint is not None else None
+    return sub
 
 
 def _single(a: Mod, b: Mod, name, ctx) -> Mod:
@@ -120,7 +152,8 @@ class Flattener:
         self.evaluator = ev
         self.process_connections(ev)
         for eq, ctx, initial in self.eq_sources:
-            ev.equation(eq, ctx, initial)
+            for e in self.record_equations(eq, ctx):
+                ev.equation(e, ctx, initial)
         for stmts, ctx, initial in self.alg_sources:
             if initial:
                 raise UnsupportedConstruct("initial algorithm", ctx.cls.file, stmts[0].line
@@ -225,7 +258,7 @@ class Flattener:
         return None
 
     def _inherits(self, cls, base, seen):
-        if cls is base:
+        if cls is base or (cls.origin is not None and cls.origin is base):
             return True
         if id(cls) in seen:
             return False
@@ -255,18 +288,38 @@ class Flattener:
             self.instantiate_into(inst, base, merge(mods, smod), is_top, _depth + 1)
             self.check_modifier_targets(smod, set(inst.members) - before, base, cls.file)
             return
+        cls = self.redeclared_classes(inst, cls, mods)
+        for k, c in cls.classes.items():
+            if c.constraint is not None and c.parent is (cls.origin or cls):
+                self.check_class_constraint(c, c.constraint[0], cls, cls.file, c.line,
+                                            f"the class {k}")
+        elements = self.element_redeclarations(inst, cls)
         for ext in cls.extends:
             base = self.lib.lookup(ext.name, cls, ext.line, cls.file, extends_of=cls)
             if isinstance(base, str):
                 raise UnsupportedConstruct(f"extends {base}", cls.file, ext.line)
             emod = to_mod(ext.mod, Ctx(inst, cls))
             before = set(inst.members)
-            self.instantiate_into(inst, base, merge(mods, emod), is_top, _depth + 1)
+            self.instantiate_into(inst, base, merge(mods, merge(elements, emod)), is_top,
+                                  _depth + 1)
             # extends A(x = 1): x is an element of A (7.2)
             self.check_modifier_targets(emod, set(inst.members) - before, base, cls.file)
         ctx = Ctx(inst, cls)
         for comp in cls.components:
-            cmods = merge(mods.subs.get(comp.name) if mods else None, to_mod(comp.mod, ctx))
+            if comp.redeclare:          # an element redeclaration, placed by the extends
+                self.check_element_redeclaration(inst, cls, comp)
+                continue
+            sub = mods.subs.get(comp.name) if mods else None
+            if sub is not None and sub.redecl is not None:
+                self.redeclared_component(inst, cls, comp, sub, ctx, is_top)
+                continue
+            cmods = merge(sub, to_mod(comp.mod, ctx))
+            if comp.constraint is not None:
+                self.check_component_constraint(comp.type_name, cls, comp.constraint[0], cls,
+                                                cls.file, comp.line, comp.name)
+            if comp.constraint is not None and comp.constraint[1] is not None:
+                # declaration modifiers override those of the constraining type (7.3.2)
+                cmods = merge(cmods, to_mod(comp.constraint[1], ctx))
             self.component(inst, cls, comp, cmods, is_top)
         for eq in cls.equations:
             self.collect_equation(eq, ctx, False)
@@ -288,6 +341,9 @@ class Flattener:
         for k, m in mod.subs.items():
             if k in members or k in _ATTRS:
                 continue
+            if m.redecl is not None and isinstance(m.redecl[0], A.ClassDef) and \
+                    self.lib.member_class(cls, k) is not None:
+                continue
             if self.lib.member_class(cls, k) is not None:
                 raise UnsupportedConstruct(f"modification of the class {k} declared in "
                                            f"{cls.full_name}", file, m.line or cls.line)
@@ -306,10 +362,16 @@ class Flattener:
         else:
             self.eq_sources.append((eq, ctx, initial))
 
-    def component(self, inst, cls, comp, cmods, is_top):
+    def component(self, inst, cls, comp, cmods, is_top, type_scope=None):
         path = f"{inst.path}.{comp.name}" if inst.path else comp.name
-        base, tmods, tprefixes, tdims = self.resolve_type(comp.type_name, cls, comp.line,
-                                                          inst)
+        if "outer" in comp.prefixes or "inner" in comp.prefixes:
+            if self.inner_outer(inst, cls, comp, cmods, is_top, type_scope):
+                return
+        base, tmods, tprefixes, tdims = self.resolve_type(comp.type_name, type_scope or cls,
+                                                          comp.line, inst)
+        if not isinstance(base, str) and base.kind == "record" and cmods is not None and \
+                cmods.value is not None:
+            cmods = self.record_binding(cmods, base, cls.file, comp.line)
         decl = (comp, base, cmods, comp.name in cls.protected_names)
         if comp.name in inst.members:
             # 7.1: an element inherited twice (or inherited and declared) is kept once when
@@ -319,7 +381,7 @@ class Flattener:
             raise ModelError(f"duplicate element '{comp.name}' (two declarations that are not "
                              "identical, section 7.1)", cls.file, comp.line)
         self._declarations[(id(inst), comp.name)] = decl
-        prefixes = comp.prefixes | tprefixes
+        prefixes = comp.prefixes | tprefixes | getattr(inst, "record_prefixes", set())
         dims_ast = comp.dims + tdims      # R3 b[1] with R3 = Real[3]: b is 1x3 (10.1)
         ctx = Ctx(inst, cls)
         dims = tuple(self.eval_int(d, ctx, cls.file, comp.line) for d in dims_ast)
@@ -357,6 +419,10 @@ class Flattener:
                                        comp.line, "declare the components one by one")
         child = Instance(comp.name, base, inst, path)
         inst.members[comp.name] = child
+        if base.kind == "record":
+            # the type prefixes of a record component apply to its elements (4.4.2.2)
+            child.record_prefixes = prefixes & {"parameter", "constant", "discrete", "input",
+                                                "output", "flow"}
         # the modifiers of short class definitions (class B = A(x = 3)) apply below the
         # component's own (outer over inner, 7.2.4)
         self.instantiate_into(child, base, merge(cmods, tmods))
@@ -364,6 +430,430 @@ class Flattener:
         if is_top and base.kind == "connector":
             for m in _walk_vars(child):
                 m.top_level = True
+
+    # ------------------------------------------------- redeclaration (7.3)
+    def redeclared_classes(self, inst, cls, mods):
+        """``cls`` itself, or a copy of it whose local classes named by class redeclarations
+        in ``mods`` (``redeclare model M = B``) are the new classes: lookup from the class
+        then finds them, also from the components its base classes declare (the base
+        classes receive the same modifications)."""
+        if mods is None:
+            return cls
+        new = {}
+        for k, m in mods.subs.items():
+            if m.redecl is None or not isinstance(m.redecl[0], A.ClassDef):
+                continue
+            old = self.lib.member_class(cls, k)
+            if old is None or old is m.redecl[0]:
+                continue
+            self.check_class_redeclaration(cls, old, m)
+            new[k] = m.redecl[0]
+        if not new:
+            return cls
+        import copy
+        out = copy.copy(cls)
+        out.classes = dict(cls.classes)
+        out.classes.update(new)
+        out.origin = cls.origin or cls
+        if inst.cls is cls:
+            inst.cls = out
+        return out
+
+    def check_class_redeclaration(self, cls, old, m):
+        new, ctx = m.redecl
+        file = ctx.cls.file if ctx is not None and ctx.cls is not None else cls.file
+        where = f"{old.name} of {(cls.origin or cls).full_name}"
+        if "final" in old.prefixes:
+            raise ModelError(f"the final class {where} cannot be redeclared (MLS 7.3.4 "
+                             "Restrictions on Redeclarations)", file, m.line or new.line)
+        if not old.replaceable and not old.redeclare:
+            raise ModelError(f"the class {where} is not replaceable and cannot be redeclared "
+                             "(MLS 7.3.4 Restrictions on Redeclarations)", file,
+                             m.line or new.line)
+        if new.class_extends:
+            return
+        cons = m.constraint or ((old.constraint, Ctx(None, old.parent))
+                                if old.constraint is not None else None)
+        if cons is not None:
+            self.check_class_constraint(new, cons[0][0], cons[1].cls if cons[1] and
+                                        cons[1].cls else cls, file, m.line or new.line, where)
+            return
+        if len(self._class_dims(new)) != len(self._class_dims(old)):
+            raise ModelError(f"the redeclaration of {where} has "
+                             f"{len(self._class_dims(new))} array dimensions where the class "
+                             f"it replaces has {len(self._class_dims(old))} (MLS 7.3.2 "
+                             "Constraining Type)", file, m.line or new.line)
+        why = self._not_subtype(new, old, new.parent or cls, cls)
+        if why:
+            raise ModelError(f"the redeclaration of {where} is not a subtype of the class it "
+                             f"replaces: {why} (MLS 7.3.2 Constraining Type)", file,
+                             m.line or new.line)
+
+    def check_class_constraint(self, c, cref, cscope, file, line, where):
+        """A replaceable class and its constraining type: the type it extends has the number
+        of dimensions of the constraining type, and it is a subtype of it (7.3.2)."""
+        ctype, _, _, cdims = self.resolve_type(cref, cscope, line)
+        own = len(self._class_dims(c)) - len(c.short_dims)
+        if own != len(cdims):
+            raise ModelError(f"{where}: the class has {own} array dimensions where its "
+                             f"constraining type {cref.dotted} has {len(cdims)} (MLS 7.3.2 "
+                             "Constraining Type)", file, line)
+        why = self._not_subtype(c, ctype, c.parent or cscope, cscope)
+        if why:
+            raise ModelError(f"{where} is not a subtype of its constraining type "
+                             f"{cref.dotted}: {why} (MLS 7.3.2 Constraining Type)", file, line)
+
+    def check_component_constraint(self, ntype_ref, nscope, cref, cscope, file, line, where):
+        """A replaceable component's type and its constraining type (7.3.2): same number of
+        dimensions of the types (the component's own dimensions aside), a subtype."""
+        ntype, _, _, ndims = self.resolve_type(ntype_ref, nscope, line)
+        ctype, _, _, cdims = self.resolve_type(cref, cscope, line)
+        if len(ndims) != len(cdims):
+            raise ModelError(f"{where}: the type {ntype_ref.dotted} has {len(ndims)} array "
+                             f"dimensions where the constraining type {cref.dotted} has "
+                             f"{len(cdims)} (MLS 7.3.2 Constraining Type)", file, line)
+        why = self._not_subtype(ntype, ctype, nscope, cscope)
+        if why:
+            raise ModelError(f"{where}: {ntype_ref.dotted} is not a subtype of the constraining "
+                             f"type {cref.dotted}: {why} (MLS 7.3.2 Constraining Type)", file,
+                             line)
+
+    def _class_dims(self, c):
+        dims, seen = [], 0
+        while not isinstance(c, str) and c.short_base is not None and seen < 50:
+            dims += list(c.short_dims)
+            c = self.lib.lookup(c.short_base, c.parent, c.line, c.file)
+            seen += 1
+        return dims
+
+    def _interface(self, t, scope, depth=0):
+        """Builtin name, or {public element name: interface} of a class (6.4, simplified:
+        names and builtin types of the public components)."""
+        if isinstance(t, A.ClassDef):
+            t = self.resolve_type(A.Ref([(t.name, [])]), t.parent, t.line)[0] \
+                if t.short_base is not None else t
+        if isinstance(t, str) or depth > 8:
+            return t
+        out = {}
+        for ext in t.extends:
+            try:
+                base = self.lib.lookup(ext.name, t, ext.line, t.file, extends_of=t)
+            except ModelError:
+                continue
+            sub = self._interface(base, t, depth + 1)
+            if isinstance(sub, dict):
+                out.update(sub)
+            else:
+                return sub
+        for comp in t.components:
+            if comp.name in t.protected_names:
+                continue
+            try:
+                ct = self.resolve_type(comp.type_name, t, comp.line)[0]
+            except ModelError:
+                continue
+            out[comp.name] = (self._interface(ct, t, depth + 1), len(comp.dims))
+        return out
+
+    def _not_subtype(self, a, b, scope_a, scope_b):
+        """Why the type ``a`` is not a subtype of ``b`` (6.4), or '' when it is."""
+        ia, ib = self._interface(a, scope_a), self._interface(b, scope_b)
+        return self._iface_diff(ia, ib)
+
+    def _iface_diff(self, ia, ib):
+        if isinstance(ib, str) or isinstance(ia, str):
+            if ia != ib:
+                return f"{_iface_name(ia)} is not {_iface_name(ib)}"
+            return ""
+        for k, (sub, nd) in ib.items():
+            if k not in ia:
+                return f"it has no element '{k}'"
+            why = self._iface_diff(ia[k][0], sub)
+            if why:
+                return f"element '{k}': {why}"
+            if ia[k][1] != nd:
+                return f"element '{k}' has other array dimensions"
+        return ""
+
+    def element_redeclarations(self, inst, cls):
+        """The element redeclarations of ``cls`` (``redeclare B b;``, ``redeclare model M =
+        B``, ``redeclare model extends M``) as a modification of its base classes."""
+        subs = {}
+        ctx = Ctx(inst, cls)
+        for comp in cls.components:
+            if comp.redeclare:
+                subs[comp.name] = redeclaration_mod(comp, ctx, comp.line)
+        for k, c in cls.classes.items():
+            if c.redeclare or c.class_extends:
+                if c.class_extends:
+                    inherited = self.lib.inherited_class(c)
+                    if inherited is None:
+                        raise ModelError(f"class extends {k}: {cls.full_name} inherits no class "
+                                         f"{k} (MLS 7.3.1 The class extends Redeclaration "
+                                         "Mechanism)", cls.file, c.line)
+                    if not c.redeclare:
+                        raise ModelError(f"class extends {k} without 'redeclare' (MLS 7.3.1 "
+                                         "The class extends Redeclaration Mechanism)",
+                                         cls.file, c.line)
+                subs[k] = redeclaration_mod(c, ctx, c.line)
+        return Mod(subs=subs, line=cls.line) if subs else None
+
+    def check_element_redeclaration(self, inst, cls, comp):
+        if comp.name not in inst.members:
+            raise ModelError(f"redeclare {comp.name}: {cls.full_name} inherits no element "
+                             f"{comp.name} (MLS 7.3 Redeclaration)", cls.file, comp.line)
+
+    def redeclared_component(self, inst, cls, comp, sub, ctx, is_top):
+        """The component ``comp`` of ``cls`` replaced by the declaration of a redeclaration
+        ``sub`` (7.3): groups of prefixes and the dimensions the new declaration leaves out
+        are those of the original; the modifiers of the constraining type (the
+        constraining clause, else the original declaration's) apply below the new ones."""
+        import dataclasses
+        new, nctx = sub.redecl
+        file = nctx.cls.file if nctx is not None and nctx.cls is not None else cls.file
+        line = sub.line or new.line
+        where = f"{comp.name} of {(cls.origin or cls).full_name}"
+        rule = "(MLS 7.3.4 Restrictions on Redeclarations)"
+        if "final" in comp.prefixes:
+            raise ModelError(f"the final element {where} cannot be redeclared {rule}", file, line)
+        if "constant" in comp.prefixes:
+            raise ModelError(f"the constant {where} cannot be redeclared {rule}", file, line)
+        if nctx is not None and nctx.cls is not None and \
+                any(c is new for c in nctx.cls.components) and \
+                (new.name in nctx.cls.protected_names) != (comp.name in cls.protected_names):
+            raise ModelError(f"the {'protected' if comp.name in cls.protected_names else 'public'}"
+                             f" element {where} cannot be redeclared "
+                             f"{'public' if comp.name in cls.protected_names else 'protected'} "
+                             f"{rule}", file, line)
+        scope = nctx.cls if nctx is not None and nctx.cls is not None else cls
+        ntype = self.resolve_type(new.type_name, scope, line)[0]
+        otype = self.resolve_type(comp.type_name, cls, comp.line)[0]
+        if not comp.replaceable and not comp.redeclare and ntype is not otype and \
+                not (isinstance(ntype, str) and ntype == otype):
+            raise ModelError(f"the element {where} is not replaceable and cannot be redeclared "
+                             f"with another type {rule}", file, line)
+        prefixes = set(new.prefixes) - {"final"}
+        for group in ({"flow", "stream"}, {"discrete", "parameter", "constant"},
+                      {"input", "output"}, {"inner", "outer"}):
+            if not (new.prefixes & group):
+                prefixes |= comp.prefixes & group
+        dims = new.dims if new.dims else comp.dims
+        cons = sub.constraint or ((comp.constraint, ctx) if comp.constraint is not None
+                                  else None)
+        if cons is not None:
+            (cref, cmod), cctx = cons
+            cscope = cctx.cls if cctx is not None and cctx.cls is not None else cls
+            cons_mods = to_mod(cmod, cctx)
+        else:
+            cref, cscope = comp.type_name, cls
+            cons_mods = to_mod(comp.mod, ctx)
+        self.check_component_constraint(new.type_name, scope, cref, cscope, file, line,
+                                        f"the redeclaration of {where}")
+        decl = dataclasses.replace(new, prefixes=prefixes, dims=list(dims), redeclare=False,
+                                   replaceable=new.replaceable, line=new.line or comp.line)
+        cmods = merge(_replace(sub, redecl=None, constraint=None), cons_mods)
+        self.component(inst, cls, decl, cmods, is_top, type_scope=scope)
+
+    # ------------------------------------------------------ inner/outer (5.4)
+    def inner_outer(self, inst, cls, comp, cmods, is_top, type_scope):
+        """An outer component is the nearest inner component of the same name among the
+        enclosing instances (5.4); without one, an inner declaration of the outer's class is
+        added at the top of the model (as the specification says, with a diagnostic in the
+        flat model's notes). An inner component is an ordinary component that the outer
+        ones below it find. Returns True when ``comp`` is handled."""
+        import dataclasses
+        plain = dataclasses.replace(comp, prefixes=comp.prefixes - {"inner", "outer"})
+        rule = "(MLS 5.4 Instance Hierarchy Name Lookup of Inner Declarations)"
+        if "inner" in comp.prefixes:
+            self.component(inst, cls, plain, cmods, is_top, type_scope)
+            obj = inst.members.pop(comp.name)
+            if not hasattr(inst, "inners"):
+                inst.inners = {}
+            inst.inners[comp.name] = (obj, plain, type_scope or cls)
+            if "outer" not in comp.prefixes:
+                inst.members[comp.name] = obj
+                return True
+        elif cmods is not None and (cmods.value is not None or cmods.subs):
+            raise ModelError(f"the outer component {comp.name} has a modification: outer "
+                             f"declarations shall not have modifications {rule}", cls.file,
+                             cmods.line or comp.line)
+        otype = self.resolve_type(comp.type_name, type_scope or cls, comp.line)[0]
+        p = inst.parent
+        while p is not None and comp.name not in getattr(p, "inners", {}):
+            p = p.parent
+        if p is None:
+            p = self.missing_inner(inst, cls, plain, otype, type_scope, rule)
+        obj, idecl, iscope = p.inners[comp.name]
+        itype = self.resolve_type(idecl.type_name, iscope, idecl.line)[0]
+        if not isinstance(itype, str) and "partial" in itype.prefixes:
+            raise ModelError(f"the inner component {obj.path if isinstance(obj, Instance) else obj.name} "
+                             f"is of the partial class {itype.full_name} {rule}", iscope.file,
+                             idecl.line)
+        why = self._not_subtype(itype, otype, iscope, type_scope or cls)
+        if why:
+            raise ModelError(f"outer {comp.name}: the inner component is not a subtype of the "
+                             f"outer's type: {why} {rule}", cls.file, comp.line)
+        inst.members[comp.name] = obj
+        self._declarations[(id(inst), comp.name)] = (comp, otype, None, False)
+        return True
+
+    def missing_inner(self, inst, cls, plain, otype, type_scope, rule):
+        top = self.top
+        made = self.__dict__.setdefault("_made_inners", {})
+        if plain.name in made:
+            if made[plain.name] is not otype and otype != made[plain.name]:
+                raise ModelError(f"outer {plain.name} has no inner declaration and the outer "
+                                 f"declarations of that name are of different classes {rule}",
+                                 cls.file, plain.line)
+            return top
+        if not isinstance(otype, str) and "partial" in otype.prefixes:
+            raise ModelError(f"outer {plain.name} has no inner declaration and its class "
+                             f"{otype.full_name} is partial {rule}", cls.file, plain.line)
+        if plain.name in top.members:
+            raise ModelError(f"outer {plain.name} has no inner declaration and the model "
+                             f"already has an element {plain.name} {rule}", cls.file, plain.line)
+        made[plain.name] = otype
+        self.component(top, cls, plain, None, False, type_scope)
+        obj = top.members.pop(plain.name)
+        if not hasattr(top, "inners"):
+            top.inners = {}
+        top.inners[plain.name] = (obj, plain, type_scope or cls)
+        self.fm.__dict__.setdefault("notes", []).append(
+            f"{cls.file}:{plain.line}: outer {plain.name} has no inner declaration: one was "
+            "added at the top of the model (MLS 5.4)")
+        return top
+
+    # ---------------------------------------------------------- records (12.6)
+    def record_fields(self, rec, depth=0):
+        """[(name, Component, class)] of the elements of record ``rec`` in the order of the
+        record constructor's inputs (12.6): base classes first, then its own components."""
+        out = []
+        if rec.short_base is not None:
+            base = self.resolve_type(A.Ref([(rec.name, [])]), rec.parent, rec.line)[0]
+            return [] if isinstance(base, str) or depth > 20 else \
+                self.record_fields(base, depth + 1)
+        for ext in rec.extends:
+            base = self.lib.lookup(ext.name, rec, ext.line, rec.file, extends_of=rec)
+            if not isinstance(base, str) and depth < 20:
+                out += [f for f in self.record_fields(base, depth + 1)
+                        if f[0] not in {n for n, _, _ in out}]
+        for comp in rec.components:
+            if comp.name not in {n for n, _, _ in out}:
+                out.append((comp.name, comp, rec))
+        return out
+
+    def record_inputs(self, rec):
+        """The fields a record constructor takes: not the protected ones, not constants or
+        final elements with a binding (12.6)."""
+        return [(n, c, r) for n, c, r in self.record_fields(rec)
+                if n not in r.protected_names and not (
+                    {"constant", "final"} & c.prefixes and c.mod is not None and
+                    c.mod.value is not None)]
+
+    def _record_class(self, func, ctx):
+        try:
+            c = self.lib.lookup(func, ctx.cls, func.line, ctx.cls.file if ctx.cls else "")
+        except ModelError:
+            return None
+        while not isinstance(c, str) and c.short_base is not None:
+            c = self.lib.lookup(c.short_base, c.parent, c.line, c.file)
+        return c if not isinstance(c, str) and c.kind == "record" else None
+
+    def record_binding(self, cmods, rec, file, line):
+        """A binding of a record component, ``R r = R(1, b = 2)`` or ``R r = r0``, as
+        modifications of its fields (below the explicit ones)."""
+        expr, ctx = cmods.value
+        subs = {}
+        for name, e in self.record_field_values(expr, ctx, rec, file, line).items():
+            subs[name] = Mod(value=(e, ctx), line=line)
+        return merge(_replace(cmods, value=None), Mod(subs=subs, line=line))
+
+    def record_field_values(self, expr, ctx, rec, file, line, defaults=False):
+        """{field: expression} of a record-valued expression: a record constructor call,
+        or a reference to a record component."""
+        fields = self.record_inputs(rec)
+        if isinstance(expr, A.Call) and self._record_class(expr.func, ctx) is not None:
+            called = self._record_class(expr.func, ctx)
+            cfields = self.record_inputs(called)
+            if len(expr.args) > len(cfields):
+                raise ModelError(f"{expr.func.dotted}(...) has {len(expr.args)} arguments for "
+                                 f"{len(cfields)} record elements (MLS 12.6 Record Constructor "
+                                 "Functions)", file, expr.line or line)
+            out = {}
+            for (n, _, _), a in zip(cfields, expr.args):
+                out[n] = a
+            for k, a in expr.kwargs.items():
+                if k not in {n for n, _, _ in cfields}:
+                    raise ModelError(f"{expr.func.dotted}(...): no record element '{k}' "
+                                     "(MLS 12.6 Record Constructor Functions)", file,
+                                     expr.line or line)
+                if k in out:
+                    raise ModelError(f"{expr.func.dotted}(...): '{k}' is given twice",
+                                     file, expr.line or line)
+                out[k] = a
+            if defaults:
+                for n, c, _ in cfields:
+                    if n not in out:
+                        if c.mod is None or c.mod.value is None:
+                            raise ModelError(f"{expr.func.dotted}(...): no value for the record "
+                                             f"element '{n}' (MLS 12.6 Record Constructor "
+                                             "Functions)", file, expr.line or line)
+                        raise UnsupportedConstruct(
+                            f"record constructor {expr.func.dotted} in an equation with the "
+                            f"default of '{n}'", file, expr.line or line, "give every element")
+            return out
+        if isinstance(expr, A.Ref) and isinstance(self._ref_object(expr, ctx), Instance):
+            return {n: A.Ref(list(expr.parts) + [(n, [])], expr.global_, line=expr.line)
+                    for n, _, _ in self.record_fields(rec)
+                    if not ("constant" in _.prefixes)}
+        if isinstance(expr, A.IfExpr):
+            out = {}
+            branches = [self.record_field_values(v, ctx, rec, file, line, True)
+                        for _, v in expr.branches]
+            other = self.record_field_values(expr.else_, ctx, rec, file, line, True)
+            for n in other:
+                out[n] = A.IfExpr([(c, b[n]) for (c, _), b in zip(expr.branches, branches)],
+                                  other[n], line=expr.line)
+            return out
+        raise UnsupportedConstruct("record-valued expression other than a record constructor "
+                                   "or a record component", file, getattr(expr, "line", line))
+
+    def _ref_object(self, ref, ctx):
+        obj = ctx.inst
+        for name, subs in ref.parts:
+            if subs or not isinstance(obj, Instance) or name not in obj.members:
+                return None
+            obj = obj.members[name]
+        return obj
+
+    def record_equations(self, eq, ctx):
+        """``r1 = r2`` / ``r = R(...)`` between records, as one equation per field (10.6.1,
+        12.6); other equations unchanged."""
+        if not isinstance(eq, A.EqSimple):
+            return [eq]
+        rec = None
+        for side in (eq.lhs, eq.rhs):
+            if isinstance(side, A.Ref):
+                obj = self._ref_object(side, ctx)
+                if isinstance(obj, Instance) and obj.cls is not None and \
+                        obj.cls.kind == "record":
+                    rec = obj.cls
+                    break
+            if isinstance(side, A.Call) and self._record_class(side.func, ctx) is not None:
+                rec = self._record_class(side.func, ctx)
+        if rec is None:
+            return [eq]
+        file = ctx.cls.file if ctx.cls else self.fm.file
+        lv = self.record_field_values(eq.lhs, ctx, rec, file, eq.line, True)
+        rv = self.record_field_values(eq.rhs, ctx, rec, file, eq.line, True)
+        if set(lv) != set(rv):
+            raise ModelError("record equation between records of different elements "
+                             f"({sorted(lv)} and {sorted(rv)})", file, eq.line)
+        out = []
+        for n in lv:
+            out += self.record_equations(A.EqSimple(lv[n], rv[n], line=eq.line), ctx)
+        return out
+
 
     def eval_int(self, expr, ctx, file, line):
         val = Evaluator(self, quiet=True).scalar(expr, ctx)
@@ -566,6 +1056,10 @@ def _same_declaration(a, b):
     return (ta is tb or (isinstance(ta, str) and ta == tb)) and pa == pb and \
         _same_ast(ca.dims, cb.dims) and ca.prefixes == cb.prefixes and _same_mod(ma, mb) and \
         _same_ast(ca.type_name, cb.type_name)
+
+
+def _iface_name(i):
+    return i if isinstance(i, str) else "a class"
 
 
 def _fixed_false(v):

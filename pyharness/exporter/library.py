@@ -149,6 +149,23 @@ class Library:
                     return found
         return None
 
+    def inherited_class(self, cls):
+        """For ``class extends B`` (7.3.1): the class B that the class enclosing ``cls``
+        inherits from one of its base classes, or None."""
+        parent = cls.parent
+        if parent is None:
+            return None
+        for ext in parent.extends:
+            try:
+                base = self.lookup(ext.name, parent, ext.line, parent.file, extends_of=parent)
+            except ModelError:
+                continue
+            if not isinstance(base, str):
+                found = self.member_class(base, cls.name)
+                if found is not None:
+                    return found
+        return None
+
     def lookup(self, ref: A.Ref, scope, line=0, file="", extends_of=None):
         """Resolve a class name seen in ``scope``: returns a ClassDef or a builtin type name.
 
@@ -158,6 +175,14 @@ class Library:
         first = ref.parts[0][0]
         if len(ref.parts) == 1 and first in BUILTIN_TYPES:
             return first
+        if extends_of is not None and extends_of.class_extends and \
+                extends_of.extends and ref is extends_of.extends[0].name:
+            found = self.inherited_class(extends_of)
+            if found is None:
+                raise ModelError(f"class extends {first}: the enclosing class inherits no "
+                                 f"class {first} (MLS 7.3.1 The class extends Redeclaration "
+                                 "Mechanism)", file, line or ref.line)
+            return found
         line = line or ref.line
         c = self.root if ref.global_ else scope
         found, notes, component = None, [], None

@@ -160,17 +160,18 @@ class Parser:
         prefixes = set()
         while self.at_kw("encapsulated", "partial", "expandable", "pure", "impure", "operator"):
             prefixes.add(self.advance().text)
-        if not self.at_kw("class", "model", "record", "block", "connector", "type",
-                          "package", "function"):
+        if "operator" in prefixes and self.tok.kind == "ident":
+            kind = "operator"       # 'operator' as a class kind: operator '+' ... end '+' (14)
+        elif not self.at_kw("class", "model", "record", "block", "connector", "type",
+                            "package", "function"):
             self.error(f"expected a class definition but found '{self.tok.text}'")
-        kind = self.advance().text
+        else:
+            kind = self.advance().text
         record_line = self.tok.line
         if self.at_kw("extends"):
-            self.unsupported("'class extends'")
+            return self.class_extends(kind, prefixes, line)
         name = self.expect_ident()
         cls = A.ClassDef(name=name, kind=kind, prefixes=prefixes, file=self.file, line=line)
-        if kind == "record" and self.at("="):
-            self.unsupported("record", "use parameters or arrays instead")
         if self.accept("="):
             if self.at_kw("enumeration"):
                 self.unsupported("enumeration type", "use Integer parameters")
@@ -198,9 +199,32 @@ class Parser:
             self.record_restrictions(cls, record_line)
         return cls
 
+    def class_extends(self, kind, prefixes, line):
+        """``model extends B(mods) ... end B`` (7.3.1): a class B that extends the class B
+        inherited by the enclosing class (flatten.py finds it), with the modifications."""
+        self.advance()  # 'extends'
+        name = self.expect_ident()
+        cls = A.ClassDef(name=name, kind=kind, prefixes=prefixes, file=self.file, line=line,
+                         class_extends=True)
+        mod = self.class_modification() if self.at("(") else None
+        cls.extends.append(A.Extends(A.Ref([(name, [])], line=line), mod, line=line))
+        cls.description = self.string_comment()
+        self.composition(cls)
+        self.expect("end")
+        end_name = self.expect_ident()
+        if end_name != name:
+            self.error(f"class '{name}' is closed by 'end {end_name}'")
+        return cls
+
+    def constraining_clause(self):
+        """``constrainedby A(mods)`` after a replaceable declaration: (Ref, Modification)."""
+        self.advance()  # 'constrainedby'
+        ref = self.type_specifier()
+        mod = self.class_modification() if self.at("(") else None
+        return ref, mod
+
     def record_restrictions(self, cls, line):
-        """Records are not translated; one that breaks the rules of a record (4.7) is refused
-        as an error before that."""
+        """A record that breaks the rules of a record (4.7) is refused."""
         why = "(MLS 4.7 Specialized Classes)"
         sections = cls.equations + cls.initial_equations + [
             s for part in (cls.algorithms, cls.initial_algorithms) for stmts in part for s in stmts]
@@ -219,7 +243,6 @@ class Parser:
                 raise ModelError(f"record {cls.name}: the element {comp.name} has the prefix "
                                  f"'{bad[0]}', which record elements shall not have {why}",
                                  self.file, comp.line)
-        raise UnsupportedConstruct("record", self.file, line, "use parameters or arrays instead")
 
     def composition(self, cls):
         protected = False
@@ -270,13 +293,36 @@ class Parser:
 
     def element(self, cls, protected):
         line = self.tok.line
-        if self.at_kw("redeclare"):
-            self.unsupported("redeclare")
+        redeclare = bool(self.accept("redeclare"))
         final = bool(self.accept("final"))
-        if self.at_kw("inner", "outer"):
-            self.unsupported(f"'{self.tok.text}' component")
-        if self.at_kw("replaceable"):
-            self.unsupported("replaceable")
+        scope = set()           # inner / outer (5.4)
+        while self.at_kw("inner", "outer"):
+            scope.add(self.advance().text)
+        replaceable = bool(self.accept("replaceable"))
+        if redeclare or replaceable or scope:
+            n = len(cls.components)
+            names = set(cls.classes)
+            self.element_rest(cls, protected, line, final)
+            new = [c for c in cls.components[n:]] + \
+                [c for k, c in cls.classes.items() if k not in names]
+            constraint = None
+            if self.at_kw("constrainedby"):
+                constraint = self.constraining_clause()
+                desc, _ = self.comment()
+                for c in new:
+                    c.description = c.description or desc
+            for c in new:
+                c.redeclare, c.replaceable, c.constraint = redeclare, replaceable, constraint
+                if isinstance(c, A.Component):
+                    c.prefixes |= scope
+                else:
+                    c.prefixes = c.prefixes | scope
+                    if final:
+                        c.prefixes.add("final")
+            return
+        self.element_rest(cls, protected, line, final)
+
+    def element_rest(self, cls, protected, line, final):
         if self.at_kw("extends"):
             self.advance()
             name = self.type_specifier()
@@ -354,12 +400,11 @@ class Parser:
 
     def argument(self):
         line = self.tok.line
-        if self.at_kw("redeclare", "replaceable"):
-            self.unsupported(f"'{self.tok.text}' in a modification")
+        redeclare = bool(self.accept("redeclare"))
         each = bool(self.accept("each"))
         final = bool(self.accept("final"))
-        if self.at_kw("redeclare", "replaceable"):
-            self.unsupported(f"'{self.tok.text}' in a modification")
+        if redeclare or self.at_kw("replaceable"):
+            return self.element_redeclaration(line, each, final)
         path = [self.expect_ident()]
         while self.accept("."):
             path.append(self.expect_ident())
@@ -368,6 +413,38 @@ class Parser:
             mod = self.modification()
         desc = self.string_comment()
         return A.ElementMod(path, mod, each, final, desc, line=line)
+
+    def element_redeclaration(self, line, each, final):
+        """``redeclare [replaceable] B b(mods)`` or ``redeclare model M = B(mods)`` inside a
+        modification (7.3; 'replaceable' alone is seen as a redeclare): an ElementMod whose
+        ``redeclare`` is the new declaration."""
+        replaceable = bool(self.accept("replaceable"))
+        if self.at_kw("class", "model", "record", "block", "connector", "type", "package",
+                      "function", "encapsulated", "partial", "expandable", "pure", "impure",
+                      "operator"):
+            new = self.class_definition()
+        else:
+            prefixes = {"final"} if final else set()
+            while self.at_kw("flow", "stream", "discrete", "parameter", "constant", "input",
+                             "output"):
+                prefixes.add(self.advance().text)
+            type_name = self.type_specifier()
+            type_dims = self.array_subscripts() if self.at("[") else []
+            cline = self.tok.line
+            name = self.expect_ident()
+            dims = self.array_subscripts() if self.at("[") else []
+            mod = self.modification() if (self.at("(") or self.at("=") or self.at(":=")) \
+                else None
+            desc, ann = self.comment()
+            new = A.Component(type_name, name, dims + type_dims, mod, prefixes, desc, ann,
+                              type_dims=type_dims, line=cline)
+        new.redeclare, new.replaceable = True, replaceable
+        if final and isinstance(new, A.ClassDef):
+            new.prefixes = new.prefixes | {"final"}
+        if self.at_kw("constrainedby"):
+            new.constraint = self.constraining_clause()
+            self.comment()
+        return A.ElementMod([new.name], None, each, final, "", redeclare=new, line=line)
 
     def string_comment(self):
         parts = []

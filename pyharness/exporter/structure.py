@@ -473,7 +473,9 @@ class Analyser:
                 changed = True
                 rest = kept + eqs[eqs.index(e) + 1:]
                 eqs = [Equation(q.lhs.xreplace({x: expr}), q.rhs.xreplace({x: expr}),
-                                q.file, q.line, label=q.label) for q in rest]
+                                q.file, q.line, label=q.label, boolean=q.boolean,
+                                explicit=q.explicit if q.explicit != x else None)
+                       for q in rest]
                 break
         if not mapping:
             return unknowns
