@@ -850,6 +850,7 @@ class Evaluator:
         fcls = self.lib.lookup(e.func, ctx.cls, e.line, ctx.cls.file if ctx.cls else "")
         if isinstance(fcls, str) or fcls.kind != "function":
             raise self.err(f"'{name}' is not a function", e, ctx)
+        fcls = self.fl.function_class(fcls)
         if not any("output" in (c.prefixes | self.fl.resolve_type(c.type_name, fcls,
                                                                    c.line)[2])
                    for c in fcls.components):
@@ -946,6 +947,7 @@ class Evaluator:
     def function_def(self, fcls, arg_shapes, node, ctx, args=None):
         """The FunctionDef of ``fcls`` for arguments of these shapes (and, for the scalar
         inputs that size its results or locals, these values: one C function per value)."""
+        fcls = self.fl.function_class(fcls)
         ins, outs, locs = [], [], []
         fctx = Ctx(None, fcls, {})
         if getattr(fcls, "external", False):
@@ -1168,6 +1170,7 @@ class Evaluator:
         ``first_only``: a call inside an expression)."""
         # 12.4.1: slots for the inputs in declaration order, filled by the positional, then
         # the named arguments, then the default values (which may use other inputs)
+        fcls = self.fl.function_class(fcls)
         inputs = [c for c in fcls.components
                   if "input" in (c.prefixes | self.fl.resolve_type(c.type_name, fcls,
                                                                     c.line)[2])]
@@ -1418,6 +1421,7 @@ class Evaluator:
         fcls = self.lib.lookup(eq.rhs.func, ctx.cls, eq.line, ctx.cls.file)
         if isinstance(fcls, str) or fcls.kind != "function":
             raise self.err(f"'{eq.rhs.func.dotted}' is not a function", eq, ctx)
+        fcls = self.fl.function_class(fcls)
         outs = self.call_function(fcls, eq.rhs, ctx)
         if len(eq.lhs.elements) > len(outs):
             raise self.err(f"{len(eq.lhs.elements)} results received from "

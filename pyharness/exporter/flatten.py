@@ -56,7 +56,17 @@ def merge(outer: Optional[Mod], inner: Optional[Mod]) -> Optional[Mod]:
                          outer.line)
     if outer.redecl is not None and inner.redecl is not None:
         # a redeclaration replaces an earlier one: of that one only its constraining type
-        # stays (7.3.2: modifiers of the replaced declaration are not inherited)
+        # stays (7.3.2: modifiers of the replaced declaration are not inherited); a
+        # redeclaration without 'replaceable' cannot be redeclared again with another type
+        new, old = outer.redecl[0], inner.redecl[0]
+        if not old.replaceable and not (isinstance(new, A.Component) and
+                                        isinstance(old, A.Component) and
+                                        _same_ast(new.type_name, old.type_name)):
+            ctx = outer.redecl[1]
+            raise ModelError(f"{new.name} was redeclared without 'replaceable' and cannot be "
+                             "redeclared again (MLS 7.3.4 Restrictions on Redeclarations)",
+                             ctx.cls.file if ctx is not None and ctx.cls else None,
+                             outer.line or new.line)
         return _replace(outer, constraint=outer.constraint or inner.constraint)
     out = Mod(outer.value if outer.value is not None else inner.value, dict(inner.subs),
               outer.each or inner.each, outer.final or inner.final, outer.line or inner.line,
@@ -584,17 +594,19 @@ class Flattener:
             if comp.redeclare:
                 subs[comp.name] = redeclaration_mod(comp, ctx, comp.line)
         for k, c in cls.classes.items():
-            if c.redeclare or c.class_extends:
-                if c.class_extends:
-                    inherited = self.lib.inherited_class(c)
-                    if inherited is None:
-                        raise ModelError(f"class extends {k}: {cls.full_name} inherits no class "
-                                         f"{k} (MLS 7.3.1 The class extends Redeclaration "
-                                         "Mechanism)", cls.file, c.line)
-                    if not c.redeclare:
-                        raise ModelError(f"class extends {k} without 'redeclare' (MLS 7.3.1 "
-                                         "The class extends Redeclaration Mechanism)",
-                                         cls.file, c.line)
+            if c.class_extends:
+                # without 'redeclare' the class is local: it does not replace the inherited
+                # class in the base classes (7.3.1)
+                inherited = self.lib.inherited_class(c)
+                if inherited is None:
+                    raise ModelError(f"class extends {k}: {cls.full_name} inherits no class "
+                                     f"{k} (MLS 7.3.1 The class extends Redeclaration "
+                                     "Mechanism)", cls.file, c.line)
+                if not inherited.replaceable and not inherited.redeclare:
+                    raise ModelError(f"class extends {k}: the inherited class {k} is not "
+                                     "replaceable (MLS 7.3.1 The class extends Redeclaration "
+                                     "Mechanism)", cls.file, c.line)
+            if c.redeclare:
                 subs[k] = redeclaration_mod(c, ctx, c.line)
         return Mod(subs=subs, line=cls.line) if subs else None
 
@@ -649,10 +661,81 @@ class Flattener:
             cons_mods = to_mod(comp.mod, ctx)
         self.check_component_constraint(new.type_name, scope, cref, cscope, file, line,
                                         f"the redeclaration of {where}")
+        if sub.constraint is not None:
+            # a new constraining type is a subtype of the one it replaces (7.3.2)
+            oref = comp.constraint[0] if comp.constraint is not None else comp.type_name
+            self.check_component_constraint(cref, cscope, oref, cls, file, line,
+                                            f"the constraining type of the redeclaration of "
+                                            f"{where}")
         decl = dataclasses.replace(new, prefixes=prefixes, dims=list(dims), redeclare=False,
                                    replaceable=new.replaceable, line=new.line or comp.line)
         cmods = merge(_replace(sub, redecl=None, constraint=None), cons_mods)
         self.component(inst, cls, decl, cmods, is_top, type_scope=scope)
+
+    # ------------------------------------------------ functions with extends (12.2)
+    def function_class(self, f, _depth=0):
+        """A function that extends others, or a short class of one (``function g =
+        f(x = 2)``), as one function class: the inherited components (modified by the
+        extends or short-class modifiers, redeclarations included) and algorithm sections
+        first, then its own (7.1). Other classes are returned unchanged."""
+        if not isinstance(f, A.ClassDef) or f.kind != "function" or \
+                (not f.extends and f.short_base is None) or _depth > 20:
+            return f
+        cache = self.__dict__.setdefault("_function_classes", {})
+        if id(f) in cache:
+            return cache[id(f)]
+        import copy
+        import dataclasses
+        if f.short_base is not None:
+            parts = [(self.lib.lookup(f.short_base, f.parent, f.line, f.file), f.short_mod)]
+        else:
+            parts = [(self.lib.lookup(ext.name, f, ext.line, f.file, extends_of=f), ext.mod)
+                     for ext in f.extends]
+        comps, algs, prot, external = [], [], set(), f.external
+        for base, mod in parts:
+            if isinstance(base, str) or base.kind != "function":
+                raise ModelError(f"function {f.name} extends "
+                                 f"{base if isinstance(base, str) else base.full_name}, "
+                                 "which is not a function (MLS 7.1.3 Restrictions on the Kind "
+                                 "of Base Class)", f.file, f.line)
+            base = self.function_class(base, _depth + 1)
+            args = {a.name[0]: a for a in (mod.args if mod is not None else [])}
+            for comp in base.components:
+                a = args.pop(comp.name, None)
+                if a is not None and a.redeclare is not None:
+                    new = a.redeclare
+                    prefixes = set(new.prefixes)
+                    for group in ({"input", "output"}, {"parameter", "constant"}):
+                        if not (new.prefixes & group):
+                            prefixes |= comp.prefixes & group
+                    comp = dataclasses.replace(new, prefixes=prefixes,
+                                               dims=new.dims or comp.dims, redeclare=False)
+                elif a is not None and a.mod is not None:
+                    if a.name[1:] or a.mod.args:
+                        raise UnsupportedConstruct(f"modification {'.'.join(a.name)} of a "
+                                                   "function's component", f.file, a.line)
+                    comp = dataclasses.replace(comp, mod=A.Modification(
+                        [], a.mod.value, line=a.line))
+                if comp.name in base.protected_names:
+                    prot.add(comp.name)
+                comps.append(comp)
+            if args:
+                k = next(iter(args))
+                raise ModelError(f"modifier for unknown element '{k}' of {base.full_name}",
+                                 f.file, args[k].line)
+            algs += list(base.algorithms)
+            external = external or base.external
+        names = {c.name for c in comps}
+        own = [c for c in f.components if c.name not in names]
+        out = copy.copy(f)
+        out.extends, out.short_base, out.short_mod = [], None, None
+        out.components = comps + own
+        out.algorithms = algs + list(f.algorithms)
+        out.protected_names = prot | set(f.protected_names)
+        out.external = external
+        out.origin = f
+        cache[id(f)] = out
+        return out
 
     # ------------------------------------------------------ inner/outer (5.4)
     def inner_outer(self, inst, cls, comp, cmods, is_top, type_scope):

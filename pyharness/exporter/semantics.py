@@ -447,7 +447,8 @@ class Checker:
                 continue
             for name, sub in self.member_classes(base).items():
                 other = cls.classes.get(name, inherited.get(name))
-                if other is not None and other is not sub and not _same_ast(other, sub):
+                if other is not None and other is not sub and not _same_ast(other, sub) \
+                        and not (other.redeclare or other.class_extends):   # 7.3
                     raise self.err(f"the class {name} inherited from {base.full_name} differs "
                                    f"from the class {name} of {cls.name}: elements of the same "
                                    f"name must be identical "
