@@ -156,6 +156,7 @@ class Flattener:
         top = Instance("", self.cls, None, "")
         self.top = top
         self.instantiate_into(top, self.cls, None, is_top=True)
+        self.resolve_outers()
         semantics.check(self)
         self.fm.experiment = self.experiment_annotation(self.cls)
         ev = Evaluator(self)
@@ -299,6 +300,11 @@ class Flattener:
             self.check_modifier_targets(smod, set(inst.members) - before, base, cls.file)
             return
         cls = self.redeclared_classes(inst, cls, mods)
+        for k, c in cls.classes.items():
+            if {"inner", "outer"} & c.prefixes:
+                raise UnsupportedConstruct(f"{' '.join(sorted({'inner', 'outer'} & c.prefixes))} "
+                                           f"class {k}", c.file or cls.file, c.line,
+                                           "use a replaceable class")
         for k, c in cls.classes.items():
             if c.constraint is not None and c.parent is (cls.origin or cls):
                 self.check_class_constraint(c, c.constraint[0], cls, cls.file, c.line,
@@ -760,13 +766,30 @@ class Flattener:
             raise ModelError(f"the outer component {comp.name} has a modification: outer "
                              f"declarations shall not have modifications {rule}", cls.file,
                              cmods.line or comp.line)
-        otype = self.resolve_type(comp.type_name, type_scope or cls, comp.line)[0]
+        # resolved once the instance tree is complete: the inner may be declared later
+        self.__dict__.setdefault("_outers", []).append((inst, cls, comp, plain, type_scope))
+        return True
+
+    def resolve_outers(self):
+        rule = "(MLS 5.4 Instance Hierarchy Name Lookup of Inner Declarations)"
+        for inst, cls, comp, plain, type_scope in self.__dict__.get("_outers", []):
+            self.resolve_outer(inst, cls, comp, plain, type_scope, rule)
+
+    def resolve_outer(self, inst, cls, comp, plain, type_scope, rule):
+        otype, _, _, tdims = self.resolve_type(comp.type_name, type_scope or cls, comp.line)
         p = inst.parent
         while p is not None and comp.name not in getattr(p, "inners", {}):
             p = p.parent
         if p is None:
             p = self.missing_inner(inst, cls, plain, otype, type_scope, rule)
         obj, idecl, iscope = p.inners[comp.name]
+        if isinstance(obj, FlatVar):
+            odims = tuple(self.eval_int(d, Ctx(inst, cls), cls.file, comp.line)
+                          for d in list(comp.dims) + list(tdims))
+            if odims != tuple(obj.dims):
+                raise ModelError(f"outer {comp.name} has the dimensions {list(odims)} and its "
+                                 f"inner {obj.name} {list(obj.dims)} {rule}", cls.file,
+                                 comp.line)
         itype = self.resolve_type(idecl.type_name, iscope, idecl.line)[0]
         if not isinstance(itype, str) and "partial" in itype.prefixes:
             raise ModelError(f"the inner component {obj.path if isinstance(obj, Instance) else obj.name} "
@@ -776,9 +799,15 @@ class Flattener:
         if why:
             raise ModelError(f"outer {comp.name}: the inner component is not a subtype of the "
                              f"outer's type: {why} {rule}", cls.file, comp.line)
+        if isinstance(obj, Instance) and isinstance(otype, A.ClassDef) and itype is not otype:
+            # the outer component sees only the part of the inner that its type declares
+            iface = self._interface(otype, type_scope or cls)
+            view = Instance(obj.name, otype, obj.parent, obj.path)
+            view.members = {k: m for k, m in obj.members.items()
+                            if not isinstance(iface, dict) or k in iface}
+            obj = view
         inst.members[comp.name] = obj
         self._declarations[(id(inst), comp.name)] = (comp, otype, None, False)
-        return True
 
     def missing_inner(self, inst, cls, plain, otype, type_scope, rule):
         top = self.top

@@ -527,7 +527,8 @@ class Checker:
                            comp.line)
         if isinstance(base, A.ClassDef):
             bkind = _kind(base)
-            if self.is_partial(chain) and bkind != "function":   # functional inputs: 12.4.2
+            if self.is_partial(chain) and bkind != "function" and \
+                    "outer" not in comp.prefixes:   # functional inputs 12.4.2, outer 5.4
                 raise self.err(f"{comp.name} is declared of the partial class "
                                f"{chain[0].full_name}, which cannot be instantiated "
                                f"{R_PARTIAL}", f, comp.line)
