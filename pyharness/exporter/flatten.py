@@ -157,6 +157,7 @@ class Flattener:
         self.top = top
         self.instantiate_into(top, self.cls, None, is_top=True)
         self.resolve_outers()
+        self.check_record_connectors()
         semantics.check(self)
         self.fm.experiment = self.experiment_annotation(self.cls)
         ev = Evaluator(self)
@@ -329,7 +330,13 @@ class Flattener:
             if sub is not None and sub.redecl is not None:
                 self.redeclared_component(inst, cls, comp, sub, ctx, is_top)
                 continue
-            cmods = merge(sub, to_mod(comp.mod, ctx))
+            cmods = merge(self.record_level(sub, comp, cls, inst),
+                          self.record_level(to_mod(comp.mod, ctx), comp, cls, inst))
+            if "final" in comp.prefixes and sub is not None and \
+                    (sub.value is not None or sub.subs):
+                raise ModelError(f"the final element {comp.name} of {cls.full_name} is modified "
+                                 "(MLS 7.2.6 Final Element Modification Prevention)",
+                                 _mod_file(sub, cls), sub.line or comp.line)
             if comp.constraint is not None:
                 self.check_component_constraint(comp.type_name, cls, comp.constraint[0], cls,
                                                 cls.file, comp.line, comp.name)
@@ -871,6 +878,19 @@ class Flattener:
             c = self.lib.lookup(c.short_base, c.parent, c.line, c.file)
         return c if not isinstance(c, str) and c.kind == "record" else None
 
+    def record_level(self, m, comp, cls, inst):
+        """A modification level binding a record component (``r = R(...)``) as
+        modifications of its fields, so that outer levels still override inner ones."""
+        if m is None or m.value is None:
+            return m
+        try:
+            base = self.resolve_type(comp.type_name, cls, comp.line, inst)[0]
+        except ModelError:
+            return m
+        if isinstance(base, str) or base.kind != "record":
+            return m
+        return self.record_binding(m, base, cls.file, comp.line)
+
     def record_binding(self, cmods, rec, file, line):
         """A binding of a record component, ``R r = R(1, b = 2)`` or ``R r = r0``, as
         modifications of its fields (below the explicit ones)."""
@@ -1130,9 +1150,36 @@ class Flattener:
         for name, m in obj.members.items():
             if isinstance(m, FlatVar):
                 out.append((name, list(m.symbols.reshape(-1)), m.flow, outside))
+            elif m.cls is not None and m.cls.kind == "record":
+                out += [(f"{name}.{n}", syms, fl, outside)
+                        for n, syms, fl in _record_leaves(m)]
             else:
                 raise UnsupportedConstruct("hierarchical connector", ctx.cls.file, ref.line)
         return out
+
+    def check_record_connectors(self, inst=None):
+        """9.3.1 for connectors with record elements: as many flow variables as variables
+        that are neither flow nor causal, parameters or constants."""
+        inst = inst or self.top
+        for m in list(inst.members.values()):
+            if not isinstance(m, Instance) or m.parent is not inst:
+                continue
+            if m.is_connector and m.cls is not None and "expandable" not in m.cls.prefixes \
+                    and "partial" not in m.cls.prefixes and \
+                    any(isinstance(x, Instance) and x.cls is not None and
+                        x.cls.kind == "record" for x in m.members.values()):
+                flows = potentials = 0
+                for v in _walk_vars(m):
+                    if v.flow:
+                        flows += v.size
+                    elif v.causality == "local" and v.variability not in ("parameter",
+                                                                          "constant"):
+                        potentials += v.size
+                if flows != potentials:
+                    raise ModelError(f"connector {m.path} has {flows} flow and {potentials} "
+                                     "non-causal potential variables: they must be as many (MLS "
+                                     "9.3.1 Size Restriction)", m.cls.file, m.cls.line)
+            self.check_record_connectors(m)
 
 
 def _same_ast(a, b):
@@ -1170,6 +1217,11 @@ def _same_declaration(a, b):
         _same_ast(ca.type_name, cb.type_name)
 
 
+def _mod_file(m, cls):
+    ctx = m.value[1] if m.value is not None else None
+    return ctx.cls.file if ctx is not None and ctx.cls is not None else cls.file
+
+
 def _iface_name(i):
     return i if isinstance(i, str) else "a class"
 
@@ -1177,6 +1229,14 @@ def _iface_name(i):
 def _fixed_false(v):
     f = v.attrs.get("fixed")
     return f is not None and isinstance(f[0], A.Bool) and not f[0].value
+
+
+def _record_leaves(inst, prefix=""):
+    for n, m in inst.members.items():
+        if isinstance(m, FlatVar):
+            yield prefix + n, list(m.symbols.reshape(-1)), m.flow
+        else:
+            yield from _record_leaves(m, f"{prefix}{n}.")
 
 
 def _walk_vars(inst):

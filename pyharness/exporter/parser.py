@@ -197,6 +197,13 @@ class Parser:
             self.error(f"class '{name}' is closed by 'end {end_name}'")
         if kind == "record":
             self.record_restrictions(cls, record_line)
+        if kind in ("record", "connector"):
+            for comp in cls.components:
+                if {"inner", "outer"} & comp.prefixes:
+                    p = sorted({"inner", "outer"} & comp.prefixes)[0]
+                    raise ModelError(f"{kind} {cls.name}: the element {comp.name} is declared "
+                                     f"'{p}', which elements of a {kind} shall not be (MLS 4.7 "
+                                     "Specialized Classes)", self.file, comp.line)
         return cls
 
     def class_extends(self, kind, prefixes, line):

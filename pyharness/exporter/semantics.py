@@ -424,6 +424,13 @@ class Checker:
                 bases.append((base, ext.line, ext))
         for base, line, ext in bases:
             bkind = "type" if isinstance(base, str) else _kind(base)
+            inner_or = _operator_record_in(base) if ext is not None and \
+                not isinstance(base, str) else None
+            if inner_or is not None:
+                raise self.err(f"{cls.name} extends {base.full_name}, which encloses the "
+                               f"operator record {inner_or.full_name}: extending an enclosing "
+                               f"scope of an operator record is not legal (MLS 4.7 Specialized "
+                               "Classes)", f, line)
             allowed = _BASE_KINDS.get(kind)
             if allowed is not None and bkind not in allowed and bkind in _BASE_KINDS:
                 bname = base if isinstance(base, str) else base.full_name
@@ -588,8 +595,8 @@ class Checker:
                                f"prefix '{theirs[0]}' of its element {name}: no element of a "
                                f"structured component with flow, input or output may have one "
                                f"{R_PREFIX}", f, comp.line)
-        if "flow" in used:
-            # flatten does not carry 'flow' down to the elements: they would be potentials
+        if "flow" in used and _kind(base) != "record":
+            # flatten carries 'flow' down to the elements of records only
             raise UnsupportedConstruct(f"the prefix 'flow' on the structured component "
                                        f"{comp.name}", f, comp.line,
                                        "put the prefix on the connector's variables")
@@ -1667,3 +1674,15 @@ def _combine_all(types):
     for k, t in enumerate(types):
         out = t if k == 0 else _combine(out, t)
     return out
+
+
+def _operator_record_in(cls, depth=0):
+    """An operator record declared (at any depth) inside ``cls``, else None."""
+    for c in cls.classes.values():
+        if c.kind == "record" and "operator" in c.prefixes:
+            return c
+        if depth < 10:
+            found = _operator_record_in(c, depth + 1)
+            if found is not None:
+                return found
+    return None

@@ -76,6 +76,13 @@ def classify_values(fl, fm, an, ev) -> ValueTable:
                 values[v.vr + k] = val
                 pinfo[v.vr + k] = ("local", "constant", "exact", val)
             continue
+        if lit is None and v.variability == "constant":
+            # a constant bound to an expression of constants (r.x, 2*c) has its value at
+            # export: FMI 2.0 wants a start value on every constant
+            try:
+                lit = [fl.param_value(x, v.file, v.line) for x in v.symbols.reshape(-1)]
+            except (ModelError, TypeError, ValueError):
+                lit = None
         if lit is not None:
             for k, x in enumerate(lit):
                 values[v.vr + k] = x
