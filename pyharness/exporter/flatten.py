@@ -392,6 +392,10 @@ class Flattener:
                 return
         base, tmods, tprefixes, tdims = self.resolve_type(comp.type_name, type_scope or cls,
                                                           comp.line, inst)
+        if not isinstance(base, str) and base.kind == "record" and "operator" in base.prefixes:
+            raise UnsupportedConstruct(f"operator record {base.name} (overloaded operators, "
+                                       "chapter 14)", cls.file, comp.line,
+                                       "use a record and functions")
         if not isinstance(base, str) and base.kind == "record" and cmods is not None and \
                 cmods.value is not None:
             cmods = self.record_binding(cmods, base, cls.file, comp.line)

@@ -22,9 +22,9 @@ def _line_of(path, needle):
 
 
 @pytest.mark.parametrize("mo, cls, needle, word", [
-    ("Record.mo", "Record.UsesRecord", "record Point", "record"),
+    ("Record.mo", "Record.UsesRecord", "Point p;", "operator record"),
     ("Import.mo", "Import.UsesImport", "import Import.Consts.c", "import"),
-    ("InnerOuter.mo", "InnerOuter.UsesInnerOuter", "outer parameter", "outer"),
+    ("InnerOuter.mo", "InnerOuter.UsesInnerOuter", "inner function f", "inner class"),
     ("ComponentArray.mo", "ComponentArray.UsesComponentArray", "Decay d[2]", "array of components"),
 ])
 def test_unsupported_construct_names_file_line_construct(tmp_path, mo, cls, needle, word):

@@ -9,7 +9,7 @@ import pytest
 from conformance_helpers import export
 from rejected_helpers import assert_rejected, cases
 
-from pyharness.exporter.errors import UnsupportedConstruct
+from pyharness.exporter.errors import ModelError, UnsupportedConstruct
 
 MO, PKG = "RejectedClasses.mo", "RejectedClasses"
 
@@ -53,11 +53,12 @@ def test_declaration_rule_rejected_and_neighbour_built(cfmu, tmp_path, bad, good
     assert cfmu(MO, f"{PKG}.{good}").endswith(".fmu")
 
 
-def test_record_with_equation_rejected_valid_record_unsupported(tmp_path):
-    """A record with an equation section breaks 4.7; a valid record is only refused as a
-    construct the exporter does not translate."""
+def test_record_with_equation_rejected_valid_record_translated(cfmu, tmp_path):
+    """A record with an equation section breaks 4.7; a valid record is translated in a model
+    (section 12.6 and test_s12_records.py), and is not itself a class to export."""
     assert_rejected("RejectedRecords.mo", "RejectedRecords", "WithEquation",
                     ["record WithEquation", "equation", "MLS 4.7"], tmp_path)
-    with pytest.raises(UnsupportedConstruct) as ei:
+    with pytest.raises(ModelError) as ei:
         export("UnsupportedRecord.mo", "UnsupportedRecord.Point", tmp_path)
-    assert "record" in ei.value.construct and "MLS" not in str(ei.value)
+    assert "is a record, not a model" in str(ei.value)
+    assert cfmu("UnsupportedRecord.mo", "UnsupportedRecord.UsesPoint").endswith(".fmu")

@@ -1,12 +1,18 @@
 package InnerOuter
+  function Twice
+    input Real u;
+    output Real y;
+  algorithm
+    y := 2*u;
+  end Twice;
   model Source
-    outer parameter Real k;
+    outer function f = Twice;
     Real y;
   equation
-    y = k*time;
+    y = f(time);
   end Source;
   model UsesInnerOuter
-    inner parameter Real k = 2;
+    inner function f = Twice;
     Source s;
   end UsesInnerOuter;
 end InnerOuter;

@@ -1,7 +1,14 @@
 package Record
-  record Point
+  operator record Point
     Real x;
     Real y;
+    encapsulated operator function '+'
+      input Point a;
+      input Point b;
+      output Point c;
+    algorithm
+      c := Point(a.x + b.x, a.y + b.y);
+    end '+';
   end Point;
   model UsesRecord
     Point p;
