@@ -188,6 +188,9 @@ class ClassDef(Node):
     short_dims: list = field(default_factory=list)
     short_mod: Optional[Modification] = None
     external: bool = False
+    # external "C" y = f(x) annotation(...) (12.9): (language, output Ref or None, C name or
+    # None, [argument expressions], annotation Modification or None, line)
+    external_call: Optional[tuple] = None
     file: str = ""
     parent: Optional["ClassDef"] = field(default=None, repr=False, compare=False)
     protected_names: set = field(default_factory=set)

@@ -74,6 +74,9 @@ class CodeGen:
         self.w("    return m->rel[k];")
         self.w("}")
         self.w("")
+        for inc in getattr(fm, "external_includes", []):   # Include code of external "C"
+            self.out.extend(inc.splitlines())
+            self.w("")
         for fd in fm.functions.values():
             if fd.inline_expr is not None:
                 continue

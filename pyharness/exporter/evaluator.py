@@ -951,7 +951,9 @@ class Evaluator:
         ins, outs, locs = [], [], []
         fctx = Ctx(None, fcls, {})
         if getattr(fcls, "external", False):
-            raise self.unsupported("external function", node, ctx)
+            if fcls.external_call is None:
+                raise self.unsupported("external function", node, ctx)
+            self.fl.check_external(fcls)
         # resolve inheritance of functions (rare): only direct components
         if fcls.extends:
             raise self.unsupported("function with extends", node, ctx)
@@ -1147,6 +1149,10 @@ class Evaluator:
                     comp = pending.pop(name)
                     self.assign_values(env[name].elements, self.value(comp.mod.value, ctx),
                                        comp, ctx)
+            if fcls.external_call is not None:      # external "C" (12.9)
+                self.code += self.fl.external_code(fcls, ins, outs)
+                fd.code = self.code
+                return
             if len(fcls.algorithms) > 1:
                 raise self.unsupported("function with several algorithm sections", fcls, ctx)
             inputs = {name for name, _, _ in ins}

@@ -695,6 +695,9 @@ class Flattener:
         f(x = 2)``), as one function class: the inherited components (modified by the
         extends or short-class modifiers, redeclarations included) and algorithm sections
         first, then its own (7.1). Other classes are returned unchanged."""
+        if isinstance(f, A.ClassDef) and f.external_call is not None and \
+                f.external_call[0] == "builtin":
+            return self.builtin_external(f)
         if not isinstance(f, A.ClassDef) or f.kind != "function" or \
                 (not f.extends and f.short_base is None) or _depth > 20:
             return f
@@ -753,6 +756,93 @@ class Flattener:
         out.origin = f
         cache[id(f)] = out
         return out
+
+    # ------------------------------------------------- external functions (12.9)
+    def builtin_external(self, f):
+        """``external "builtin" y = sin(x)``: the function is the built-in one it names,
+        i.e. the algorithm ``y := sin(x)``."""
+        import copy
+        lang, out, fname, args, _, line = f.external_call
+        outs = [c for c in f.components if "output" in c.prefixes]
+        ins = [c for c in f.components if "input" in c.prefixes]
+        if fname is None:
+            fname, args = f.name, [A.Ref([(c.name, [])], line=line) for c in ins]
+        if out is None:
+            if len(outs) != 1:
+                raise UnsupportedConstruct(f"external \"builtin\" function {f.name} without a "
+                                           "result", f.file, line)
+            out = A.Ref([(outs[0].name, [])], line=line)
+        g = copy.copy(f)
+        g.external, g.external_call = False, None
+        g.algorithms = [[A.Assign(out, A.Call(A.Ref([(fname, [])], line=line), list(args),
+                                              line=line), line=line)]]
+        g.origin = f
+        return g
+
+    def check_external(self, f):
+        """Refuse the external functions whose code the FMU cannot hold."""
+        lang, out, fname, args, ann, line = f.external_call
+        if lang not in ("C", "builtin"):
+            raise UnsupportedConstruct(f"external \"{lang}\" function {f.name}", f.file, line,
+                                       "only external \"C\" with Include code is compiled")
+        keys = {a.name[0]: a for a in (ann.args if ann is not None else [])}
+        for k in ("Library", "IncludeDirectory", "LibraryDirectory", "SourceDirectory"):
+            if k in keys:
+                raise UnsupportedConstruct(f"external function {f.name} with a {k} annotation "
+                                           "(code outside the model)", f.file, line,
+                                           "put the C code in an Include annotation")
+        inc = keys.get("Include")
+        if inc is None or inc.mod is None or not isinstance(inc.mod.value, A.Str):
+            raise UnsupportedConstruct(f"external function {f.name} without C code in an "
+                                       "Include annotation", f.file, line)
+        if "ModelicaUtilities.h" in inc.mod.value.value:
+            raise UnsupportedConstruct(f"external function {f.name} using ModelicaUtilities.h",
+                                       f.file, line)
+
+    def external_code(self, f, ins, outs):
+        """The C body of an external "C" function: the call of the C function of its Include
+        annotation with the argument types of 12.9.1.1 (Real as double, Integer and Boolean
+        as int), scalars only."""
+        lang, out, fname, args, ann, line = f.external_call
+        inc = next(a for a in ann.args if a.name[0] == "Include").mod.value.value
+        incs = self.fm.__dict__.setdefault("external_includes", [])
+        if inc not in incs:
+            incs.append(inc)
+        kinds = {}
+        for name, dims, comp in ins + outs:
+            if dims:
+                raise UnsupportedConstruct(f"array argument '{name}' of the external function "
+                                           f"{f.name}", f.file, comp.line)
+            kinds[name] = self.resolve_type(comp.type_name, f, comp.line)[0]
+        out_names = [n for n, _, _ in outs]
+        if fname is None:
+            fname = f.name
+            args = [A.Ref([(n, [])], line=line) for n, _, _ in ins]
+            if len(outs) == 1:
+                out = A.Ref([(outs[0][0], [])], line=line)
+            elif outs:
+                raise UnsupportedConstruct(f"external function {f.name} with several outputs "
+                                           "and no explicit call", f.file, line)
+        code, cargs, after = [], [], []
+        ctype = {"Real": "double", "Integer": "int", "Boolean": "int"}
+        for a in args:
+            if not (isinstance(a, A.Ref) and a.simple and len(a.parts) == 1 and
+                    a.parts[0][0] in kinds):
+                raise UnsupportedConstruct(f"argument of the external function {f.name} that "
+                                           "is not one of its inputs or outputs", f.file, line)
+            n = a.parts[0][0]
+            if n in out_names:
+                code.append(f"    {ctype[kinds[n]]} X_{n} = 0;")
+                cargs.append(f"&X_{n}")
+                after.append(f"    L_{n}[0] = (double)X_{n};")
+            else:
+                cargs.append(f"L_{n}[0]" if kinds[n] == "Real" else f"({ctype[kinds[n]]})L_{n}[0]")
+        call = f"{fname}({', '.join(cargs)})"
+        if out is not None:
+            code.append(f"    L_{out.parts[0][0]}[0] = (double){call};")
+        else:
+            code.append(f"    {call};")
+        return code + after
 
     # ------------------------------------------------------ inner/outer (5.4)
     def inner_outer(self, inst, cls, comp, cmods, is_top, type_scope):

@@ -223,6 +223,31 @@ class Parser:
             self.error(f"class '{name}' is closed by 'end {end_name}'")
         return cls
 
+    def external_clause(self, cls):
+        """``external ["C"] [out =] name(args) [annotation(...)];`` (12.9)."""
+        line = self.advance().line  # 'external'
+        lang = _unescape(self.advance().text) if self.tok.kind == "string" else "C"
+        out = fname = None
+        args = []
+        if self.tok.kind == "ident":
+            first = self.component_ref()
+            if self.accept("="):
+                out = first
+                fname = self.expect_ident()
+            else:
+                fname = first.dotted
+            self.expect("(")
+            if not self.at(")"):
+                while True:
+                    args.append(self.expression())
+                    if not self.accept(","):
+                        break
+            self.expect(")")
+        ann = self.annotation() if self.at_kw("annotation") else None
+        self.expect(";")
+        cls.external = True
+        cls.external_call = (lang, out, fname, args, ann, line)
+
     def constraining_clause(self):
         """``constrainedby A(mods)`` after a replaceable declaration: (Ref, Modification)."""
         self.advance()  # 'constrainedby'
@@ -278,7 +303,7 @@ class Parser:
                 self.advance()
                 cls.algorithms.append(self.statement_list())
             elif self.at_kw("external"):
-                self.unsupported("external function")
+                self.external_clause(cls)
             else:
                 break
         if self.at_kw("annotation"):

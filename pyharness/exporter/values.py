@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy as sp
 
-from .errors import ModelError
+from .errors import ModelError, UnsupportedConstruct
 
 __all__ = ["ValueTable", "classify_values"]
 
@@ -119,6 +119,14 @@ def classify_values(fl, fm, an, ev) -> ValueTable:
                 progress = True
         if not progress:
             bad = remaining[0][0]
+            called = [d for v, exprs in remaining for e in exprs for d in e.free_symbols
+                      if d in fm.sym_info and fm.sym_info[d][0].hidden
+                      and fm.sym_info[d][0].name.startswith("_call")]
+            if called:
+                raise UnsupportedConstruct(f"parameter {bad.name} bound to a call of a function "
+                                           "that is not inlined (a C function)", bad.file,
+                                           bad.line, "compute it in an equation or an "
+                                           "initial equation")
             raise ModelError(f"parameter {bad.name} depends on itself or on a variable that "
                              "is not a parameter", bad.file, bad.line)
     # start values of the other variables
