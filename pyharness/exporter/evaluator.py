@@ -847,7 +847,8 @@ class Evaluator:
                 return sp.Integer(shape(v)[k - 1])
             return np.array([sp.Integer(d) for d in shape(v)], dtype=object)
         # a user function
-        fcls = self.lib.lookup(e.func, ctx.cls, e.line, ctx.cls.file if ctx.cls else "")
+        fcls = self.lib.lookup(e.func, ctx.cls, e.line, ctx.cls.file if ctx.cls else "",
+                               call=True)
         if isinstance(fcls, str) or fcls.kind != "function":
             raise self.err(f"'{name}' is not a function", e, ctx)
         fcls = self.fl.function_class(fcls)
@@ -1090,7 +1091,7 @@ class Evaluator:
             nodes = list(c.algorithms) + [comp.mod for comp in c.components if comp.mod]
             for call in _calls(nodes):
                 try:
-                    g = self.lib.lookup(call.func, c, call.line, c.file)
+                    g = self.lib.lookup(call.func, c, call.line, c.file, call=True)
                 except ModelError:
                     continue
                 if isinstance(g, A.ClassDef) and g.kind == "function":
@@ -1424,7 +1425,7 @@ class Evaluator:
             if el is not None and not isinstance(el, A.Ref):
                 raise self.err("the left side of (out1, out2, ...) = f(...) must list "
                                "component references (section 12.4.3)", eq, ctx)
-        fcls = self.lib.lookup(eq.rhs.func, ctx.cls, eq.line, ctx.cls.file)
+        fcls = self.lib.lookup(eq.rhs.func, ctx.cls, eq.line, ctx.cls.file, call=True)
         if isinstance(fcls, str) or fcls.kind != "function":
             raise self.err(f"'{eq.rhs.func.dotted}' is not a function", eq, ctx)
         fcls = self.fl.function_class(fcls)
@@ -1624,7 +1625,8 @@ class Evaluator:
                 self.when_assign(self.value(sub.lhs, ctx), self.value(sub.rhs, ctx), sub, ctx, br)
             elif (isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Tuple)
                   and isinstance(sub.rhs, A.Call)):
-                fcls = self.lib.lookup(sub.rhs.func, ctx.cls, sub.line, ctx.cls.file)
+                fcls = self.lib.lookup(sub.rhs.func, ctx.cls, sub.line, ctx.cls.file,
+                                       call=True)
                 outs = self.call_function(fcls, sub.rhs, ctx)
                 for el, val in zip(sub.lhs.elements, outs):
                     if el is not None:
@@ -1893,7 +1895,8 @@ class Evaluator:
                 if not isinstance(st.value, A.Call):
                     raise self.err("a parenthesised list needs a function call on the right",
                                    st, ctx)
-                fcls = self.lib.lookup(st.value.func, ctx.cls, st.line, ctx.cls.file)
+                fcls = self.lib.lookup(st.value.func, ctx.cls, st.line, ctx.cls.file,
+                                       call=True)
                 outs = self.call_function(fcls, st.value, ctx)
                 if len(st.target.elements) > len(outs):
                     raise self.err(f"{len(st.target.elements)} receivers for the "

@@ -149,6 +149,43 @@ class Library:
                     return found
         return None
 
+    def function_via_component(self, ref, owner, file, line):
+        """``a.B.f(...)`` (5.3.2): a function named through a scalar component ``a`` of
+        ``owner``, the other parts naming classes; None when the component's class cannot be
+        found (the caller reports the name as unsupported)."""
+        comp = next(c for c in owner.components if c.name == ref.parts[0][0])
+        rule = "(MLS 5.3.2 Composite Name Lookup)"
+        if comp.dims or comp.type_dims:
+            raise ModelError(f"'{ref.dotted}': a function is named through the array component "
+                             f"{comp.name} {rule}", file, line)
+        try:
+            found = self.lookup(comp.type_name, owner, comp.line, owner.file)
+        except ModelError:
+            return None
+        for part, _ in ref.parts[1:]:
+            if isinstance(found, str):
+                return None
+            nxt = self.member_class(found, part)
+            if nxt is None:
+                what = "a component, not a class" if any(
+                    c.name == part for c in found.components) else "not a class of it"
+                raise ModelError(f"'{ref.dotted}': {part} is {what} of {found.full_name}: only "
+                                 f"classes may follow the component {comp.name} {rule}",
+                                 file, line)
+            if nxt.replaceable or nxt.redeclare:
+                # the component's instance may have redeclared it: static lookup cannot tell
+                raise UnsupportedName(f"function called through a component ('{ref.dotted}') "
+                                      f"whose class {nxt.full_name} is replaceable", file, line,
+                                      "call the function by its class name")
+            if part in found.protected_names:
+                raise ModelError(f"'{ref.dotted}': {part} is a protected element of "
+                                 f"{found.full_name} (MLS 4.1 Access Control)", file, line)
+            found = nxt
+        if isinstance(found, str) or found.kind != "function":
+            raise ModelError(f"'{ref.dotted}': only a function may be named through the "
+                             f"component {comp.name} {rule}", file, line)
+        return found
+
     def inherited_class(self, cls):
         """For ``class extends B`` (7.3.1): the class B that the class enclosing ``cls``
         inherits from one of its base classes, or None."""
@@ -166,12 +203,14 @@ class Library:
                     return found
         return None
 
-    def lookup(self, ref: A.Ref, scope, line=0, file="", extends_of=None):
+    def lookup(self, ref: A.Ref, scope, line=0, file="", extends_of=None, call=False):
         """Resolve a class name seen in ``scope``: returns a ClassDef or a builtin type name.
 
         The first identifier is looked up in ``scope`` and then in its enclosing classes
         (section 5.3.1), the others inside the class found (5.3.2). ``extends_of``: the
-        class whose extends-clause names ``ref``; its own base classes are not searched."""
+        class whose extends-clause names ``ref``; its own base classes are not searched.
+        ``call``: ``ref`` names the function of a call, which may be named through a
+        component (5.3.2)."""
         first = ref.parts[0][0]
         if len(ref.parts) == 1 and first in BUILTIN_TYPES:
             return first
@@ -197,7 +236,10 @@ class Library:
                 component = c
             c = None if ref.global_ else c.parent
         if found is None:
-            if component is not None and len(ref.parts) > 1:
+            if component is not None and len(ref.parts) > 1 and call:
+                via = self.function_via_component(ref, component, file, line)
+                if via is not None:
+                    return via
                 raise UnsupportedName(f"function called through a component "
                                       f"('{ref.dotted}': '{first}' is a component of "
                                       f"{component.full_name})", file, line,
