@@ -474,7 +474,7 @@ class Flattener:
             if old is None or old is m.redecl[0]:
                 continue
             self.check_class_redeclaration(cls, old, m)
-            new[k] = m.redecl[0]
+            new[k] = self._with_constraining_mods(m.redecl[0], old, m)
         if not new:
             return cls
         import copy
@@ -484,6 +484,25 @@ class Flattener:
         out.origin = cls.origin or cls
         if inst.cls is cls:
             inst.cls = out
+        return out
+
+    def _with_constraining_mods(self, new, old, m):
+        """A short class redeclaration ``redeclare model M = B(b = 2)`` with the modifiers
+        of the constraining type below its own (7.3.2): those of the constraining clause in
+        effect, else those of the original short class declaration."""
+        import copy
+        if new.short_base is None or new.class_extends:
+            return new
+        cons = m.constraint[0] if m.constraint is not None else old.constraint
+        cmod = cons[1] if cons is not None else old.short_mod
+        if cmod is None or not cmod.args:
+            return new
+        mine = {a.name[0] for a in (new.short_mod.args if new.short_mod else [])}
+        out = copy.copy(new)
+        out.short_mod = A.Modification(
+            [a for a in cmod.args if a.name[0] not in mine] +
+            list(new.short_mod.args if new.short_mod else []),
+            new.short_mod.value if new.short_mod else None, line=new.line)
         return out
 
     def check_class_redeclaration(self, cls, old, m):
