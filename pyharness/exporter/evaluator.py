@@ -467,6 +467,9 @@ class Evaluator:
                     return self.var_value(obj, subs, ctx, pre, e)
                 if subs:
                     raise self.unsupported("subscripted component", e, ctx)
+            if isinstance(obj, Instance) and obj.cls is not None and obj.cls.kind == "record":
+                raise self.unsupported(f"the record {e.dotted} used as a value (outside a "
+                                       "record binding or record equation)", e, ctx)
             raise self.err(f"'{e.dotted}' is a component, not a variable", e, ctx)
         # lexical lookup: constants in enclosing classes/packages
         val = self.lexical_constant(e, ctx)

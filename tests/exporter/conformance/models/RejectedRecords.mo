@@ -1,6 +1,6 @@
 package RejectedRecords
-  "Records (MLS 4.7): only public declarations, no input/output/flow elements. The exporter
-   does not translate records, but one that breaks these rules is an error first"
+  "Records (MLS 4.7): only public declarations, no input/output/flow elements; a record that
+   breaks these rules is an error"
 
   record WithEquation
     Real a;
