@@ -900,7 +900,8 @@ class Flattener:
         p = inst.parent
         while p is not None and comp.name not in getattr(p, "inners", {}):
             p = p.parent
-        if p is None:
+        made = self.__dict__.get("_made_inners", {})
+        if p is None or (p is self.top and comp.name in made):
             p = self.missing_inner(inst, cls, plain, otype, type_scope, rule)
         obj, idecl, iscope = p.inners[comp.name]
         if isinstance(obj, FlatVar):
@@ -933,7 +934,8 @@ class Flattener:
         top = self.top
         made = self.__dict__.setdefault("_made_inners", {})
         if plain.name in made:
-            if made[plain.name] is not otype and otype != made[plain.name]:
+            if made[plain.name] is not otype and not (isinstance(otype, str) and
+                                                      otype == made[plain.name]):
                 raise ModelError(f"outer {plain.name} has no inner declaration and the outer "
                                  f"declarations of that name are of different classes {rule}",
                                  cls.file, plain.line)
@@ -950,9 +952,9 @@ class Flattener:
         if not hasattr(top, "inners"):
             top.inners = {}
         top.inners[plain.name] = (obj, plain, type_scope or cls)
-        self.fm.__dict__.setdefault("notes", []).append(
-            f"{cls.file}:{plain.line}: outer {plain.name} has no inner declaration: one was "
-            "added at the top of the model (MLS 5.4)")
+        import warnings
+        warnings.warn(f"{cls.file}:{plain.line}: outer {plain.name} has no inner declaration: "
+                      "one was added at the top of the model (MLS 5.4)", stacklevel=2)
         return top
 
     # ---------------------------------------------------------- records (12.6)
