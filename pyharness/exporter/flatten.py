@@ -158,6 +158,8 @@ class Flattener:
         self.instantiate_into(top, self.cls, None, is_top=True)
         self.resolve_outers()
         self.check_record_connectors()
+        for inst, cls in self.__dict__.get("_lexical", []):
+            self.check_lexical_names(inst, cls)
         semantics.check(self)
         self.fm.experiment = self.experiment_annotation(self.cls)
         ev = Evaluator(self)
@@ -315,6 +317,10 @@ class Flattener:
             base = self.lib.lookup(ext.name, cls, ext.line, cls.file, extends_of=cls)
             if isinstance(base, str):
                 raise UnsupportedConstruct(f"extends {base}", cls.file, ext.line)
+            if (base.replaceable or base.redeclare) and not cls.class_extends:
+                raise ModelError(f"{cls.name} extends the replaceable class {base.full_name}: "
+                                 "a base class must be transitively non-replaceable (MLS 7.1.4 "
+                                 "Require Transitively Non-Replaceable)", cls.file, ext.line)
             emod = to_mod(ext.mod, Ctx(inst, cls))
             before = set(inst.members)
             self.instantiate_into(inst, base, merge(mods, merge(elements, emod)), is_top,
@@ -354,6 +360,48 @@ class Flattener:
             self.alg_sources.append((stmts, ctx, True))
         if cls is inst.cls:
             self.check_modifier_targets(mods, set(inst.members), cls, cls.file)
+        self.__dict__.setdefault("_lexical", []).append((inst, cls))
+
+    def check_lexical_names(self, inst, cls):
+        """Names in the bindings and equations of ``cls`` are looked up from ``cls`` (5.3,
+        7.1): an element only the class extending ``cls`` declares is not visible there."""
+        from .evaluator import _refs
+        known = self._declared_names(cls, 0)
+        c = cls.parent
+        while c is not None:
+            known |= {comp.name for comp in c.components}
+            c = c.parent
+        nodes = [comp.mod for comp in cls.components if comp.mod is not None] + \
+            list(cls.equations)
+        for ref in _refs(nodes):
+            name = ref.parts[0][0]
+            if ref.global_ or name in known or name not in inst.members:
+                continue
+            raise ModelError(f"'{name}' is not an element of {(cls.origin or cls).full_name} "
+                             "(it is declared by a class extending it; names are looked up "
+                             "where they are written, MLS 5.3 Static Name Lookup)", cls.file,
+                             ref.line)
+
+    def _declared_names(self, cls, depth):
+        out = {comp.name for comp in cls.components} | set(cls.classes)
+        if depth > 20:
+            return out
+        bases = [ext.name for ext in cls.extends]
+        for ref in bases:
+            try:
+                base = self.lib.lookup(ref, cls, ref.line, cls.file, extends_of=cls)
+            except ModelError:
+                continue
+            if not isinstance(base, str):
+                out |= self._declared_names(base, depth + 1)
+        if cls.short_base is not None:
+            try:
+                base = self.lib.lookup(cls.short_base, cls.parent, cls.line, cls.file)
+            except ModelError:
+                base = None
+            if base is not None and not isinstance(base, str):
+                out |= self._declared_names(base, depth + 1)
+        return out
 
     def check_modifier_targets(self, mod, members, cls, file):
         """Every element a modification of ``cls`` names must be one of its elements
@@ -444,6 +492,10 @@ class Flattener:
         if dims:
             raise UnsupportedConstruct(f"array of components ({comp.name})", cls.file,
                                        comp.line, "declare the components one by one")
+        if comp.replaceable and "partial" in base.prefixes:
+            raise ModelError(f"{comp.name} is declared of the partial class {base.full_name} "
+                             "and not redeclared (MLS 4.4.2 Component Declarations)", cls.file,
+                             comp.line)
         child = Instance(comp.name, base, inst, path)
         inst.members[comp.name] = child
         if base.kind == "record":
@@ -643,8 +695,27 @@ class Flattener:
                                      "replaceable (MLS 7.3.1 The class extends Redeclaration "
                                      "Mechanism)", cls.file, c.line)
             if c.redeclare:
+                self.check_class_protection(cls, k, c)
                 subs[k] = redeclaration_mod(c, ctx, c.line)
         return Mod(subs=subs, line=cls.line) if subs else None
+
+    def check_class_protection(self, cls, k, c):
+        """A protected class is not redeclared public, nor a public one protected (7.3.4)."""
+        for ext in cls.extends:
+            try:
+                base = self.lib.lookup(ext.name, cls, ext.line, cls.file, extends_of=cls)
+            except ModelError:
+                continue
+            if isinstance(base, str) or self.lib.member_class(base, k) is None:
+                continue
+            was = k in base.protected_names or ext.protected
+            now = k in cls.protected_names
+            if was != now:
+                raise ModelError(f"the {'protected' if was else 'public'} class {k} of "
+                                 f"{base.full_name} cannot be redeclared "
+                                 f"{'public' if was else 'protected'} (MLS 7.3.4 Restrictions "
+                                 "on Redeclarations)", cls.file, c.line)
+            return
 
     def check_element_redeclaration(self, inst, cls, comp):
         if comp.name not in inst.members:

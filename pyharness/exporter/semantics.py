@@ -535,7 +535,9 @@ class Checker:
         if isinstance(base, A.ClassDef):
             bkind = _kind(base)
             if self.is_partial(chain) and bkind != "function" and \
-                    "outer" not in comp.prefixes:   # functional inputs 12.4.2, outer 5.4
+                    "outer" not in comp.prefixes and not comp.replaceable:
+                # functional inputs 12.4.2, outer 5.4; a replaceable one is checked where it
+                # is instantiated (flatten.py), after redeclarations
                 raise self.err(f"{comp.name} is declared of the partial class "
                                f"{chain[0].full_name}, which cannot be instantiated "
                                f"{R_PARTIAL}", f, comp.line)
