@@ -74,7 +74,7 @@ class CodeGen:
         self.w("    return m->rel[k];")
         self.w("}")
         self.w("")
-        for inc in getattr(fm, "external_includes", []):   # Include code of external "C"
+        for inc in fm.external_includes:        # Include code of external "C" functions
             self.out.extend(inc.splitlines())
             self.w("")
         for fd in fm.functions.values():

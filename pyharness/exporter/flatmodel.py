@@ -196,6 +196,7 @@ class FlatModel:
         self._rel_index: dict = {}
         self.samples: list = []             # [(start expr, interval expr)]
         self.functions: dict[str, FunctionDef] = {}
+        self.external_includes: list = []   # C code of external functions' Include (12.9)
         self.der_syms: dict = {}            # symbol -> der symbol
         self.der_of: dict = {}              # der symbol -> symbol
         self.pre_syms: dict = {}            # symbol -> pre symbol

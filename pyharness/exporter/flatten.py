@@ -150,6 +150,10 @@ class Flattener:
         self.alg_sources = []       # (statements, ctx, initial?)
         self.connects = []          # (a Ref, b Ref, ctx)
         self._declarations = {}     # (id(instance), name) -> (Component, type, Mod, protected)
+        self._outers = []           # outer components, resolved when the tree is complete
+        self._made_inners = {}      # name -> type of an inner added at the top (5.4)
+        self._lexical = []          # (instance, class) whose names are checked (5.3)
+        self._function_classes = {}     # id(function) -> its flattened function class
 
     # ------------------------------------------------------------ instantiate
     def run(self) -> FlatModel:
@@ -158,7 +162,7 @@ class Flattener:
         self.instantiate_into(top, self.cls, None, is_top=True)
         self.resolve_outers()
         self.check_record_connectors()
-        for inst, cls in self.__dict__.get("_lexical", []):
+        for inst, cls in self._lexical:
             self.check_lexical_names(inst, cls)
         semantics.check(self)
         self.fm.experiment = self.experiment_annotation(self.cls)
@@ -360,7 +364,7 @@ class Flattener:
             self.alg_sources.append((stmts, ctx, True))
         if cls is inst.cls:
             self.check_modifier_targets(mods, set(inst.members), cls, cls.file)
-        self.__dict__.setdefault("_lexical", []).append((inst, cls))
+        self._lexical.append((inst, cls))
 
     def check_lexical_names(self, inst, cls):
         """Names in the bindings and equations of ``cls`` are looked up from ``cls`` (5.3,
@@ -456,7 +460,7 @@ class Flattener:
             raise ModelError(f"duplicate element '{comp.name}' (two declarations that are not "
                              "identical, section 7.1)", cls.file, comp.line)
         self._declarations[(id(inst), comp.name)] = decl
-        prefixes = comp.prefixes | tprefixes | getattr(inst, "record_prefixes", set())
+        prefixes = comp.prefixes | tprefixes | inst.record_prefixes
         dims_ast = comp.dims + tdims      # R3 b[1] with R3 = Real[3]: b is 1x3 (10.1)
         ctx = Ctx(inst, cls)
         dims = tuple(self.eval_int(d, ctx, cls.file, comp.line) for d in dims_ast)
@@ -791,7 +795,7 @@ class Flattener:
         if not isinstance(f, A.ClassDef) or f.kind != "function" or \
                 (not f.extends and f.short_base is None) or _depth > 20:
             return f
-        cache = self.__dict__.setdefault("_function_classes", {})
+        cache = self._function_classes
         if id(f) in cache:
             return cache[id(f)]
         import copy
@@ -895,7 +899,7 @@ class Flattener:
         as int), scalars only."""
         lang, out, fname, args, ann, line = f.external_call
         inc = next(a for a in ann.args if a.name[0] == "Include").mod.value.value
-        incs = self.fm.__dict__.setdefault("external_includes", [])
+        incs = self.fm.external_includes
         if inc not in incs:
             incs.append(inc)
         kinds = {}
@@ -947,8 +951,6 @@ class Flattener:
         if "inner" in comp.prefixes:
             self.component(inst, cls, plain, cmods, is_top, type_scope)
             obj = inst.members.pop(comp.name)
-            if not hasattr(inst, "inners"):
-                inst.inners = {}
             inst.inners[comp.name] = (obj, plain, type_scope or cls)
             if "outer" not in comp.prefixes:
                 inst.members[comp.name] = obj
@@ -958,20 +960,20 @@ class Flattener:
                              f"declarations shall not have modifications {rule}", cls.file,
                              cmods.line or comp.line)
         # resolved once the instance tree is complete: the inner may be declared later
-        self.__dict__.setdefault("_outers", []).append((inst, cls, comp, plain, type_scope))
+        self._outers.append((inst, cls, comp, plain, type_scope))
         return True
 
     def resolve_outers(self):
         rule = "(MLS 5.4 Instance Hierarchy Name Lookup of Inner Declarations)"
-        for inst, cls, comp, plain, type_scope in self.__dict__.get("_outers", []):
+        for inst, cls, comp, plain, type_scope in self._outers:
             self.resolve_outer(inst, cls, comp, plain, type_scope, rule)
 
     def resolve_outer(self, inst, cls, comp, plain, type_scope, rule):
         otype, _, _, tdims = self.resolve_type(comp.type_name, type_scope or cls, comp.line)
         p = inst.parent
-        while p is not None and comp.name not in getattr(p, "inners", {}):
+        while p is not None and comp.name not in p.inners:
             p = p.parent
-        made = self.__dict__.get("_made_inners", {})
+        made = self._made_inners
         if p is None or (p is self.top and comp.name in made):
             p = self.missing_inner(inst, cls, plain, otype, type_scope, rule)
         obj, idecl, iscope = p.inners[comp.name]
@@ -1003,7 +1005,7 @@ class Flattener:
 
     def missing_inner(self, inst, cls, plain, otype, type_scope, rule):
         top = self.top
-        made = self.__dict__.setdefault("_made_inners", {})
+        made = self._made_inners
         if plain.name in made:
             if made[plain.name] is not otype and not (isinstance(otype, str) and
                                                       otype == made[plain.name]):
@@ -1020,8 +1022,6 @@ class Flattener:
         made[plain.name] = otype
         self.component(top, cls, plain, None, False, type_scope)
         obj = top.members.pop(plain.name)
-        if not hasattr(top, "inners"):
-            top.inners = {}
         top.inners[plain.name] = (obj, plain, type_scope or cls)
         import warnings
         warnings.warn(f"{cls.file}:{plain.line}: outer {plain.name} has no inner declaration: "

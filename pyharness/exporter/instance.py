@@ -13,6 +13,8 @@ class Instance:
         self.name, self.cls, self.parent, self.path = name, cls, parent, path
         self.members: dict = {}          # name -> Instance | FlatVar
         self.is_connector = cls is not None and cls.kind == "connector"
+        self.inners: dict = {}           # name -> (object, declaration, scope) of inner elements
+        self.record_prefixes: set = set()    # type prefixes a record component passes down
 
 
 @dataclass

@@ -75,12 +75,20 @@ def test_class_used_as_a_value_is_an_error(tmp_path):
 
 @pytest.mark.parametrize("cls, marker, what", [
     ("BuiltinNotTranslated", "// built-in", "built-in terminal()"),
-    ("FunctionThroughComponent", "// through a component", "function called through a "
-     "component ('a.f'"),
     ("TypeAsRange", "// a type as range", "the type Boolean used as a value"),
 ])
 def test_valid_lookups_not_translated_are_refused(tmp_path, cls, marker, what):
-    """terminal() (3.7.4), a function looked up through a component (5.3.2) and a type as a
-    for-range (11.2.2.3) are valid Modelica the exporter refuses, naming the construct."""
+    """terminal() (3.7.4) and a type as a for-range (11.2.2.3) are valid Modelica the
+    exporter refuses, naming the construct."""
     msg = refused(tmp_path, cls, marker, UnsupportedConstruct)
     assert "unsupported construct" in msg and what in msg, msg
+
+
+@BOTH
+def test_function_looked_up_through_a_component(cfmu, fmi_type):
+    """5.3.2: in a call, a.f names the function f of the class of the scalar component a
+    (x = 2*time)."""
+    r = simulate(cfmu(MO, "Lookup.FunctionThroughComponent"), ["x"], stop=1.0, dt=0.5,
+                 fmi_type=fmi_type)
+    for t in T:
+        assert at(r, t, "x") == pytest.approx(2 * t)
