@@ -482,6 +482,10 @@ class Flattener:
                         description=comp.description, file=cls.file, line=comp.line,
                         protected=comp.name in cls.protected_names, top_level=is_top)
             if mods is not None:
+                if mods.value is not None and variability == "discrete":
+                    raise ModelError(f"the discrete Real {path} has a binding equation: it must "
+                                     "be assigned in a when-clause (MLS 4.5.3 Discrete-Time "
+                                     "Variables)", cls.file, comp.line)
                 if mods.value is not None:
                     v.binding = mods.value
                 for k, m in mods.subs.items():
