@@ -178,9 +178,22 @@ class Flattener:
                                            if stmts else 0, "use initial equation")
             ev.model_algorithm(stmts, ctx)
         self.binding_equations(ev)
+        self.check_discrete_reals()
         if all(v.hidden or v.size == 0 for v in self.fm.vars):
             self.independent_variable()
         return self.fm
+
+    def check_discrete_reals(self):
+        """4.5.3: a Real declared discrete is assigned in a when-clause (an equation or a
+        when-statement), not by a binding or an equation outside one."""
+        written = set(self.fm.when_writer)
+        for b in self.fm.event_blocks:
+            written |= set(b.writes)
+        for v in self.fm.vars:
+            if v.type == "Real" and v.variability == "discrete" and not v.hidden and \
+                    not set(v.symbols.reshape(-1)) <= written:
+                raise ModelError(f"the discrete Real {v.name} is not assigned in a when-clause "
+                                 "(MLS 4.5.3 Discrete-Time Variables)", v.file, v.line)
 
     def independent_variable(self):
         """A model without variables (only asserts, say) still needs one ScalarVariable in
@@ -482,10 +495,6 @@ class Flattener:
                         description=comp.description, file=cls.file, line=comp.line,
                         protected=comp.name in cls.protected_names, top_level=is_top)
             if mods is not None:
-                if mods.value is not None and variability == "discrete":
-                    raise ModelError(f"the discrete Real {path} has a binding equation: it must "
-                                     "be assigned in a when-clause (MLS 4.5.3 Discrete-Time "
-                                     "Variables)", cls.file, comp.line)
                 if mods.value is not None:
                     v.binding = mods.value
                 for k, m in mods.subs.items():

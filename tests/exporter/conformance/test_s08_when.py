@@ -6,7 +6,7 @@ the event. References: event-by-event NumPy loops and closed-form event times.""
 import numpy as np
 import pytest
 
-from conformance_helpers import BOTH, at, export, simulate
+from conformance_helpers import BOTH, at, export, line_in, simulate
 from pyharness.exporter.errors import ModelError
 
 MO = "WhenEvents.mo"
@@ -183,9 +183,12 @@ def test_if_expression_evaluates_only_the_branch_taken(cfmu, fmi_type):
     np.testing.assert_allclose(r["z"], r["time"], atol=1e-12)
 
 
-@BOTH
-def test_discrete_real_given_by_an_equation(cfmu, fmi_type):
-    r = simulate(cfmu(MO, "WhenEvents.DiscreteByEquation"), ["n", "twice"], stop=1.0,
-                 dt=0.05, fmi_type=fmi_type)
-    for k in range(4):
-        assert at(r, 0.25 * k + 0.1, "twice") == 2 * (k + 1)
+def test_discrete_real_given_by_an_equation_is_an_error(tmp_path):
+    """4.5.3: 'If a Real variable in a simulation model is declared with the prefix
+    discrete, it must be assigned in a when-clause'; a binding equation outside one is an
+    error, named at the declaration."""
+    with pytest.raises(ModelError) as exc:
+        export(MO, "WhenEvents.DiscreteByEquation", tmp_path)
+    msg = str(exc.value)
+    assert f"{MO}:{line_in(MO, 'discrete Real twice = 2*n;')}:" in msg, msg
+    assert "when-clause" in msg and "4.5.3" in msg, msg

@@ -220,8 +220,8 @@ package WhenEvents "Section 8.3.5 and 8.5 of the Modelica Language Specification
     Real z = if time > 2 then mustNotRun(time) else time;
     annotation(experiment(StopTime = 1));
   end IfExpressionBranch;
-  model DiscreteByEquation "a variable declared discrete that no when-clause assigns is given by
-    its equation and changes only at events (section 4.4.2.2)"
+  model DiscreteByEquation "invalid: a Real declared discrete must be assigned in a
+    when-clause (section 4.5.3), not by a binding equation"
     Integer n(start = 0);
     discrete Real twice = 2*n;
   equation
