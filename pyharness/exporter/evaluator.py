@@ -467,6 +467,9 @@ class Evaluator:
                     return self.var_value(obj, subs, ctx, pre, e)
                 if subs:
                     raise self.unsupported("subscripted component", e, ctx)
+            if isinstance(obj, Instance) and obj.cls is not None and obj.cls.kind == "record":
+                raise self.unsupported(f"the record {e.dotted} used as a value (outside a "
+                                       "record binding or record equation)", e, ctx)
             raise self.err(f"'{e.dotted}' is a component, not a variable", e, ctx)
         # lexical lookup: constants in enclosing classes/packages
         val = self.lexical_constant(e, ctx)
@@ -847,9 +850,11 @@ class Evaluator:
                 return sp.Integer(shape(v)[k - 1])
             return np.array([sp.Integer(d) for d in shape(v)], dtype=object)
         # a user function
-        fcls = self.lib.lookup(e.func, ctx.cls, e.line, ctx.cls.file if ctx.cls else "")
+        fcls = self.lib.lookup(e.func, ctx.cls, e.line, ctx.cls.file if ctx.cls else "",
+                               call=True)
         if isinstance(fcls, str) or fcls.kind != "function":
             raise self.err(f"'{name}' is not a function", e, ctx)
+        fcls = self.fl.function_class(fcls)
         if not any("output" in (c.prefixes | self.fl.resolve_type(c.type_name, fcls,
                                                                    c.line)[2])
                    for c in fcls.components):
@@ -946,10 +951,13 @@ class Evaluator:
     def function_def(self, fcls, arg_shapes, node, ctx, args=None):
         """The FunctionDef of ``fcls`` for arguments of these shapes (and, for the scalar
         inputs that size its results or locals, these values: one C function per value)."""
+        fcls = self.fl.function_class(fcls)
         ins, outs, locs = [], [], []
         fctx = Ctx(None, fcls, {})
         if getattr(fcls, "external", False):
-            raise self.unsupported("external function", node, ctx)
+            if fcls.external_call is None:
+                raise self.unsupported("external function", node, ctx)
+            self.fl.check_external(fcls)
         # resolve inheritance of functions (rare): only direct components
         if fcls.extends:
             raise self.unsupported("function with extends", node, ctx)
@@ -1086,7 +1094,7 @@ class Evaluator:
             nodes = list(c.algorithms) + [comp.mod for comp in c.components if comp.mod]
             for call in _calls(nodes):
                 try:
-                    g = self.lib.lookup(call.func, c, call.line, c.file)
+                    g = self.lib.lookup(call.func, c, call.line, c.file, call=True)
                 except ModelError:
                     continue
                 if isinstance(g, A.ClassDef) and g.kind == "function":
@@ -1145,6 +1153,10 @@ class Evaluator:
                     comp = pending.pop(name)
                     self.assign_values(env[name].elements, self.value(comp.mod.value, ctx),
                                        comp, ctx)
+            if fcls.external_call is not None:      # external "C" (12.9)
+                self.code += self.fl.external_code(fcls, ins, outs)
+                fd.code = self.code
+                return
             if len(fcls.algorithms) > 1:
                 raise self.unsupported("function with several algorithm sections", fcls, ctx)
             inputs = {name for name, _, _ in ins}
@@ -1168,6 +1180,7 @@ class Evaluator:
         ``first_only``: a call inside an expression)."""
         # 12.4.1: slots for the inputs in declaration order, filled by the positional, then
         # the named arguments, then the default values (which may use other inputs)
+        fcls = self.fl.function_class(fcls)
         inputs = [c for c in fcls.components
                   if "input" in (c.prefixes | self.fl.resolve_type(c.type_name, fcls,
                                                                     c.line)[2])]
@@ -1415,9 +1428,10 @@ class Evaluator:
             if el is not None and not isinstance(el, A.Ref):
                 raise self.err("the left side of (out1, out2, ...) = f(...) must list "
                                "component references (section 12.4.3)", eq, ctx)
-        fcls = self.lib.lookup(eq.rhs.func, ctx.cls, eq.line, ctx.cls.file)
+        fcls = self.lib.lookup(eq.rhs.func, ctx.cls, eq.line, ctx.cls.file, call=True)
         if isinstance(fcls, str) or fcls.kind != "function":
             raise self.err(f"'{eq.rhs.func.dotted}' is not a function", eq, ctx)
+        fcls = self.fl.function_class(fcls)
         outs = self.call_function(fcls, eq.rhs, ctx)
         if len(eq.lhs.elements) > len(outs):
             raise self.err(f"{len(eq.lhs.elements)} results received from "
@@ -1614,7 +1628,8 @@ class Evaluator:
                 self.when_assign(self.value(sub.lhs, ctx), self.value(sub.rhs, ctx), sub, ctx, br)
             elif (isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Tuple)
                   and isinstance(sub.rhs, A.Call)):
-                fcls = self.lib.lookup(sub.rhs.func, ctx.cls, sub.line, ctx.cls.file)
+                fcls = self.lib.lookup(sub.rhs.func, ctx.cls, sub.line, ctx.cls.file,
+                                       call=True)
                 outs = self.call_function(fcls, sub.rhs, ctx)
                 for el, val in zip(sub.lhs.elements, outs):
                     if el is not None:
@@ -1883,7 +1898,8 @@ class Evaluator:
                 if not isinstance(st.value, A.Call):
                     raise self.err("a parenthesised list needs a function call on the right",
                                    st, ctx)
-                fcls = self.lib.lookup(st.value.func, ctx.cls, st.line, ctx.cls.file)
+                fcls = self.lib.lookup(st.value.func, ctx.cls, st.line, ctx.cls.file,
+                                       call=True)
                 outs = self.call_function(fcls, st.value, ctx)
                 if len(st.target.elements) > len(outs):
                     raise self.err(f"{len(st.target.elements)} receivers for the "

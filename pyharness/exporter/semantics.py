@@ -424,6 +424,13 @@ class Checker:
                 bases.append((base, ext.line, ext))
         for base, line, ext in bases:
             bkind = "type" if isinstance(base, str) else _kind(base)
+            inner_or = _operator_record_in(base) if ext is not None and \
+                not isinstance(base, str) else None
+            if inner_or is not None:
+                raise self.err(f"{cls.name} extends {base.full_name}, which encloses the "
+                               f"operator record {inner_or.full_name}: extending an enclosing "
+                               f"scope of an operator record is not legal (MLS 4.7 Specialized "
+                               "Classes)", f, line)
             allowed = _BASE_KINDS.get(kind)
             if allowed is not None and bkind not in allowed and bkind in _BASE_KINDS:
                 bname = base if isinstance(base, str) else base.full_name
@@ -447,7 +454,8 @@ class Checker:
                 continue
             for name, sub in self.member_classes(base).items():
                 other = cls.classes.get(name, inherited.get(name))
-                if other is not None and other is not sub and not _same_ast(other, sub):
+                if other is not None and other is not sub and not _same_ast(other, sub) \
+                        and not (other.redeclare or other.class_extends):   # 7.3
                     raise self.err(f"the class {name} inherited from {base.full_name} differs "
                                    f"from the class {name} of {cls.name}: elements of the same "
                                    f"name must be identical "
@@ -526,7 +534,10 @@ class Checker:
                            comp.line)
         if isinstance(base, A.ClassDef):
             bkind = _kind(base)
-            if self.is_partial(chain) and bkind != "function":   # functional inputs: 12.4.2
+            if self.is_partial(chain) and bkind != "function" and \
+                    "outer" not in comp.prefixes and not comp.replaceable:
+                # functional inputs 12.4.2, outer 5.4; a replaceable one is checked where it
+                # is instantiated (flatten.py), after redeclarations
                 raise self.err(f"{comp.name} is declared of the partial class "
                                f"{chain[0].full_name}, which cannot be instantiated "
                                f"{R_PARTIAL}", f, comp.line)
@@ -586,8 +597,8 @@ class Checker:
                                f"prefix '{theirs[0]}' of its element {name}: no element of a "
                                f"structured component with flow, input or output may have one "
                                f"{R_PREFIX}", f, comp.line)
-        if "flow" in used:
-            # flatten does not carry 'flow' down to the elements: they would be potentials
+        if "flow" in used and _kind(base) != "record":
+            # flatten carries 'flow' down to the elements of records only
             raise UnsupportedConstruct(f"the prefix 'flow' on the structured component "
                                        f"{comp.name}", f, comp.line,
                                        "put the prefix on the connector's variables")
@@ -1665,3 +1676,15 @@ def _combine_all(types):
     for k, t in enumerate(types):
         out = t if k == 0 else _combine(out, t)
     return out
+
+
+def _operator_record_in(cls, depth=0):
+    """An operator record declared (at any depth) inside ``cls``, else None."""
+    for c in cls.classes.values():
+        if c.kind == "record" and "operator" in c.prefixes:
+            return c
+        if depth < 10:
+            found = _operator_record_in(c, depth + 1)
+            if found is not None:
+                return found
+    return None

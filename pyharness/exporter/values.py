@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy as sp
 
-from .errors import ModelError
+from .errors import ModelError, UnsupportedConstruct
 
 __all__ = ["ValueTable", "classify_values"]
 
@@ -76,6 +76,13 @@ def classify_values(fl, fm, an, ev) -> ValueTable:
                 values[v.vr + k] = val
                 pinfo[v.vr + k] = ("local", "constant", "exact", val)
             continue
+        if lit is None and v.variability == "constant":
+            # a constant bound to an expression of constants (r.x, 2*c) has its value at
+            # export: FMI 2.0 wants a start value on every constant
+            try:
+                lit = [fl.param_value(x, v.file, v.line) for x in v.symbols.reshape(-1)]
+            except (ModelError, TypeError, ValueError):
+                lit = None
         if lit is not None:
             for k, x in enumerate(lit):
                 values[v.vr + k] = x
@@ -112,6 +119,14 @@ def classify_values(fl, fm, an, ev) -> ValueTable:
                 progress = True
         if not progress:
             bad = remaining[0][0]
+            called = [d for v, exprs in remaining for e in exprs for d in e.free_symbols
+                      if d in fm.sym_info and fm.sym_info[d][0].hidden
+                      and fm.sym_info[d][0].name.startswith("_call")]
+            if called:
+                raise UnsupportedConstruct(f"parameter {bad.name} bound to a call of a function "
+                                           "that is not inlined (a C function)", bad.file,
+                                           bad.line, "compute it in an equation or an "
+                                           "initial equation")
             raise ModelError(f"parameter {bad.name} depends on itself or on a variable that "
                              "is not a parameter", bad.file, bad.line)
     # start values of the other variables
