@@ -180,6 +180,8 @@ class ClassDef(Node):
     short_prefixes: set = field(default_factory=set)
     short_dims: list = field(default_factory=list)
     short_mod: Optional[Modification] = None
+    # ``type E = enumeration(a, b)``: [(literal, description)] in order (section 4.9.5)
+    enum_literals: Optional[list] = None
     external: bool = False
     file: str = ""
     parent: Optional["ClassDef"] = field(default=None, repr=False, compare=False)

@@ -10,6 +10,7 @@ subscript depends on a loop variable.
 from __future__ import annotations
 
 import itertools
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -332,6 +333,8 @@ class Evaluator:
     def _v_BinOp(self, e, ctx):
         op = e.op
         if op in ("<", "<=", ">", ">=", "==", "<>"):
+            if self.is_string_expr(e.left) or self.is_string_expr(e.right):
+                return self.string_relation(op, e, ctx)
             return self.relation(op, self.scalar(e.left, ctx), self.scalar(e.right, ctx), e, ctx)
         a = self.value(e.left, ctx)
         b = self.value(e.right, ctx)
@@ -379,6 +382,111 @@ class Evaluator:
         except ValueError as exc:
             raise self.err(str(exc), e, ctx)
         raise self.unsupported(f"operator {op}", e, ctx)
+
+    # ------------------------------------------------------------ strings
+    @staticmethod
+    def is_string_expr(e):
+        return isinstance(e, A.Str) or (isinstance(e, A.Call) and e.func.dotted == "String") \
+            or (isinstance(e, A.BinOp) and e.op == "+" and (
+                Evaluator.is_string_expr(e.left) or Evaluator.is_string_expr(e.right)))
+
+    def string_relation(self, op, e, ctx):
+        """A relation between Strings (section 3.5): both sides known at export are
+        compared there; ``String(v) == "text"`` with v an enumeration, Integer or Boolean
+        variable is the comparison of v with the value whose text that is (String() of
+        these types is one-to-one, sections 3.7.1.2 and 4.9.5.2). Other String values are
+        not carried into the C code."""
+        a, b = self.const_string(e.left, ctx), self.const_string(e.right, ctx)
+        if a is not None and b is not None:
+            res = {"==": a == b, "<>": a != b, "<": a < b, "<=": a <= b, ">": a > b,
+                   ">=": a >= b}[op]
+            return sp.true if res else sp.false
+        call, text = (e.left, b) if b is not None else (e.right, a)
+        if text is None or op not in ("==", "<>") or not isinstance(call, A.Call) or \
+                len(call.args) != 1 or call.kwargs:
+            raise self.unsupported("relation on a String that changes during simulation", e,
+                                   ctx)
+        x = call.args[0]
+        enum = self.enum_class_of(x, ctx)
+        val = self.scalar(x, ctx)
+        if enum is not None:
+            names = [n for n, _ in enum.enum_literals]
+            target = sp.Integer(names.index(text) + 1) if text in names else None
+        elif self.integer_valued(val, ctx):
+            target = sp.Integer(int(text)) if re.fullmatch(r"-?[1-9][0-9]*|0", text) else None
+        elif isinstance(val, sp.logic.boolalg.Boolean) or val in (sp.true, sp.false):
+            target = {"true": sp.true, "false": sp.false}.get(text)
+        else:
+            raise self.unsupported("String() of a Real that changes during simulation, "
+                                   "compared", e, ctx)
+        if target is None:
+            return sp.false if op == "==" else sp.true
+        if target in (sp.true, sp.false):
+            eq = val if target == sp.true else sp.Not(val)
+            return eq if op == "==" else sp.Not(eq)
+        return self.relation(op, val, target, e, ctx)
+
+    def enum_class_of(self, x, ctx):
+        """The enumeration type of the expression ``x`` when it is a literal or a variable of
+        one, else None."""
+        if not isinstance(x, A.Ref):
+            return None
+        obj = ctx.inst
+        for name, _ in x.parts:
+            obj = obj.members.get(name) if isinstance(obj, Instance) else None
+        if isinstance(obj, FlatVar):
+            return obj.enum
+        if obj is None and len(x.parts) > 1 and ctx.cls is not None:
+            try:
+                t = self.lib.lookup(A.Ref([(n, []) for n, _ in x.parts[:-1]], x.global_,
+                                          line=x.line), ctx.cls, x.line, ctx.cls.file)
+            except ModelError:
+                return None
+            if getattr(t, "enum_literals", None) is not None:
+                return t
+        return None
+
+    def const_string(self, e, ctx):
+        """The text of a String expression known at export (literals, +, String() of a
+        constant), else None."""
+        if isinstance(e, A.Str):
+            return e.value
+        if isinstance(e, A.BinOp) and e.op == "+":
+            a, b = self.const_string(e.left, ctx), self.const_string(e.right, ctx)
+            return a + b if a is not None and b is not None else None
+        if not (isinstance(e, A.Call) and e.func.dotted == "String" and e.args):
+            return None
+        x = e.args[0]
+        enum = self.enum_class_of(x, ctx)
+        try:
+            val = sp.sympify(self.scalar(x, ctx))
+        except ModelError:
+            return None
+        if val.free_symbols or val.atoms(sp.Indexed):
+            if not self.fl.evaluable(val):
+                return None
+            val = sp.sympify(self.fl.substitute_params(val, ctx.cls.file if ctx.cls else "",
+                                                       e.line))
+        kw = {}
+        for k, v in e.kwargs.items():
+            kv = self.const_string(v, ctx) if isinstance(v, A.Str) else self.scalar(v, ctx)
+            kw[k] = kv if isinstance(kv, str) else bool(kv == sp.true) if kv in (
+                sp.true, sp.false) else self.const_number(kv, e, ctx)
+        if enum is not None:
+            text = enum.enum_literals[int(val) - 1][0]
+        elif val in (sp.true, sp.false):
+            text = "true" if val == sp.true else "false"
+        elif val.is_Integer and self.integer_valued(val, ctx):
+            text = str(int(val))
+        elif val.is_number:
+            if "format" in kw:
+                text = ("%" + str(kw["format"])) % float(val)
+            else:
+                text = "%.*g" % (int(kw.get("significantDigits", 6)), float(val))
+        else:
+            return None
+        n = int(kw.get("minimumLength", 0))
+        return text.ljust(n) if kw.get("leftJustified", True) else text.rjust(n)
 
     def matrix_power(self, a, k, node, ctx):
         """A^k of a square matrix for an Integer k >= 0 known at export (section 10.6.8)."""
@@ -468,6 +576,9 @@ class Evaluator:
                 if subs:
                     raise self.unsupported("subscripted component", e, ctx)
             raise self.err(f"'{e.dotted}' is a component, not a variable", e, ctx)
+        val = self.type_value(e, ctx)
+        if val is not None:
+            return val
         # lexical lookup: constants in enclosing classes/packages
         val = self.lexical_constant(e, ctx)
         if val is not None:
@@ -479,6 +590,35 @@ class Evaluator:
             close = ", ".join(difflib.get_close_matches(name0, list(ctx.inst.members), n=3))
         raise self.err(f"unknown name '{e.dotted}'" + (f" (did you mean {close}?)" if close
                                                        else ""), e, ctx)
+
+    def type_value(self, e, ctx):
+        """An enumeration literal ``E.a`` (its ordinal, section 4.9.5), or an enumeration
+        type ``E`` or ``Boolean`` used as a range or a dimension, the vector of its values
+        in order (sections 11.2.2.1, 10.1); None for other names."""
+        if any(subs for _, subs in e.parts) or ctx is None or ctx.cls is None:
+            return None
+        names = [n for n, _ in e.parts]
+        if names == ["Boolean"] and not e.global_:
+            return np.array([sp.false, sp.true], dtype=object)
+        for cut in (len(names), len(names) - 1):
+            if cut == 0:
+                continue
+            try:
+                t = self.lib.lookup(A.Ref([(n, []) for n in names[:cut]], e.global_,
+                                          line=e.line), ctx.cls, e.line, ctx.cls.file)
+            except ModelError:
+                continue
+            lits = getattr(t, "enum_literals", None)
+            if lits is None:
+                return None
+            order = [n for n, _ in lits]
+            if cut == len(names):
+                return np.array([sp.Integer(k + 1) for k in range(len(order))], dtype=object)
+            if names[-1] in order:
+                return sp.Integer(order.index(names[-1]) + 1)
+            raise self.err(f"'{names[-1]}' is not a literal of the enumeration "
+                           f"{t.full_name}", e, ctx)
+        return None
 
     def _not_a_value(self, e, ctx):
         """A name that is a class, not a variable: a type used as a range (``for b in
@@ -739,6 +879,10 @@ class Evaluator:
             return self.reference(args[0], ctx, pre=True)
         if name == "initial":
             return INITIAL
+        if name == "Integer" and len(args) == 1:
+            # Integer(e) of an enumeration value: its ordinal (section 4.9.5.2), which is how
+            # the value is coded; the checks refuse other arguments
+            return self.value(args[0], ctx)
         if name == "noEvent":
             old = self.no_event
             self.no_event = True

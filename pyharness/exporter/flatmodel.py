@@ -43,6 +43,7 @@ class FlatVar:
     flow: bool = False
     attrs: dict = field(default_factory=dict)       # name -> (expr AST, ctx)
     binding: Any = None                             # (expr AST, ctx)
+    enum: Any = None             # the enumeration type (ClassDef) of a variable coded as Integer
     description: str = ""
     file: str = ""
     line: int = 0

@@ -322,8 +322,12 @@ class Flattener:
         prefixes = comp.prefixes | tprefixes
         dims_ast = comp.dims + tdims      # R3 b[1] with R3 = Real[3]: b is 1x3 (10.1)
         ctx = Ctx(inst, cls)
-        dims = tuple(self.eval_int(d, ctx, cls.file, comp.line) for d in dims_ast)
+        dims = tuple(self.dim_size(d, ctx, cls.file, comp.line, cmods, k)
+                     for k, d in enumerate(dims_ast))
         semantics.check_dims(dims, cls.file, comp.line)
+        enum = base if enumeration_of(base) else None
+        if enum is not None:        # an enumeration variable is coded as its ordinal (4.9.5)
+            base = "Integer"
         if isinstance(base, str):
             if base == "String":
                 raise UnsupportedConstruct("String variable", cls.file, comp.line)
@@ -340,15 +344,22 @@ class Flattener:
             v = FlatVar(path, base, dims, variability, causality, "flow" in prefixes,
                         description=comp.description, file=cls.file, line=comp.line,
                         protected=comp.name in cls.protected_names, top_level=is_top)
+            v.enum = enum
             if mods is not None:
                 if mods.value is not None:
                     v.binding = mods.value
                 for k, m in mods.subs.items():
                     if k not in _ATTRS:
-                        raise ModelError(f"'{k}' is not an attribute of {base} "
+                        raise ModelError(f"'{k}' is not an attribute of "
+                                         f"{enum.name if enum is not None else base} "
                                          f"(variable {path})", cls.file, m.line or comp.line)
                     if m.value is not None:
                         v.attrs[k] = m.value
+            if enum is not None and "start" not in v.attrs:
+                # the fallback value of an enumeration is its min bound (4.9.5.1)
+                v.attrs["start"] = v.attrs.get("min") or (A.Ref(
+                    [(n, []) for n in enum.full_name.split(".")] +
+                    [(enum.enum_literals[0][0], [])], True, line=comp.line), ctx)
             self.fm.add_var(v)
             inst.members[comp.name] = v
             return
@@ -364,6 +375,46 @@ class Flattener:
         if is_top and base.kind == "connector":
             for m in _walk_vars(child):
                 m.top_level = True
+
+    def dim_size(self, d, ctx, file, line, cmods, k):
+        """The size of dimension ``k`` written ``d`` in a declaration: ``:`` takes it from the
+        binding (``Real x[:] = {1, 2}``, section 10.1), an enumeration type or Boolean has one
+        element per value (``Real x[E]``, section 10.1), else an Integer expression."""
+        if isinstance(d, A.Colon):
+            if cmods is None or cmods.value is None:
+                raise UnsupportedConstruct("dimension ':' without a binding to take its size "
+                                           "from", file, line)
+            expr, bctx = cmods.value
+            try:
+                val = Evaluator(self, quiet=True).value(expr, bctx)
+            except ModelError as e:
+                raise UnsupportedConstruct(f"dimension ':' whose size needs the binding "
+                                           f"evaluated before its elements are declared ({e})",
+                                           file, line)
+            shp = np.shape(val)
+            if k >= len(shp):
+                raise ModelError(f"dimension {k + 1} is ':' but the binding has {len(shp)} "
+                                 "dimensions", file, line)
+            return shp[k]
+        n = self.type_dim(d, ctx)
+        if n is not None:
+            return n
+        return self.eval_int(d, ctx, file, line)
+
+    def type_dim(self, d, ctx):
+        """The number of values of the type a dimension ``d`` names (an enumeration type, or
+        Boolean), else None."""
+        if not isinstance(d, A.Ref) or any(s for _, s in d.parts):
+            return None
+        if d.dotted == "Boolean" and not (isinstance(ctx.inst, Instance) and
+                                          "Boolean" in ctx.inst.members):
+            return 2
+        try:
+            t = self.lib.lookup(A.Ref([(n, []) for n, _ in d.parts], d.global_, line=d.line),
+                                ctx.cls, d.line, ctx.cls.file)
+        except ModelError:
+            return None
+        return len(t.enum_literals) if enumeration_of(t) else None
 
     def eval_int(self, expr, ctx, file, line):
         val = Evaluator(self, quiet=True).scalar(expr, ctx)
@@ -584,6 +635,11 @@ def _walk_vars(inst):
 def _close(name, options):
     import difflib
     return ", ".join(difflib.get_close_matches(name, list(options), n=3))
+
+
+def enumeration_of(t):
+    """Whether the class ``t`` is an enumeration type (``type E = enumeration(...)``)."""
+    return getattr(t, "enum_literals", None) is not None
 
 
 def const_value(e):

@@ -109,6 +109,7 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
     rows = []
     index = {}
     units = set()
+    enums = {}          # name -> enumeration ClassDef of a variable (FMI 2.0 section 2.2.3)
     disc = an.discrete
     for v in fm.vars:
         if v.hidden and not any(s in deriv_index or s in state_set
@@ -150,6 +151,9 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
             index[s] = len(rows) + 1
             rows.append(_Var(name, vr, v.type, caus, var_, initial, start, v.description, unit,
                              deriv_of, _attr_text(v, "min"), _attr_text(v, "max")))
+            if v.enum is not None:
+                rows[-1].type_, rows[-1].declared = "Enumeration", v.enum.full_name
+                enums[v.enum.full_name] = v.enum
             if unit:
                 units.add(unit)
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
@@ -177,6 +181,7 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
         lines.append("  <UnitDefinitions>")
         lines += [f"    <Unit name={quoteattr(u)}/>" for u in sorted(units)]
         lines.append("  </UnitDefinitions>")
+    lines += _type_definitions(enums)
     exp = fm.experiment
     attrs = f'startTime="{exp.get("StartTime", 0.0)!r}" stopTime="{exp.get("StopTime", 1.0)!r}"'
     attrs += f' tolerance="{exp.get("Tolerance", 1e-6)!r}"'
@@ -194,12 +199,14 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
         if row.start is not None:
             if row.type_ == "Boolean":
                 t += f' start="{"true" if row.start else "false"}"'
-            elif row.type_ == "Integer":
+            elif row.type_ in ("Integer", "Enumeration"):
                 t += f' start="{int(row.start)}"'
             else:
                 t += f' start="{float(row.start)!r}"'
         if row.unit and row.type_ == "Real":
             t += f" unit={quoteattr(row.unit)}"
+        if row.type_ == "Enumeration":
+            t = f" declaredType={quoteattr(row.declared)}" + t
         if row.derivative_of is not None:
             t += f' derivative="{index[row.derivative_of]}"'
         lines.append(f"    <ScalarVariable {a}><{row.type_}{t}/></ScalarVariable>")
@@ -228,6 +235,27 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
     lines.append("  </ModelStructure>")
     lines.append("</fmiModelDescription>")
     return "\n".join(lines) + "\n"
+
+
+def _type_definitions(enums):
+    """<TypeDefinitions> with one <SimpleType><Enumeration> per enumeration type of the
+    variables, its items numbered 1..n like the ordinals the model computes with (FMI 2.0
+    section 2.2.3; Modelica 4.9.5.2: Integer(E.e1) = 1)."""
+    if not enums:
+        return []
+    out = ["  <TypeDefinitions>"]
+    for name in sorted(enums):
+        cls = enums[name]
+        out.append(f"    <SimpleType name={quoteattr(name)} "
+                   f"description={quoteattr(cls.description)}>")
+        out.append("      <Enumeration>")
+        out += [f"        <Item name={quoteattr(lit)} value=\"{k}\" "
+                f"description={quoteattr(desc)}/>"
+                for k, (lit, desc) in enumerate(cls.enum_literals, 1)]
+        out.append("      </Enumeration>")
+        out.append("    </SimpleType>")
+    out.append("  </TypeDefinitions>")
+    return out
 
 
 def index_of(rows, r):

@@ -173,7 +173,7 @@ class Parser:
             self.unsupported("record", "use parameters or arrays instead")
         if self.accept("="):
             if self.at_kw("enumeration"):
-                self.unsupported("enumeration type", "use Integer parameters")
+                return self.enumeration(cls)
             if self.at_kw("der"):
                 self.unsupported("'der' short class definition")
             sp = set()
@@ -196,6 +196,36 @@ class Parser:
             self.error(f"class '{name}' is closed by 'end {end_name}'")
         if kind == "record":
             self.record_restrictions(cls, record_line)
+        return cls
+
+    def enumeration(self, cls):
+        """``type E = enumeration(a "text", b, c) "text";`` (section 4.9.5): the literals, in
+        order, become ``cls.enum_literals`` [(name, description)]. Two literals of one name
+        and the names of the attributes (quantity, min, max, start, fixed) are errors."""
+        self.advance()      # 'enumeration'
+        self.expect("(")
+        if self.at(":"):
+            self.unsupported("unspecified enumeration 'enumeration(:)'")
+        lits = []
+        while not self.at(")"):
+            line = self.tok.line
+            name = self.expect_ident()
+            if name in ("quantity", "min", "max", "start", "fixed"):
+                raise ModelError(f"enumeration literal '{name}' of {cls.name} is the name of an "
+                                 "attribute of enumeration types (MLS 4.9.5 Enumeration Types)",
+                                 self.file, line)
+            if any(n == name for n, _ in lits):
+                raise ModelError(f"enumeration literal '{name}' appears twice in {cls.name} "
+                                 "(MLS 4.9.5 Enumeration Types)", self.file, line)
+            desc, _ = self.comment()
+            lits.append((name, desc))
+            if not self.accept(","):
+                break
+        self.expect(")")
+        if cls.kind != "type":
+            self.error(f"{cls.kind} {cls.name} = enumeration(...): an enumeration is a type")
+        cls.enum_literals = lits
+        cls.description, cls.annotation = self.comment()
         return cls
 
     def record_restrictions(self, cls, line):

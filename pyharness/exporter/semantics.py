@@ -91,7 +91,7 @@ _REAL_MATH = {"sqrt", "sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh
 
 
 _AN = re.compile(r"\ba (?=(Integer|expandable|operator|input|output|inside|outside|element|"
-                 r"array|encapsulated)\b)")
+                 r"array|encapsulated|enumeration)\b)")
 
 
 def rule(section, title):
@@ -118,6 +118,7 @@ R_DISCRETE_VAR = rule("4.5.3", "Discrete-Time Variables")
 R_COMBINE = rule("4.6.2", "Combining Base Classes and Other Elements")
 R_SPECIAL = rule("4.7", "Specialized Classes")
 R_RESERVED = rule("4.9", "Predefined Types and Classes")
+R_ENUM = rule("4.9.5", "Enumeration Types")
 R_SIMPLE_LOOKUP = rule("5.3.1", "Simple Name Lookup")
 R_LOOKUP = rule("5.3.2", "Composite Name Lookup")
 R_TYPES = rule("6.7", "Type Compatible Expressions")
@@ -739,7 +740,7 @@ class Checker:
             t = self.infer(expr, ctx, {})
             line = getattr(expr, "line", 0) or v.line
             file = ctx.cls.file if ctx is not None and ctx.cls is not None else v.file
-            self.assignable(v.type, t.type, f"{self.kind_name(v)} {v.name}", "bound to", file,
+            self.assignable(vtype(v), t.type, f"{self.kind_name(v)} {v.name}", "bound to", file,
                             line, R_DECL_EQ)
             dv = self.declared_var(v)
             if t.var > dv:
@@ -750,7 +751,7 @@ class Checker:
             t = self.infer(expr, ctx, {})
             file = ctx.cls.file if ctx is not None and ctx.cls is not None else v.file
             line = getattr(expr, "line", 0) or v.line
-            want = {"start": v.type, "min": v.type, "max": v.type, "nominal": v.type,
+            want = {"start": vtype(v), "min": vtype(v), "max": vtype(v), "nominal": v.type,
                     "fixed": "Boolean", "unit": "String", "displayUnit": "String",
                     "quantity": "String"}.get(attr)
             if want is not None:
@@ -772,6 +773,52 @@ class Checker:
                        file, line)
 
     # ============================================================ name lookup
+    def enum_ref(self, ref, ctx):
+        """The type of an enumeration literal ``E.a`` (a constant), or of an enumeration type
+        ``E`` used as a range or dimension (4.9.5); None for other names."""
+        if any(subs for _, subs in ref.parts) or ctx is None or ctx.cls is None:
+            return None
+        names = [n for n, _ in ref.parts]
+        for cut in (len(names), len(names) - 1):
+            if cut == 0:
+                continue
+            try:
+                t = self.lib.lookup(A.Ref([(n, []) for n in names[:cut]], ref.global_,
+                                          line=ref.line), ctx.cls, ref.line, ctx.cls.file)
+            except ExportError:
+                continue
+            return T(enum_type(t), CONST) if enum_type(t) else None
+        return None
+
+    def check_type_subscripts(self, ref, ctx, env, ne, func):
+        """A dimension declared by an enumeration type or Boolean (``Real x[E]``) is indexed
+        by values of that type, not by Integers (MLS 10.5 Indexing, 4.9.5)."""
+        subs = ref.parts[-1][1]
+        inst = ctx.inst
+        for name, _ in ref.parts[:-1]:
+            inst = inst.members.get(name) if isinstance(inst, Instance) else None
+        decl = self.fl._declarations.get((id(inst), ref.parts[-1][0]))
+        if not subs or decl is None:
+            return
+        comp, owner = decl[0], ctx.cls
+        for d, s in zip(comp.dims, subs):
+            if not isinstance(d, A.Ref) or isinstance(s, A.Colon):
+                continue
+            want = "Boolean" if d.dotted == "Boolean" else None
+            if want is None:
+                t = self.lookup(A.Ref([(n, []) for n, _ in d.parts], d.global_, line=d.line),
+                                inst.cls if isinstance(inst, Instance) else owner, d.line,
+                                owner.file)
+                want = enum_type(t)
+            if want is None:
+                continue
+            got = self.infer(s, ctx, env, ne, func).type
+            if got is not None and got != want:
+                raise self.err(f"subscript of {ref.dotted} is a {got} expression: the "
+                               f"dimension is declared by the type {d.dotted} and is indexed by "
+                               f"its values {rule('10.5', 'Indexing')}", self.file_of(ctx),
+                               ref.line)
+
     def resolve_inst(self, ref, ctx, check=True):
         """The Instance or FlatVar a reference names in ``ctx`` (None if not an instance
         element); with ``check``, dot access to protected elements is refused (4.1)."""
@@ -858,7 +905,7 @@ class Checker:
     def comp_T(self, comp, cls):
         _, base, tp = self.type_chain(comp.type_name, cls, comp.line)
         prefixes = set(comp.prefixes) | tp
-        typ = base if isinstance(base, str) else None
+        typ = base if isinstance(base, str) else enum_type(base)
         if "constant" in prefixes:
             var = CONST
         elif "parameter" in prefixes:
@@ -921,9 +968,13 @@ class Checker:
         obj = self.resolve_inst(e, ctx)
         if isinstance(obj, FlatVar):
             var = self.var_of(obj)
-            return T(obj.type, max(var, svar), var == CONT)
+            self.check_type_subscripts(e, ctx, env, ne, func)
+            return T(vtype(obj), max(var, svar), var == CONT)
         if obj is not None:
             return UNKNOWN
+        t = self.enum_ref(e, ctx)
+        if t is not None:
+            return t
         t = self.lexical(e, ctx)
         if t is not None:
             return T(t.type, max(t.var if func is None else CONST, svar), False)
@@ -1107,7 +1158,9 @@ class Checker:
         if name in ("min", "max"):
             typ = None
             for i, t in enumerate(args):
-                need(i, ("Real", "Integer", "Boolean"), f"{name}() takes numbers or Booleans")
+                if not is_enum_type(t.type):        # min(E.a, E.b), max(E) (4.9.5, 10.3.4)
+                    need(i, ("Real", "Integer", "Boolean"), f"{name}() takes numbers or "
+                         "Booleans")
                 if not _compatible(typ, t.type):
                     raise self.err(f"{name}() of a {typ} and a {t.type} {R_TYPES}", f, e.line)
                 typ = t.type if i == 0 else _combine(typ, t.type)
@@ -1132,6 +1185,12 @@ class Checker:
             return T(args[0].type if args else None, var, cont)
         if name == "String":
             return T("String", var)
+        if name == "Integer":
+            # Integer(e) gives the ordinal of an enumeration value (4.9.5.2)
+            if args and args[0].type is not None and not is_enum_type(args[0].type):
+                raise self.err(f"Integer() argument is a {args[0].type} expression: Integer() "
+                               f"converts an enumeration value {R_ENUM}", f, e.line)
+            return T("Integer", var, cont)
         if name in ("Integer", "Real", "Boolean"):
             return UNKNOWN
         if name in ("assert", "terminate", "reinit", "cardinality", "inStream", "actualStream",
@@ -1352,7 +1411,7 @@ class Checker:
                     raise self.err(f"assignment to the {v.variability} {tg.dotted} "
                                    f"{R_ASSIGN}", f, st.line)
                 if isinstance(st.target, A.Ref):
-                    self.assignable(v.type, t.type, f"variable {tg.dotted}", "assigned", f,
+                    self.assignable(vtype(v), t.type, f"variable {tg.dotted}", "assigned", f,
                                     st.line, R_TYPES)
                     dv = self.declared_var(v)
                     if not (in_when or initial) and t.var > dv:
@@ -1549,8 +1608,8 @@ class Checker:
                 continue                # reported by process_connections
             for (n, va, cau_a), (_, vb, cau_b) in zip(la, lb):
                 label = f"connect({eq.a.dotted}, {eq.b.dotted})" + (f": '{n}'" if n else "")
-                if va.type != vb.type:
-                    raise self.err(f"{label} connects a {va.type} to a {vb.type}: matched "
+                if vtype(va) != vtype(vb):
+                    raise self.err(f"{label} connects a {vtype(va)} to a {vtype(vb)}: matched "
                                    f"variables must have the same primitive type {R_CONN}",
                                    f, eq.line)
                 if tuple(va.dims) != tuple(vb.dims):
@@ -1613,6 +1672,22 @@ class Conn:
     public: bool
     expandable: bool
     leaves: list
+
+
+def enum_type(cls):
+    """The type name the inference gives the values of an enumeration class, else None."""
+    if getattr(cls, "enum_literals", None) is None:
+        return None
+    return f"enumeration {cls.full_name}"
+
+
+def is_enum_type(typ):
+    return typ is not None and typ.startswith("enumeration ")
+
+
+def vtype(v):
+    """The type of a FlatVar for the checks: its enumeration type, else Real, Integer..."""
+    return enum_type(v.enum) if v.enum is not None else v.type
 
 
 def partial_ctx(ctx):
