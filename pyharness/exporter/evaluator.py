@@ -162,6 +162,14 @@ class Evaluator:
 
     def _v_Range(self, e, ctx):
         start = self.scalar(e.start, ctx)
+        if e.step is None and start in (sp.true, sp.false):
+            # false:true, false:false, true:true (section 10.4.2.1: a Boolean range)
+            stop = self.scalar(e.stop, ctx)
+            if stop not in (sp.true, sp.false):
+                raise self.err("a range from a Boolean to a non-Boolean", e, ctx)
+            vals = [x for x in (sp.false, sp.true) if (x == sp.true) >= (start == sp.true)
+                    and (x == sp.true) <= (stop == sp.true)]
+            return np.array(vals, dtype=object).reshape(len(vals))
         step = self.scalar(e.step, ctx) if e.step is not None else sp.Integer(1)
         stop = self.scalar(e.stop, ctx)
         # j:d:k is an Integer vector when j, d and k are Integer, a Real one otherwise
@@ -233,6 +241,8 @@ class Evaluator:
         if len(e.iterators) != 1:
             raise self.unsupported("array comprehension with several iterators", e, ctx)
         name, rng = e.iterators[0]
+        if rng is None:
+            rng = self.implicit_range(name, e.expr, e, ctx)
         vals = self.value(rng, ctx)
         items = [self.value(e.expr, ctx.with_env(**{name: v})) for v in vals.reshape(-1)]
         if not items:
@@ -241,6 +251,69 @@ class Evaluator:
         for k, v in enumerate(items):
             out[k] = v
         return out
+
+    def is_boolean_range(self, rng, ctx):
+        try:
+            return rng.step is None and self.value(rng.start, ctx) in (sp.true, sp.false)
+        except ModelError:
+            return False
+
+    def implicit_range(self, name, body, node, ctx):
+        """The range of ``for i loop`` deduced from the arrays ``i`` subscripts in ``body``
+        (section 11.2.2.2): ``1:size(a, k)``, or the values of the enumeration type or of
+        Boolean that declares that dimension. All such uses must give the same range."""
+        found = {}
+        for ref in _refs(body):
+            for p, (pname, subs) in enumerate(ref.parts):
+                for k, sub in enumerate(subs):
+                    if not (isinstance(sub, A.Ref) and len(sub.parts) == 1 and
+                            sub.parts[0] == (name, [])):
+                        continue
+                    head = A.Ref(ref.parts[:p] + [(pname, [])], ref.global_, line=ref.line)
+                    try:
+                        arr = self.value(head, ctx)
+                    except ModelError:
+                        raise self.unsupported(f"for-loop without range whose range would come "
+                                               f"from {head.dotted}", node, ctx)
+                    if not is_arr(arr) or arr.ndim <= k:
+                        raise self.err(f"'{name}' subscripts dimension {k + 1} of {head.dotted}"
+                                       f", which has {arr.ndim if is_arr(arr) else 0}", node,
+                                       ctx)
+                    kind = self.dimension_type(ref.parts[:p + 1], k, ctx)
+                    found[(kind, arr.shape[k])] = head.dotted
+        if not found:
+            raise self.err(f"the for-loop over '{name}' has no range and '{name}' subscripts "
+                           "no array to deduce it from (section 11.2.2.2)", node, ctx)
+        if len(found) > 1:
+            uses = ", ".join(f"{a} ({kind or 'Integer'} of size {n})"
+                             for (kind, n), a in found.items())
+            raise self.err(f"the range of the for-loop over '{name}' is ambiguous: it "
+                           f"subscripts {uses}, whose ranges differ (section 11.2.2.2)",
+                           node, ctx)
+        (kind, n), = found
+        line = getattr(node, "line", 0)
+        if kind == "Boolean":
+            return A.Ref([("Boolean", [])], line=line)
+        return A.Range(A.Num(1.0, True, line=line), None, A.Num(float(n), True, line=line),
+                       line=line)
+
+    def dimension_type(self, parts, k, ctx):
+        """'Boolean', the enumeration's full name, or None (Integer) for dimension ``k`` of
+        the variable named by ``parts``, from its declaration."""
+        inst = ctx.inst
+        for pname, _ in parts[:-1]:
+            inst = inst.members.get(pname) if isinstance(inst, Instance) else None
+        decl = self.fl._declarations.get((id(inst), parts[-1][0]))
+        if decl is None or len(decl[0].dims) <= k or not isinstance(decl[0].dims[k], A.Ref):
+            return None
+        d = decl[0].dims[k]
+        if not isinstance(inst, Instance) or self.fl.type_dim(d, Ctx(inst, inst.cls)) is None:
+            return None
+        if d.dotted == "Boolean":
+            return "Boolean"
+        t = self.fl.resolve_type(A.Ref([(n, []) for n, _ in d.parts], d.global_, line=d.line),
+                                 inst.cls, d.line)[0]
+        return t if isinstance(t, str) else t.full_name
 
     def _v_MatrixCons(self, e, ctx):
         rows = []
@@ -608,6 +681,11 @@ class Evaluator:
                                           line=e.line), ctx.cls, e.line, ctx.cls.file)
             except ModelError:
                 continue
+            if cut == len(names) and not isinstance(t, str) and t.short_base is not None:
+                t = self.fl.resolve_type(A.Ref([(n, []) for n in names], e.global_,
+                                               line=e.line), ctx.cls, e.line)[0]
+                if t == "Boolean":      # type B = Boolean used as a range
+                    return np.array([sp.false, sp.true], dtype=object)
             lits = getattr(t, "enum_literals", None)
             if lits is None:
                 return None
@@ -768,6 +846,9 @@ class Evaluator:
                 idx.append(list(range(arr.shape[k])))
                 continue
             val = self.value(s, ctx.with_env(__end__=arr.shape[k]))
+            # a dimension declared by Boolean is indexed false, true (section 10.5)
+            val = elementwise(lambda x: sp.Integer(2) if x == sp.true else sp.Integer(1)
+                              if x == sp.false else x, val)
             if is_arr(val):
                 ints = []
                 for x in val.reshape(-1):
@@ -1613,6 +1694,8 @@ class Evaluator:
 
     def for_equation(self, eq, ctx, initial, target, k):
         name, rng = eq.iterators[k]
+        if rng is None:
+            rng = self.implicit_range(name, eq.body, eq, ctx)
         vals = self.value(rng, ctx)
         if not is_arr(vals):
             raise self.err("for-equation range must be a vector", eq, ctx)
@@ -1803,6 +1886,8 @@ class Evaluator:
 
     def when_for(self, eq, ctx, br, k):
         name, rng = eq.iterators[k]
+        if rng is None:
+            rng = self.implicit_range(name, eq.body, eq, ctx)
         vals = self.value(rng, ctx)
         if not is_arr(vals):
             raise self.err("for-equation range must be a vector", eq, ctx)
@@ -2112,13 +2197,22 @@ class Evaluator:
         i = 0..floor((k-j)/d); a vector whose elements are known at export over a table
         of them. The step must be known at export."""
         name, rng = st.iterators[k]
+        if rng is None:
+            rng = self.implicit_range(name, st.body, st, ctx)
         self.tmp_counter += 1
         n = self.tmp_counter
-        if not isinstance(rng, A.Range):
+        if not isinstance(rng, A.Range) or self.is_boolean_range(rng, ctx):
             vals = self.value(rng, ctx)
             if not is_arr(vals) or vals.ndim != 1:
                 raise self.err("the range of a for-loop must be a vector", st, ctx)
             vals = [sp.sympify(x) for x in vals]
+            if vals and all(x in (sp.true, sp.false) for x in vals) and not any(
+                    isinstance(x, A.Break) for x in _walk(st.body)):
+                # over Boolean values (false:true, Boolean): the body once per value
+                for x in vals:
+                    self.emit("{")
+                    self._for_body(st, ctx, k, name, x)
+                return
             if any(x in (sp.true, sp.false) or not x.is_number for x in vals):
                 raise self.unsupported("for-loop over a vector whose elements change at run "
                                        "time", st, ctx, "use a range a:b")

@@ -410,10 +410,12 @@ class Flattener:
                                           "Boolean" in ctx.inst.members):
             return 2
         try:
-            t = self.lib.lookup(A.Ref([(n, []) for n, _ in d.parts], d.global_, line=d.line),
-                                ctx.cls, d.line, ctx.cls.file)
+            t = self.resolve_type(A.Ref([(n, []) for n, _ in d.parts], d.global_,
+                                        line=d.line), ctx.cls, d.line)[0]
         except ModelError:
             return None
+        if t == "Boolean":          # type B = Boolean; Real x[B]
+            return 2
         return len(t.enum_literals) if enumeration_of(t) else None
 
     def eval_int(self, expr, ctx, file, line):

@@ -508,9 +508,7 @@ class Parser:
             name = self.expect_ident()
             rng = None
             if self.accept("in"):
-                rng = self.expression()
-            else:
-                self.unsupported("for-loop without range")
+                rng = self.expression()     # without 'in': deduced from subscripts (11.2.2.2)
             its.append((name, rng))
             if not self.accept(","):
                 break

@@ -806,10 +806,14 @@ class Checker:
                 continue
             want = "Boolean" if d.dotted == "Boolean" else None
             if want is None:
-                t = self.lookup(A.Ref([(n, []) for n, _ in d.parts], d.global_, line=d.line),
-                                inst.cls if isinstance(inst, Instance) else owner, d.line,
-                                owner.file)
-                want = enum_type(t)
+                try:
+                    t = self.fl.resolve_type(A.Ref([(n, []) for n, _ in d.parts], d.global_,
+                                                   line=d.line),
+                                             inst.cls if isinstance(inst, Instance) else owner,
+                                             d.line)[0]
+                except ExportError:
+                    continue
+                want = "Boolean" if t == "Boolean" else enum_type(t)
             if want is None:
                 continue
             got = self.infer(s, ctx, env, ne, func).type
