@@ -162,6 +162,16 @@ class Extends(Node):
 
 
 @dataclass
+class Import(Node):
+    """``import A.B.C;`` (name "C"), ``import D = A.B.C;`` (name "D"), ``import A.B.*;``
+    (unqualified: name None); ``path`` is the fully qualified name, as parts."""
+    name: Optional[str]
+    path: list
+    unqualified: bool = False
+    protected: bool = False
+
+
+@dataclass
 class ClassDef(Node):
     name: str
     kind: str                                    # model, block, connector, ...
@@ -182,6 +192,7 @@ class ClassDef(Node):
     short_mod: Optional[Modification] = None
     # ``type E = enumeration(a, b)``: [(literal, description)] in order (section 4.9.5)
     enum_literals: Optional[list] = None
+    imports: list = field(default_factory=list)             # Import clauses (section 13.2)
     external: bool = False
     file: str = ""
     parent: Optional["ClassDef"] = field(default=None, repr=False, compare=False)

@@ -739,6 +739,16 @@ class Evaluator:
                 return self.package_constant(comp, owner, e, ctx)
             cls = self.lib.member_class(scope, name0) if scope.kind != "<file>" else \
                 scope.classes.get(name0)
+            if cls is None and scope.kind != "<file>":
+                imp = self.lib.imported(scope, name0, ctx.cls.file)     # section 13.2
+                if isinstance(imp, tuple):
+                    if len(e.parts) > 1:
+                        return None
+                    if "constant" not in imp[0].prefixes:
+                        raise self.err(f"'{name0}' is imported from {imp[1].full_name} but is "
+                                       "not a constant (section 5.3.1)", e, ctx)
+                    return self.package_constant(imp[0], imp[1], e, ctx)
+                cls = imp
             if cls is not None and len(e.parts) > 1:
                 c = cls
                 for part, _ in e.parts[1:-1]:

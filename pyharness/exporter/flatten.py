@@ -366,6 +366,13 @@ class Flattener:
         if dims:
             raise UnsupportedConstruct(f"array of components ({comp.name})", cls.file,
                                        comp.line, "declare the components one by one")
+        up = inst
+        while up is not None:
+            if up.cls is base:
+                raise ModelError(f"{comp.name} is a component of class {base.full_name} inside "
+                                 f"an instance of that class: the model would contain itself "
+                                 "without end", cls.file, comp.line)
+            up = up.parent
         child = Instance(comp.name, base, inst, path)
         inst.members[comp.name] = child
         # the modifiers of short class definitions (class B = A(x = 3)) apply below the

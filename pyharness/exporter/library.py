@@ -149,6 +149,96 @@ class Library:
                     return found
         return None
 
+    # -------------------------------------------------------------- imports
+    def imported(self, cls, name, file=""):
+        """What ``name`` stands for through the import-clauses of ``cls`` (section 13.2; the
+        clauses are not inherited): a ClassDef, (Component, package) for a component of a
+        package, or None. Qualified and renaming imports come before unqualified ones (5.3.1); a name
+        found through two unqualified imports is ambiguous."""
+        imps = getattr(cls, "imports", None)
+        if not imps:
+            return None
+        for imp in imps:
+            if not imp.unqualified and imp.name == name:
+                pkg = self.import_package(imp, imp.path[:-1], file or cls.file)
+                return self.package_element(pkg, imp.path[-1], imp, file or cls.file) \
+                    if pkg is not None else self._top_level(imp, file or cls.file)
+        hits = []
+        for imp in imps:
+            if imp.unqualified:
+                pkg = self.import_package(imp, imp.path, file or cls.file)
+                el = self.package_element(pkg, name, imp, file or cls.file, missing_ok=True)
+                if el is not None:
+                    hits.append((imp, el))
+        if len(hits) > 1:
+            raise ModelError(f"'{name}' is found through the unqualified imports of "
+                             f"{'.'.join(hits[0][0].path)}.* and "
+                             f"{'.'.join(hits[1][0].path)}.* (MLS 5.3.1 Simple Name Lookup: "
+                             "an unqualified import that finds a name must be the only one)",
+                             file or cls.file, hits[1][0].line)
+        return hits[0][1] if hits else None
+
+    def _top_level(self, imp, file):
+        """``import A;``: the class A of the unnamed top-level package."""
+        found = self.root.classes.get(imp.path[0])
+        if found is None:
+            raise ModelError(f"import {imp.path[0]}: no top-level class {imp.path[0]} "
+                             "(MLS 13.2.1 Lookup of Imported Names)", file, imp.line)
+        return found
+
+    def import_package(self, imp, path, file):
+        """The package an import-clause imports from, looked up from the top level; it must
+        be a package (13.2.1). None for a top-level definition (``import A;``)."""
+        if not path:
+            return None
+        c = self.root
+        for part in path:
+            nxt = self.member_class(c, part)
+            if nxt is None:
+                raise ModelError(f"import {'.'.join(imp.path)}: no class {part} in "
+                                 f"{c.full_name or 'the top level'} (the name of an import is "
+                                 "fully qualified, MLS 13.2.1 Lookup of Imported Names)",
+                                 file, imp.line)
+            c = nxt
+        if c.kind != "package":
+            raise ModelError(f"import {'.'.join(imp.path)}{'.*' if imp.unqualified else ''}: "
+                             f"{c.full_name} is a {c.kind}, and definitions can only be "
+                             "imported from packages (MLS 13.2.1 Lookup of Imported Names)",
+                             file, imp.line)
+        return c
+
+    def package_element(self, pkg, name, imp, file, missing_ok=False):
+        """The public class or component ``name`` of the package ``pkg``."""
+        el = self.member_class(pkg, name)
+        if el is None:
+            el = next(((c, pkg) for c in pkg.components if c.name == name), None)
+        if el is not None and name in pkg.protected_names:
+            if missing_ok:
+                return None
+            raise ModelError(f"import {'.'.join(imp.path)}: {name} is a protected element of "
+                             f"{pkg.full_name} (MLS 13.2 Importing Definitions from a "
+                             "Package: only public definitions are imported)", file, imp.line)
+        if el is None and not missing_ok:
+            raise ModelError(f"import {'.'.join(imp.path)}: no element {name} in "
+                             f"{pkg.full_name} (MLS 13.2.1 Lookup of Imported Names)", file,
+                             imp.line)
+        return el
+
+    def check_imports(self, cls):
+        """Every import-clause of ``cls`` names a public definition of a package, and two
+        qualified imports do not have the same name (13.2.2)."""
+        seen = {}
+        for imp in getattr(cls, "imports", []):
+            if imp.unqualified:
+                self.import_package(imp, imp.path, cls.file)
+                continue
+            if imp.name in seen:
+                raise ModelError(f"two import-clauses of {cls.full_name} import the name "
+                                 f"{imp.name} (lines {seen[imp.name]} and {imp.line}; MLS 13.2.2 "
+                                 "Rules for Import-Clauses)", cls.file, imp.line)
+            seen[imp.name] = imp.line
+            self.imported(cls, imp.name, cls.file)
+
     def lookup(self, ref: A.Ref, scope, line=0, file="", extends_of=None):
         """Resolve a class name seen in ``scope``: returns a ClassDef or a builtin type name.
 
@@ -170,6 +260,13 @@ class Library:
                 break
             if component is None and any(comp.name == first for comp in c.components):
                 component = c
+            if component is None and not ref.global_ and c is not extends_of:
+                imp = self.imported(c, first, file)
+                if imp is not None:
+                    if not isinstance(imp, tuple):
+                        found = imp
+                        break
+                    component = c
             c = None if ref.global_ else c.parent
         if found is None:
             if component is not None and len(ref.parts) > 1:

@@ -288,7 +288,9 @@ class Parser:
     def element_list(self, cls, protected):
         while True:
             if self.at_kw("import"):
-                self.unsupported("import clause", "refer to classes by their full name")
+                cls.imports.extend(self.import_clause(protected))
+                self.expect(";")
+                continue
             if self.at_kw("end", "public", "protected", "equation", "algorithm", "external",
                           "annotation") or (self.at_kw("initial") and
                                             self.peek().text in ("equation", "algorithm")):
@@ -297,6 +299,42 @@ class Parser:
                 return
             self.element(cls, protected)
             self.expect(";")
+
+    def import_clause(self, protected):
+        """The forms of section 13.2: ``import A.B.C;``, ``import D = A.B.C;``,
+        ``import A.B.*;`` and ``import A.B.{C, D};`` (one Import per imported name)."""
+        line = self.advance().line      # 'import'
+        short = None
+        if self.tok.kind == "ident" and self.peek().text == "=":
+            short = self.advance().text
+            self.advance()
+        path = [self.expect_ident()]
+        while True:
+            if self.at(".*"):
+                self.advance()
+                if short is not None:
+                    self.error("a renaming import cannot import '.*'")
+                return [A.Import(None, path, True, protected, line=line)]
+            if not self.at("."):
+                break
+            self.advance()
+            if self.at("*"):
+                self.advance()
+                if short is not None:
+                    self.error("a renaming import cannot import '.*'")
+                return [A.Import(None, path, True, protected, line=line)]
+            if self.at("{"):
+                if short is not None:
+                    self.error("a renaming import cannot import a list of definitions")
+                self.advance()
+                names = [self.expect_ident()]
+                while self.accept(","):
+                    names.append(self.expect_ident())
+                self.expect("}")
+                return [A.Import(n, path + [n], False, protected, line=line) for n in names]
+            path.append(self.expect_ident())
+        self.comment()
+        return [A.Import(short or path[-1], path, False, protected, line=line)]
 
     def element(self, cls, protected):
         line = self.tok.line

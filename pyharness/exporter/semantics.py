@@ -410,6 +410,7 @@ class Checker:
     def check_class(self, cls):
         f = cls.file
         kind = _kind(cls)
+        self.lib.check_imports(cls)         # 13.2: from packages, one name per import
         # 7.1.3 kind of base class; 4.6.2 extends from array / prefixed classes
         bases = []
         if cls.short_base is not None:
@@ -857,6 +858,11 @@ class Checker:
                     return self.comp_T(comp, dcls)
             cls = self.lib.member_class(scope, name0) if scope.kind != "<file>" else \
                 scope.classes.get(name0)
+            if cls is None and scope.kind != "<file>":
+                imp = self.lib.imported(scope, name0, file)     # MLS 13.2
+                if isinstance(imp, tuple):
+                    return self.comp_T(imp[0], imp[1]) if len(ref.parts) == 1 else None
+                cls = imp
             if cls is not None:
                 self.not_encapsulated_away(name0, crossed, file, ref.line)
             if cls is not None and len(ref.parts) > 1:
@@ -890,7 +896,8 @@ class Checker:
         """Simple name lookup of a class stops at an encapsulated class (5.3.1)."""
         c, crossed = scope, None
         while c is not None:
-            if self.lib.member_class(c, name) is not None:
+            if self.lib.member_class(c, name) is not None or (
+                    c.kind != "<file>" and self.lib.imported(c, name, file) is not None):
                 self.not_encapsulated_away(name, crossed, file, line)
                 return
             if "encapsulated" in c.prefixes and crossed is None:
