@@ -152,6 +152,7 @@ class Component(Node):
     description: str = ""
     annotation: Optional[Modification] = None
     type_dims: list = field(default_factory=list)
+    condition: Any = None       # ``Real x if b``: the condition expression (section 4.4.5)
 
 
 @dataclass

@@ -108,12 +108,16 @@ class Flattener:
         self.alg_sources = []       # (statements, ctx, initial?)
         self.connects = []          # (a Ref, b Ref, ctx)
         self._declarations = {}     # (id(instance), name) -> (Component, type, Mod, protected)
+        self.removed = set()        # (id(instance), name) of conditional components removed
+        self.conditional = set()    # id() of the Instances and FlatVars declared with 'if'
 
     # ------------------------------------------------------------ instantiate
     def run(self) -> FlatModel:
         top = Instance("", self.cls, None, "")
         self.top = top
         self.instantiate_into(top, self.cls, None, is_top=True)
+        self.connects = [(eq, ctx) for eq, ctx in self.connects
+                         if not (self.is_removed(eq.a, ctx) or self.is_removed(eq.b, ctx))]
         semantics.check(self)
         self.fm.experiment = self.experiment_annotation(self.cls)
         ev = Evaluator(self)
@@ -286,8 +290,9 @@ class Flattener:
         if mod is None:
             return
         for k, m in mod.subs.items():
-            if k in members or k in _ATTRS:
-                continue
+            if k in members or k in _ATTRS or any(
+                    c.name == k and c.condition is not None for c in cls.components):
+                continue        # (a modifier of a removed conditional component, 4.4.5)
             if self.lib.member_class(cls, k) is not None:
                 raise UnsupportedConstruct(f"modification of the class {k} declared in "
                                            f"{cls.full_name}", file, m.line or cls.line)
@@ -307,6 +312,49 @@ class Flattener:
             self.eq_sources.append((eq, ctx, initial))
 
     def component(self, inst, cls, comp, cmods, is_top):
+        if comp.condition is not None and not self.condition_holds(inst, cls, comp):
+            self.removed.add((id(inst), comp.name))
+            return
+        before = dict(inst.members)
+        self._component(inst, cls, comp, cmods, is_top)
+        if comp.condition is not None and comp.name not in before and comp.name in inst.members:
+            self.conditional.add(id(inst.members[comp.name]))
+
+    def condition_holds(self, inst, cls, comp):
+        """The condition of ``Real x if b`` (section 4.4.5): a scalar Boolean parameter
+        expression, evaluated when the model is exported; a component whose condition is false
+        is removed, with the connect-equations that name it."""
+        ctx = Ctx(inst, cls)
+        why = "(MLS 4.4.5 Conditional Component Declaration)"
+        try:
+            val = Evaluator(self, quiet=True).value(comp.condition, ctx)
+        except ModelError as e:
+            if "unknown name" in str(e):
+                raise UnsupportedConstruct(f"condition of {comp.name} that refers to an element "
+                                           f"declared after it ({e})", cls.file, comp.line)
+            raise
+        if isinstance(val, np.ndarray):
+            raise ModelError(f"the condition of {comp.name} is an array: it must be a scalar "
+                             f"Boolean expression {why}", cls.file, comp.line)
+        if not self.evaluable(val):
+            raise ModelError(f"the condition of {comp.name} is not a parameter expression "
+                             f"{why}", cls.file, comp.line)
+        val = self.substitute_params(val, cls.file, comp.line)
+        if val not in (sp.true, sp.false):
+            raise ModelError(f"the condition of {comp.name} is not a Boolean expression {why}",
+                             cls.file, comp.line)
+        return val == sp.true
+
+    def is_removed(self, ref, ctx):
+        """Whether the connector reference ``ref`` names a removed conditional component."""
+        obj = ctx.inst
+        for name, _ in ref.parts:
+            if (id(obj), name) in self.removed:
+                return True
+            obj = obj.members.get(name) if isinstance(obj, Instance) else None
+        return False
+
+    def _component(self, inst, cls, comp, cmods, is_top):
         path = f"{inst.path}.{comp.name}" if inst.path else comp.name
         base, tmods, tprefixes, tdims = self.resolve_type(comp.type_name, cls, comp.line,
                                                           inst)

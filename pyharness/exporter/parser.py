@@ -380,13 +380,15 @@ class Parser:
             name = self.expect_ident()
             dims = self.array_subscripts() if self.at("[") else []
             mod = self.modification() if (self.at("(") or self.at("=") or self.at(":=")) else None
+            cond = None
             if self.at_kw("if"):
-                self.unsupported("conditional component", "use a parameter set to zero instead")
+                self.advance()
+                cond = self.expression()
             desc, ann = self.comment()
             # Real[3, 2] x[4, 5] has type Real[4, 5, 3, 2]: the component's own dimensions
             # come first (section 10.1)
             comp = A.Component(type_name, name, dims + type_dims, mod, set(prefixes), desc,
-                               ann, type_dims=type_dims, line=cline)
+                               ann, type_dims=type_dims, condition=cond, line=cline)
             cls.components.append(comp)
             if protected:
                 cls.protected_names.add(name)

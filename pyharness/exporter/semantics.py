@@ -824,6 +824,18 @@ class Checker:
                                f"its values {rule('10.5', 'Indexing')}", self.file_of(ctx),
                                ref.line)
 
+    def check_conditional_use(self, ref, ctx):
+        """A conditional component is only modified or connected (MLS 4.4.5)."""
+        obj = ctx.inst
+        for name, _ in ref.parts:
+            obj = obj.members.get(name) if isinstance(obj, Instance) else None
+            if obj is None:
+                return
+            if id(obj) in self.fl.conditional:
+                raise self.err(f"'{ref.dotted}' uses the conditional component {name}, which "
+                               "may only be modified or connected (MLS 4.4.5 Conditional "
+                               "Component Declaration)", self.file_of(ctx), ref.line)
+
     def resolve_inst(self, ref, ctx, check=True):
         """The Instance or FlatVar a reference names in ``ctx`` (None if not an instance
         element); with ``check``, dot access to protected elements is refused (4.1)."""
@@ -977,6 +989,8 @@ class Checker:
                                f"available in models and blocks {R_TIME}", owner.file, e.line)
             return T("Real", CONT)
         obj = self.resolve_inst(e, ctx)
+        if obj is not None:
+            self.check_conditional_use(e, ctx)
         if isinstance(obj, FlatVar):
             var = self.var_of(obj)
             self.check_type_subscripts(e, ctx, env, ne, func)
@@ -1416,6 +1430,8 @@ class Checker:
                                          f)
                     continue
                 v = self.resolve_inst(tg, ctx)
+                if v is not None:
+                    self.check_conditional_use(tg, ctx)
                 if not isinstance(v, FlatVar):
                     continue
                 if v.variability in ("parameter", "constant"):
