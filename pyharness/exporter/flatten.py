@@ -436,10 +436,17 @@ class Flattener:
         binding (``Real x[:] = {1, 2}``, section 10.1), an enumeration type or Boolean has one
         element per value (``Real x[E]``, section 10.1), else an Integer expression."""
         if isinstance(d, A.Colon):
-            if cmods is None or cmods.value is None:
-                raise UnsupportedConstruct("dimension ':' without a binding to take its size "
-                                           "from", file, line)
-            expr, bctx = cmods.value
+            src = cmods.value if cmods is not None else None
+            for attr in ("start", "min", "max", "nominal", "fixed"):
+                if src is None and cmods is not None and attr in cmods.subs and \
+                        not cmods.subs[attr].each:
+                    src = cmods.subs[attr].value
+            if src is None:
+                raise ModelError(f"dimension {k + 1} is ':' but the declaration has no binding "
+                                 "and no array attribute to take its size from (MLS 10.1 "
+                                 "Array Declarations: the size cannot be determined from other "
+                                 "equations)", file, line)
+            expr, bctx = src
             try:
                 val = Evaluator(self, quiet=True).value(expr, bctx)
             except ModelError as e:
