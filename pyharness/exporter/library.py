@@ -234,8 +234,8 @@ class Library:
                 continue
             if imp.name in seen:
                 raise ModelError(f"two import-clauses of {cls.full_name} import the name "
-                                 f"{imp.name} (lines {seen[imp.name]} and {imp.line}; MLS 13.2.2 "
-                                 "Rules for Import-Clauses)", cls.file, imp.line)
+                                 f"{imp.name} (lines {seen[imp.name]} and {imp.line}) (MLS "
+                                 "13.2.2 Rules for Import-Clauses)", cls.file, imp.line)
             seen[imp.name] = imp.line
             self.imported(cls, imp.name, cls.file)
 
