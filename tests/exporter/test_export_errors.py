@@ -23,7 +23,7 @@ def _line_of(path, needle):
 
 @pytest.mark.parametrize("mo, cls, needle, word", [
     ("Record.mo", "Record.UsesRecord", "record Point", "record"),
-    ("Import.mo", "Import.UsesImport", "import Import.Consts.c", "import"),
+    ("Stream.mo", "Stream.UsesStream", "stream Real h_outflow", "stream"),
     ("InnerOuter.mo", "InnerOuter.UsesInnerOuter", "outer parameter", "outer"),
     ("ComponentArray.mo", "ComponentArray.UsesComponentArray", "Decay d[2]", "array of components"),
 ])

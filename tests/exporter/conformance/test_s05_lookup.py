@@ -77,10 +77,16 @@ def test_class_used_as_a_value_is_an_error(tmp_path):
     ("BuiltinNotTranslated", "// built-in", "built-in terminal()"),
     ("FunctionThroughComponent", "// through a component", "function called through a "
      "component ('a.f'"),
-    ("TypeAsRange", "// a type as range", "the type Boolean used as a value"),
 ])
 def test_valid_lookups_not_translated_are_refused(tmp_path, cls, marker, what):
-    """terminal() (3.7.4), a function looked up through a component (5.3.2) and a type as a
-    for-range (11.2.2.3) are valid Modelica the exporter refuses, naming the construct."""
+    """terminal() (3.7.4) and a function looked up through a component (5.3.2) are valid
+    Modelica the exporter refuses, naming the construct."""
     msg = refused(tmp_path, cls, marker, UnsupportedConstruct)
     assert "unsupported construct" in msg and what in msg, msg
+
+
+@BOTH
+def test_type_as_range(cfmu, fmi_type):
+    """The type Boolean as a for-range (11.2.2.1): the body runs for false and for true."""
+    r = simulate(cfmu(MO, "Lookup.TypeAsRange"), ["x"], stop=0.5, dt=0.25, fmi_type=fmi_type)
+    assert at(r, 0.5, "x") == 2

@@ -125,13 +125,13 @@ def test_for_over_a_vector_expression(cfmu, fmi_type):
         np.testing.assert_allclose(vals(r, t, "x", 3), [2.5 * t, -t, 4 * t], atol=1e-12)
 
 
-def test_implicit_iteration_range_is_refused_cleanly(tmp_path):
-    """8.3.2.2 'for i loop' (the range deduced from the subscripts) is not translated."""
-    from conformance_helpers import build_fmu
-    with pytest.raises(UnsupportedConstruct) as exc:
-        build_fmu(MODELS / "ForImplicitRange.mo", "ForImplicitRange", tmp_path)
-    assert f"ForImplicitRange.mo:{line_of('  for i loop', 'ForImplicitRange.mo')}:" in \
-        str(exc.value)
+@BOTH
+def test_implicit_iteration_range(cfmu, fmi_type):
+    """8.3.2.2 'for i loop': the range 1:size(x, 1) deduced from the subscripts."""
+    r = simulate(cfmu("ForImplicitRange.mo", "ForImplicitRange"), ["x[1]", "x[2]", "x[3]"],
+                 stop=1.0, dt=0.25, fmi_type=fmi_type)
+    for t in T:
+        np.testing.assert_allclose(vals(r, t, "x", 3), [t, 2 * t, 3 * t], atol=1e-12)
 
 
 # ------------------------------------------------------------ 8.3.4 if-equations
