@@ -20,7 +20,7 @@ from . import ast as A
 from .errors import ModelError, UnsupportedConstruct
 from .flatmodel import (INITIAL, PRE_BASE, R_BASE, TIME, Assertion, Block, Equation, FlatVar,
                         FunctionDef, Trigger, WhenBranch, WhenClause)
-from .instance import Ctx, Instance
+from .instance import Ctx, Instance, StringVar
 from .cprint import ModelPrinter
 
 __all__ = ["Evaluator"]
@@ -406,7 +406,8 @@ class Evaluator:
     def _v_BinOp(self, e, ctx):
         op = e.op
         if op in ("<", "<=", ">", ">=", "==", "<>"):
-            if self.is_string_expr(e.left) or self.is_string_expr(e.right):
+            if self.is_string_expr(e.left) or self.is_string_expr(e.right) or \
+                    self.string_var(e.left, ctx) or self.string_var(e.right, ctx):
                 return self.string_relation(op, e, ctx)
             return self.relation(op, self.scalar(e.left, ctx), self.scalar(e.right, ctx), e, ctx)
         a = self.value(e.left, ctx)
@@ -499,6 +500,42 @@ class Evaluator:
             return eq if op == "==" else sp.Not(eq)
         return self.relation(op, val, target, e, ctx)
 
+    def string_var(self, x, ctx):
+        """The StringVar the reference ``x`` names, else None."""
+        if not isinstance(x, A.Ref) or ctx is None or any(s for _, s in x.parts):
+            return None
+        obj = ctx.inst
+        for name, _ in x.parts:
+            obj = obj.members.get(name) if isinstance(obj, Instance) else None
+        return obj if isinstance(obj, StringVar) else None
+
+    def string_equation(self, eq, ctx, in_when=False):
+        """``s = expr`` of a String variable s: recorded as its definition (True), else
+        False."""
+        sv = self.string_var(eq.lhs, ctx) if isinstance(eq, A.EqSimple) else None
+        if sv is None:
+            return False
+        if in_when:
+            sv.changing = True
+        else:
+            sv.defs.append((eq.rhs, ctx, eq.line))
+        return True
+
+    def string_value(self, sv, node, ctx):
+        """The text of a String variable, known at export."""
+        if sv.changing:
+            raise self.unsupported(f"String variable {sv.name} that changes during simulation "
+                                   "(assigned in a when-clause)", node, ctx)
+        srcs = ([sv.binding] if sv.binding is not None else []) + \
+            [(rhs, c) for rhs, c, _ in sv.defs]
+        if not srcs:
+            return "" if sv.variability == "parameter" else None
+        text = self.const_string(*srcs[0])
+        if text is None:
+            raise self.unsupported(f"String variable {sv.name} whose value is not known when "
+                                   "the model is exported", node, ctx)
+        return text
+
     def enum_class_of(self, x, ctx):
         """The enumeration type of the expression ``x`` when it is a literal or a variable of
         one, else None."""
@@ -524,6 +561,9 @@ class Evaluator:
         constant), else None."""
         if isinstance(e, A.Str):
             return e.value
+        sv = self.string_var(e, ctx)
+        if sv is not None:
+            return self.string_value(sv, e, ctx)
         if isinstance(e, A.BinOp) and e.op == "+":
             a, b = self.const_string(e.left, ctx), self.const_string(e.right, ctx)
             return a + b if a is not None and b is not None else None
@@ -1613,6 +1653,8 @@ class Evaluator:
             if isinstance(eq.lhs, A.Tuple):
                 self.tuple_equation(eq, ctx, target)
                 return
+            if not initial and sink is None and self.string_equation(eq, ctx):
+                return
             lhs = self.value(eq.lhs, ctx)
             rhs = self.value(eq.rhs, ctx)
             self.add_array_equation(lhs, rhs, f, eq.line, ctx, initial,
@@ -1847,6 +1889,8 @@ class Evaluator:
     def when_body(self, body, ctx, br):
         """Collect the equations of one when-branch (section 8.3.5.2)."""
         for sub in body:
+            if self.string_equation(sub, ctx, in_when=True):
+                continue
             if isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Ref):
                 self.when_assign(self.value(sub.lhs, ctx), self.value(sub.rhs, ctx), sub, ctx, br)
             elif (isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Tuple)

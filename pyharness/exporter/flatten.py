@@ -21,7 +21,7 @@ from .errors import ModelError, UnsupportedConstruct
 from .evaluator import Evaluator
 from .flatmodel import (INITIAL, PRE_BASE, R_BASE, TIME, Block, Equation, FlatModel,  # noqa: F401
                         FlatVar, FunctionDef, Relation, WhenClause)
-from .instance import Ctx, Instance
+from .instance import Ctx, Instance, StringVar
 from .library import Library
 
 __all__ = ["flatten", "Flattener"]
@@ -110,6 +110,7 @@ class Flattener:
         self._declarations = {}     # (id(instance), name) -> (Component, type, Mod, protected)
         self.removed = set()        # (id(instance), name) of conditional components removed
         self.conditional = set()    # id() of the Instances and FlatVars declared with 'if'
+        self.strings = []           # StringVar of every String component
 
     # ------------------------------------------------------------ instantiate
     def run(self) -> FlatModel:
@@ -131,6 +132,7 @@ class Flattener:
                                            if stmts else 0, "use initial equation")
             ev.model_algorithm(stmts, ctx)
         self.binding_equations(ev)
+        self.check_strings()
         if all(v.hidden or v.size == 0 for v in self.fm.vars):
             self.independent_variable()
         return self.fm
@@ -320,6 +322,39 @@ class Flattener:
         if comp.condition is not None and comp.name not in before and comp.name in inst.members:
             self.conditional.add(id(inst.members[comp.name]))
 
+    def string_var(self, inst, cls, comp, cmods, path, dims, prefixes):
+        """A String component: kept out of the flat model, its value found at export."""
+        if dims:
+            raise UnsupportedConstruct("array of String variables", cls.file, comp.line)
+        variability = ("constant" if "constant" in prefixes else
+                       "parameter" if "parameter" in prefixes else "discrete")
+        if prefixes & {"input", "output"}:
+            raise UnsupportedConstruct(f"String {'input' if 'input' in prefixes else 'output'} "
+                                       f"{path}", cls.file, comp.line)
+        sv = StringVar(path, variability, cls.file, comp.line,
+                       cmods.value if cmods is not None else None)
+        for k, m in (cmods.subs.items() if cmods is not None else ()):
+            if k not in ("start", "quantity", "fixed"):
+                raise ModelError(f"'{k}' is not an attribute of String (variable {path})",
+                                 cls.file, m.line or comp.line)
+        self.strings.append(sv)
+        inst.members[comp.name] = sv
+
+    def check_strings(self):
+        """Each String variable has one value: a binding or one equation (8.4), unless it is
+        a parameter (its start value, "" by default) or assigned in a when-clause."""
+        for sv in self.strings:
+            n = len(sv.defs) + (sv.binding is not None)
+            if sv.variability == "constant" and sv.binding is None:
+                raise ModelError(f"constant {sv.name} has no value (MLS 4.5.1 Constants)",
+                                 sv.file, sv.line)
+            if sv.variability == "discrete" and not sv.changing and n == 0:
+                raise ModelError(f"the String variable {sv.name} has no equation", sv.file,
+                                 sv.line)
+            if n > 1 or (sv.changing and n):
+                raise ModelError(f"the String variable {sv.name} is defined by more than one "
+                                 "equation", sv.file, sv.line)
+
     def condition_holds(self, inst, cls, comp):
         """The condition of ``Real x if b`` (section 4.4.5): a scalar Boolean parameter
         expression, evaluated when the model is exported; a component whose condition is false
@@ -378,7 +413,8 @@ class Flattener:
             base = "Integer"
         if isinstance(base, str):
             if base == "String":
-                raise UnsupportedConstruct("String variable", cls.file, comp.line)
+                self.string_var(inst, cls, comp, cmods, path, dims, prefixes)
+                return
             mods = merge(cmods, tmods)
             # Integer and Boolean variables are discrete-time whatever their prefix (3.8.4):
             # 'discrete Integer n = e' is solved from its equation like 'Integer n = e' (the

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-__all__ = ["Instance", "Ctx"]
+__all__ = ["Instance", "Ctx", "StringVar"]
 
 
 class Instance:
@@ -13,6 +13,20 @@ class Instance:
         self.name, self.cls, self.parent, self.path = name, cls, parent, path
         self.members: dict = {}          # name -> Instance | FlatVar
         self.is_connector = cls is not None and cls.kind == "connector"
+
+
+@dataclass
+class StringVar:
+    """A String component (section 4.9): its value must be known when the model is
+    exported (a literal, a concatenation, String() of a constant), from its binding or its
+    one equation; String values are not carried into the FMU."""
+    name: str
+    variability: str
+    file: str
+    line: int
+    binding: Any = None          # (expr AST, ctx)
+    defs: list = field(default_factory=list)     # (rhs AST, ctx, line) of 's = rhs'
+    changing: bool = False       # assigned in a when-clause
 
 
 @dataclass

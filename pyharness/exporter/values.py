@@ -49,6 +49,18 @@ def literal(ev, src, size=1):
     return out, val
 
 
+def _of_constants(fm, val):
+    """Whether ``val`` depends on constants only (no parameter, no variable)."""
+    arr = val.reshape(-1) if isinstance(val, np.ndarray) else [val]
+    for x in arr:
+        x = sp.sympify(x)
+        if x.atoms(sp.Indexed) or any(s not in fm.sym_info or
+                                      fm.sym_info[s][0].variability != "constant"
+                                      for s in x.free_symbols):
+            return False
+    return True
+
+
 def classify_values(fl, fm, an, ev) -> ValueTable:
     """The value table of flat model ``fm`` analysed as ``an`` (``ev`` evaluates bindings)."""
     table = ValueTable([0.0] * max(fm.n_slots, 1))
@@ -83,6 +95,13 @@ def classify_values(fl, fm, an, ev) -> ValueTable:
             var_ = "fixed" if v.variability == "parameter" else "constant"
             for k in range(v.size):
                 pinfo[v.vr + k] = (caus, var_, "exact", lit[k])
+        elif v.variability == "constant" and _of_constants(fm, val):
+            # a constant bound to other constants: its value at export (FMI 2.0 gives a
+            # constant an exact start)
+            arr = val.reshape(-1) if isinstance(val, np.ndarray) else [val]
+            for k, x in enumerate(arr):
+                values[v.vr + k] = fl.param_value(x, v.file, v.line)
+                pinfo[v.vr + k] = ("local", "constant", "exact", values[v.vr + k])
         else:
             arr = val.reshape(-1) if isinstance(val, np.ndarray) else [val]
             pending.append((v, [sp.sympify(x) for x in arr]))
