@@ -488,7 +488,9 @@ class Evaluator:
             target = sp.Integer(names.index(text) + 1) if text in names else None
         elif self.integer_valued(val, ctx):
             target = sp.Integer(int(text)) if re.fullmatch(r"-?[1-9][0-9]*|0", text) else None
-        elif isinstance(val, sp.logic.boolalg.Boolean) or val in (sp.true, sp.false):
+        elif val in (sp.true, sp.false) or isinstance(val, (sp.core.relational.Relational,
+                                                            sp.And, sp.Or, sp.Not)) or (
+                val in self.fm.sym_info and self.fm.sym_info[val][0].type == "Boolean"):
             target = {"true": sp.true, "false": sp.false}.get(text)
         else:
             raise self.unsupported("String() of a Real that changes during simulation, "
@@ -590,7 +592,10 @@ class Evaluator:
         elif val in (sp.true, sp.false):
             text = "true" if val == sp.true else "false"
         elif val.is_Integer and self.integer_valued(val, ctx):
-            text = str(int(val))
+            if "significantDigits" in kw:
+                raise self.err("String() of an Integer with significantDigits (section "
+                               "3.7.1: only allowed for a Real)", e, ctx)
+            text = ("%" + str(kw["format"])) % int(val) if "format" in kw else str(int(val))
         elif val.is_number:
             if "format" in kw:
                 text = ("%" + str(kw["format"])) % float(val)

@@ -59,7 +59,7 @@ from dataclasses import dataclass
 from . import ast as A
 from .errors import ExportError, ModelError, UnsupportedConstruct
 from .flatmodel import FlatVar
-from .instance import Instance
+from .instance import Instance, StringVar
 
 __all__ = ["check", "check_dims"]
 
@@ -991,6 +991,9 @@ class Checker:
         obj = self.resolve_inst(e, ctx)
         if obj is not None:
             self.check_conditional_use(e, ctx)
+        if isinstance(obj, StringVar):
+            return T("String", {"constant": CONST, "parameter": PARAM}.get(obj.variability,
+                                                                           DISCRETE))
         if isinstance(obj, FlatVar):
             var = self.var_of(obj)
             self.check_type_subscripts(e, ctx, env, ne, func)
