@@ -477,6 +477,9 @@ class Flattener:
                 if src is None and cmods is not None and attr in cmods.subs and \
                         not cmods.subs[attr].each:
                     src = cmods.subs[attr].value
+            if src is None and ctx.cls is not None and "expandable" in ctx.cls.prefixes:
+                raise UnsupportedConstruct("dimension ':' of an element of an expandable "
+                                           "connector (sized by its connections)", file, line)
             if src is None:
                 raise ModelError(f"dimension {k + 1} is ':' but the declaration has no binding "
                                  "and no array attribute to take its size from (MLS 10.1 "
