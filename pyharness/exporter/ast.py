@@ -155,6 +155,7 @@ class Component(Node):
     description: str = ""
     annotation: Optional[Modification] = None
     type_dims: list = field(default_factory=list)
+    condition: Any = None       # ``Real x if b``: the condition expression (section 4.4.5)
     # chapter 7.3: 'replaceable', 'redeclare' and the constraining clause (type Ref, Modification)
     replaceable: bool = False
     redeclare: bool = False
@@ -166,6 +167,16 @@ class Extends(Node):
     name: Ref
     mod: Optional[Modification]
     protected: bool = False     # under a 'protected' heading: inherited elements are protected
+
+
+@dataclass
+class Import(Node):
+    """``import A.B.C;`` (name "C"), ``import D = A.B.C;`` (name "D"), ``import A.B.*;``
+    (unqualified: name None); ``path`` is the fully qualified name, as parts."""
+    name: Optional[str]
+    path: list
+    unqualified: bool = False
+    protected: bool = False
 
 
 @dataclass
@@ -187,6 +198,9 @@ class ClassDef(Node):
     short_prefixes: set = field(default_factory=set)
     short_dims: list = field(default_factory=list)
     short_mod: Optional[Modification] = None
+    # ``type E = enumeration(a, b)``: [(literal, description)] in order (section 4.9.5)
+    enum_literals: Optional[list] = None
+    imports: list = field(default_factory=list)             # Import clauses (section 13.2)
     external: bool = False
     # external "C" y = f(x) annotation(...) (12.9): (language, output Ref or None, C name or
     # None, [argument expressions], annotation Modification or None, line)

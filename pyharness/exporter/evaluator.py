@@ -10,6 +10,7 @@ subscript depends on a loop variable.
 from __future__ import annotations
 
 import itertools
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,7 +20,7 @@ from . import ast as A
 from .errors import ModelError, UnsupportedConstruct
 from .flatmodel import (INITIAL, PRE_BASE, R_BASE, TIME, Assertion, Block, Equation, FlatVar,
                         FunctionDef, Trigger, WhenBranch, WhenClause)
-from .instance import Ctx, Instance
+from .instance import Ctx, Instance, StringVar
 from .cprint import ModelPrinter
 
 __all__ = ["Evaluator"]
@@ -161,6 +162,14 @@ class Evaluator:
 
     def _v_Range(self, e, ctx):
         start = self.scalar(e.start, ctx)
+        if e.step is None and start in (sp.true, sp.false):
+            # false:true, false:false, true:true (section 10.4.2.1: a Boolean range)
+            stop = self.scalar(e.stop, ctx)
+            if stop not in (sp.true, sp.false):
+                raise self.err("a range from a Boolean to a non-Boolean", e, ctx)
+            vals = [x for x in (sp.false, sp.true) if (x == sp.true) >= (start == sp.true)
+                    and (x == sp.true) <= (stop == sp.true)]
+            return np.array(vals, dtype=object).reshape(len(vals))
         step = self.scalar(e.step, ctx) if e.step is not None else sp.Integer(1)
         stop = self.scalar(e.stop, ctx)
         # j:d:k is an Integer vector when j, d and k are Integer, a Real one otherwise
@@ -232,6 +241,8 @@ class Evaluator:
         if len(e.iterators) != 1:
             raise self.unsupported("array comprehension with several iterators", e, ctx)
         name, rng = e.iterators[0]
+        if rng is None:
+            rng = self.implicit_range(name, e.expr, e, ctx)
         vals = self.value(rng, ctx)
         items = [self.value(e.expr, ctx.with_env(**{name: v})) for v in vals.reshape(-1)]
         if not items:
@@ -240,6 +251,69 @@ class Evaluator:
         for k, v in enumerate(items):
             out[k] = v
         return out
+
+    def is_boolean_range(self, rng, ctx):
+        try:
+            return rng.step is None and self.value(rng.start, ctx) in (sp.true, sp.false)
+        except ModelError:
+            return False
+
+    def implicit_range(self, name, body, node, ctx):
+        """The range of ``for i loop`` deduced from the arrays ``i`` subscripts in ``body``
+        (section 11.2.2.2): ``1:size(a, k)``, or the values of the enumeration type or of
+        Boolean that declares that dimension. All such uses must give the same range."""
+        found = {}
+        for ref in _refs(body):
+            for p, (pname, subs) in enumerate(ref.parts):
+                for k, sub in enumerate(subs):
+                    if not (isinstance(sub, A.Ref) and len(sub.parts) == 1 and
+                            sub.parts[0] == (name, [])):
+                        continue
+                    head = A.Ref(ref.parts[:p] + [(pname, [])], ref.global_, line=ref.line)
+                    try:
+                        arr = self.value(head, ctx)
+                    except ModelError:
+                        raise self.unsupported(f"for-loop without range whose range would come "
+                                               f"from {head.dotted}", node, ctx)
+                    if not is_arr(arr) or arr.ndim <= k:
+                        raise self.err(f"'{name}' subscripts dimension {k + 1} of {head.dotted}"
+                                       f", which has {arr.ndim if is_arr(arr) else 0}", node,
+                                       ctx)
+                    kind = self.dimension_type(ref.parts[:p + 1], k, ctx)
+                    found[(kind, arr.shape[k])] = head.dotted
+        if not found:
+            raise self.err(f"the for-loop over '{name}' has no range and '{name}' subscripts "
+                           "no array to deduce it from (section 11.2.2.2)", node, ctx)
+        if len(found) > 1:
+            uses = ", ".join(f"{a} ({kind or 'Integer'} of size {n})"
+                             for (kind, n), a in found.items())
+            raise self.err(f"the range of the for-loop over '{name}' is ambiguous: it "
+                           f"subscripts {uses}, whose ranges differ (section 11.2.2.2)",
+                           node, ctx)
+        (kind, n), = found
+        line = getattr(node, "line", 0)
+        if kind == "Boolean":
+            return A.Ref([("Boolean", [])], line=line)
+        return A.Range(A.Num(1.0, True, line=line), None, A.Num(float(n), True, line=line),
+                       line=line)
+
+    def dimension_type(self, parts, k, ctx):
+        """'Boolean', the enumeration's full name, or None (Integer) for dimension ``k`` of
+        the variable named by ``parts``, from its declaration."""
+        inst = ctx.inst
+        for pname, _ in parts[:-1]:
+            inst = inst.members.get(pname) if isinstance(inst, Instance) else None
+        decl = self.fl._declarations.get((id(inst), parts[-1][0]))
+        if decl is None or len(decl[0].dims) <= k or not isinstance(decl[0].dims[k], A.Ref):
+            return None
+        d = decl[0].dims[k]
+        if not isinstance(inst, Instance) or self.fl.type_dim(d, Ctx(inst, inst.cls)) is None:
+            return None
+        if d.dotted == "Boolean":
+            return "Boolean"
+        t = self.fl.resolve_type(A.Ref([(n, []) for n, _ in d.parts], d.global_, line=d.line),
+                                 inst.cls, d.line)[0]
+        return t if isinstance(t, str) else t.full_name
 
     def _v_MatrixCons(self, e, ctx):
         rows = []
@@ -332,6 +406,9 @@ class Evaluator:
     def _v_BinOp(self, e, ctx):
         op = e.op
         if op in ("<", "<=", ">", ">=", "==", "<>"):
+            if self.is_string_expr(e.left) or self.is_string_expr(e.right) or \
+                    self.string_var(e.left, ctx) or self.string_var(e.right, ctx):
+                return self.string_relation(op, e, ctx)
             return self.relation(op, self.scalar(e.left, ctx), self.scalar(e.right, ctx), e, ctx)
         a = self.value(e.left, ctx)
         b = self.value(e.right, ctx)
@@ -379,6 +456,155 @@ class Evaluator:
         except ValueError as exc:
             raise self.err(str(exc), e, ctx)
         raise self.unsupported(f"operator {op}", e, ctx)
+
+    # ------------------------------------------------------------ strings
+    @staticmethod
+    def is_string_expr(e):
+        return isinstance(e, A.Str) or (isinstance(e, A.Call) and e.func.dotted == "String") \
+            or (isinstance(e, A.BinOp) and e.op == "+" and (
+                Evaluator.is_string_expr(e.left) or Evaluator.is_string_expr(e.right)))
+
+    def string_relation(self, op, e, ctx):
+        """A relation between Strings (section 3.5): both sides known at export are
+        compared there; ``String(v) == "text"`` with v an enumeration, Integer or Boolean
+        variable is the comparison of v with the value whose text that is (String() of
+        these types is one-to-one, sections 3.7.1.2 and 4.9.5.2). Other String values are
+        not carried into the C code."""
+        a, b = self.const_string(e.left, ctx), self.const_string(e.right, ctx)
+        if a is not None and b is not None:
+            res = {"==": a == b, "<>": a != b, "<": a < b, "<=": a <= b, ">": a > b,
+                   ">=": a >= b}[op]
+            return sp.true if res else sp.false
+        call, text = (e.left, b) if b is not None else (e.right, a)
+        if text is None or op not in ("==", "<>") or not isinstance(call, A.Call) or \
+                len(call.args) != 1 or call.kwargs:
+            raise self.unsupported("relation on a String that changes during simulation", e,
+                                   ctx)
+        x = call.args[0]
+        enum = self.enum_class_of(x, ctx)
+        val = self.scalar(x, ctx)
+        if enum is not None:
+            names = [n for n, _ in enum.enum_literals]
+            target = sp.Integer(names.index(text) + 1) if text in names else None
+        elif self.integer_valued(val, ctx):
+            target = sp.Integer(int(text)) if re.fullmatch(r"-?[1-9][0-9]*|0", text) else None
+        elif val in (sp.true, sp.false) or isinstance(val, (sp.core.relational.Relational,
+                                                            sp.And, sp.Or, sp.Not)) or (
+                val in self.fm.sym_info and self.fm.sym_info[val][0].type == "Boolean"):
+            target = {"true": sp.true, "false": sp.false}.get(text)
+        else:
+            raise self.unsupported("String() of a Real that changes during simulation, "
+                                   "compared", e, ctx)
+        if target is None:
+            return sp.false if op == "==" else sp.true
+        if target in (sp.true, sp.false):
+            eq = val if target == sp.true else sp.Not(val)
+            return eq if op == "==" else sp.Not(eq)
+        return self.relation(op, val, target, e, ctx)
+
+    def string_var(self, x, ctx):
+        """The StringVar the reference ``x`` names, else None."""
+        if not isinstance(x, A.Ref) or ctx is None or any(s for _, s in x.parts):
+            return None
+        obj = ctx.inst
+        for name, _ in x.parts:
+            obj = obj.members.get(name) if isinstance(obj, Instance) else None
+        return obj if isinstance(obj, StringVar) else None
+
+    def string_equation(self, eq, ctx, in_when=False):
+        """``s = expr`` of a String variable s: recorded as its definition (True), else
+        False."""
+        sv = self.string_var(eq.lhs, ctx) if isinstance(eq, A.EqSimple) else None
+        if sv is None:
+            return False
+        if in_when:
+            sv.changing = True
+        else:
+            sv.defs.append((eq.rhs, ctx, eq.line))
+        return True
+
+    def string_value(self, sv, node, ctx):
+        """The text of a String variable, known at export."""
+        if sv.changing:
+            raise self.unsupported(f"String variable {sv.name} that changes during simulation "
+                                   "(assigned in a when-clause)", node, ctx)
+        srcs = ([sv.binding] if sv.binding is not None else []) + \
+            [(rhs, c) for rhs, c, _ in sv.defs]
+        if not srcs:
+            return "" if sv.variability == "parameter" else None
+        text = self.const_string(*srcs[0])
+        if text is None:
+            raise self.unsupported(f"String variable {sv.name} whose value is not known when "
+                                   "the model is exported", node, ctx)
+        return text
+
+    def enum_class_of(self, x, ctx):
+        """The enumeration type of the expression ``x`` when it is a literal or a variable of
+        one, else None."""
+        if not isinstance(x, A.Ref):
+            return None
+        obj = ctx.inst
+        for name, _ in x.parts:
+            obj = obj.members.get(name) if isinstance(obj, Instance) else None
+        if isinstance(obj, FlatVar):
+            return obj.enum
+        if obj is None and len(x.parts) > 1 and ctx.cls is not None:
+            try:
+                t = self.lib.lookup(A.Ref([(n, []) for n, _ in x.parts[:-1]], x.global_,
+                                          line=x.line), ctx.cls, x.line, ctx.cls.file)
+            except ModelError:
+                return None
+            if getattr(t, "enum_literals", None) is not None:
+                return t
+        return None
+
+    def const_string(self, e, ctx):
+        """The text of a String expression known at export (literals, +, String() of a
+        constant), else None."""
+        if isinstance(e, A.Str):
+            return e.value
+        sv = self.string_var(e, ctx)
+        if sv is not None:
+            return self.string_value(sv, e, ctx)
+        if isinstance(e, A.BinOp) and e.op == "+":
+            a, b = self.const_string(e.left, ctx), self.const_string(e.right, ctx)
+            return a + b if a is not None and b is not None else None
+        if not (isinstance(e, A.Call) and e.func.dotted == "String" and e.args):
+            return None
+        x = e.args[0]
+        enum = self.enum_class_of(x, ctx)
+        try:
+            val = sp.sympify(self.scalar(x, ctx))
+        except ModelError:
+            return None
+        if val.free_symbols or val.atoms(sp.Indexed):
+            if not self.fl.evaluable(val):
+                return None
+            val = sp.sympify(self.fl.substitute_params(val, ctx.cls.file if ctx.cls else "",
+                                                       e.line))
+        kw = {}
+        for k, v in e.kwargs.items():
+            kv = self.const_string(v, ctx) if isinstance(v, A.Str) else self.scalar(v, ctx)
+            kw[k] = kv if isinstance(kv, str) else bool(kv == sp.true) if kv in (
+                sp.true, sp.false) else self.const_number(kv, e, ctx)
+        if enum is not None:
+            text = enum.enum_literals[int(val) - 1][0]
+        elif val in (sp.true, sp.false):
+            text = "true" if val == sp.true else "false"
+        elif val.is_Integer and self.integer_valued(val, ctx):
+            if "significantDigits" in kw:
+                raise self.err("String() of an Integer with significantDigits (section "
+                               "3.7.1: only allowed for a Real)", e, ctx)
+            text = ("%" + str(kw["format"])) % int(val) if "format" in kw else str(int(val))
+        elif val.is_number:
+            if "format" in kw:
+                text = ("%" + str(kw["format"])) % float(val)
+            else:
+                text = "%.*g" % (int(kw.get("significantDigits", 6)), float(val))
+        else:
+            return None
+        n = int(kw.get("minimumLength", 0))
+        return text.ljust(n) if kw.get("leftJustified", True) else text.rjust(n)
 
     def matrix_power(self, a, k, node, ctx):
         """A^k of a square matrix for an Integer k >= 0 known at export (section 10.6.8)."""
@@ -471,6 +697,9 @@ class Evaluator:
                 raise self.unsupported(f"the record {e.dotted} used as a value (outside a "
                                        "record binding or record equation)", e, ctx)
             raise self.err(f"'{e.dotted}' is a component, not a variable", e, ctx)
+        val = self.type_value(e, ctx)
+        if val is not None:
+            return val
         # lexical lookup: constants in enclosing classes/packages
         val = self.lexical_constant(e, ctx)
         if val is not None:
@@ -482,6 +711,40 @@ class Evaluator:
             close = ", ".join(difflib.get_close_matches(name0, list(ctx.inst.members), n=3))
         raise self.err(f"unknown name '{e.dotted}'" + (f" (did you mean {close}?)" if close
                                                        else ""), e, ctx)
+
+    def type_value(self, e, ctx):
+        """An enumeration literal ``E.a`` (its ordinal, section 4.9.5), or an enumeration
+        type ``E`` or ``Boolean`` used as a range or a dimension, the vector of its values
+        in order (sections 11.2.2.1, 10.1); None for other names."""
+        if any(subs for _, subs in e.parts) or ctx is None or ctx.cls is None:
+            return None
+        names = [n for n, _ in e.parts]
+        if names == ["Boolean"] and not e.global_:
+            return np.array([sp.false, sp.true], dtype=object)
+        for cut in (len(names), len(names) - 1):
+            if cut == 0:
+                continue
+            try:
+                t = self.lib.lookup(A.Ref([(n, []) for n in names[:cut]], e.global_,
+                                          line=e.line), ctx.cls, e.line, ctx.cls.file)
+            except ModelError:
+                continue
+            if cut == len(names) and not isinstance(t, str) and t.short_base is not None:
+                t = self.fl.resolve_type(A.Ref([(n, []) for n in names], e.global_,
+                                               line=e.line), ctx.cls, e.line)[0]
+                if t == "Boolean":      # type B = Boolean used as a range
+                    return np.array([sp.false, sp.true], dtype=object)
+            lits = getattr(t, "enum_literals", None)
+            if lits is None:
+                return None
+            order = [n for n, _ in lits]
+            if cut == len(names):
+                return np.array([sp.Integer(k + 1) for k in range(len(order))], dtype=object)
+            if names[-1] in order:
+                return sp.Integer(order.index(names[-1]) + 1)
+            raise self.err(f"'{names[-1]}' is not a literal of the enumeration "
+                           f"{t.full_name}", e, ctx)
+        return None
 
     def _not_a_value(self, e, ctx):
         """A name that is a class, not a variable: a type used as a range (``for b in
@@ -524,6 +787,16 @@ class Evaluator:
                 return self.package_constant(comp, owner, e, ctx)
             cls = self.lib.member_class(scope, name0) if scope.kind != "<file>" else \
                 scope.classes.get(name0)
+            if cls is None and scope.kind != "<file>":
+                imp = self.lib.imported(scope, name0, ctx.cls.file)     # section 13.2
+                if isinstance(imp, tuple):
+                    if len(e.parts) > 1:
+                        return None
+                    if "constant" not in imp[0].prefixes:
+                        raise self.err(f"'{name0}' is imported from {imp[1].full_name} but is "
+                                       "not a constant (section 5.3.1)", e, ctx)
+                    return self.package_constant(imp[0], imp[1], e, ctx)
+                cls = imp
             if cls is not None and len(e.parts) > 1:
                 c = cls
                 for part, _ in e.parts[1:-1]:
@@ -631,6 +904,9 @@ class Evaluator:
                 idx.append(list(range(arr.shape[k])))
                 continue
             val = self.value(s, ctx.with_env(__end__=arr.shape[k]))
+            # a dimension declared by Boolean is indexed false, true (section 10.5)
+            val = elementwise(lambda x: sp.Integer(2) if x == sp.true else sp.Integer(1)
+                              if x == sp.false else x, val)
             if is_arr(val):
                 ints = []
                 for x in val.reshape(-1):
@@ -742,6 +1018,10 @@ class Evaluator:
             return self.reference(args[0], ctx, pre=True)
         if name == "initial":
             return INITIAL
+        if name == "Integer" and len(args) == 1:
+            # Integer(e) of an enumeration value: its ordinal (section 4.9.5.2), which is how
+            # the value is coded; the checks refuse other arguments
+            return self.value(args[0], ctx)
         if name == "noEvent":
             old = self.no_event
             self.no_event = True
@@ -1391,6 +1671,8 @@ class Evaluator:
             if isinstance(eq.lhs, A.Tuple):
                 self.tuple_equation(eq, ctx, target)
                 return
+            if not initial and sink is None and self.string_equation(eq, ctx):
+                return
             lhs = self.value(eq.lhs, ctx)
             rhs = self.value(eq.rhs, ctx)
             self.add_array_equation(lhs, rhs, f, eq.line, ctx, initial,
@@ -1483,6 +1765,8 @@ class Evaluator:
 
     def for_equation(self, eq, ctx, initial, target, k):
         name, rng = eq.iterators[k]
+        if rng is None:
+            rng = self.implicit_range(name, eq.body, eq, ctx)
         vals = self.value(rng, ctx)
         if not is_arr(vals):
             raise self.err("for-equation range must be a vector", eq, ctx)
@@ -1624,6 +1908,8 @@ class Evaluator:
     def when_body(self, body, ctx, br):
         """Collect the equations of one when-branch (section 8.3.5.2)."""
         for sub in body:
+            if self.string_equation(sub, ctx, in_when=True):
+                continue
             if isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Ref):
                 self.when_assign(self.value(sub.lhs, ctx), self.value(sub.rhs, ctx), sub, ctx, br)
             elif (isinstance(sub, A.EqSimple) and isinstance(sub.lhs, A.Tuple)
@@ -1674,6 +1960,8 @@ class Evaluator:
 
     def when_for(self, eq, ctx, br, k):
         name, rng = eq.iterators[k]
+        if rng is None:
+            rng = self.implicit_range(name, eq.body, eq, ctx)
         vals = self.value(rng, ctx)
         if not is_arr(vals):
             raise self.err("for-equation range must be a vector", eq, ctx)
@@ -1984,13 +2272,22 @@ class Evaluator:
         i = 0..floor((k-j)/d); a vector whose elements are known at export over a table
         of them. The step must be known at export."""
         name, rng = st.iterators[k]
+        if rng is None:
+            rng = self.implicit_range(name, st.body, st, ctx)
         self.tmp_counter += 1
         n = self.tmp_counter
-        if not isinstance(rng, A.Range):
+        if not isinstance(rng, A.Range) or self.is_boolean_range(rng, ctx):
             vals = self.value(rng, ctx)
             if not is_arr(vals) or vals.ndim != 1:
                 raise self.err("the range of a for-loop must be a vector", st, ctx)
             vals = [sp.sympify(x) for x in vals]
+            if vals and all(x in (sp.true, sp.false) for x in vals) and not any(
+                    isinstance(x, A.Break) for x in _walk(st.body)):
+                # over Boolean values (false:true, Boolean): the body once per value
+                for x in vals:
+                    self.emit("{")
+                    self._for_body(st, ctx, k, name, x)
+                return
             if any(x in (sp.true, sp.false) or not x.is_number for x in vals):
                 raise self.unsupported("for-loop over a vector whose elements change at run "
                                        "time", st, ctx, "use a range a:b")

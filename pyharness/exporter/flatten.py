@@ -21,7 +21,7 @@ from .errors import ModelError, UnsupportedConstruct
 from .evaluator import Evaluator
 from .flatmodel import (INITIAL, PRE_BASE, R_BASE, TIME, Block, Equation, FlatModel,  # noqa: F401
                         FlatVar, FunctionDef, Relation, WhenClause)
-from .instance import Ctx, Instance
+from .instance import Ctx, Instance, StringVar
 from .library import Library
 
 __all__ = ["flatten", "Flattener"]
@@ -154,12 +154,17 @@ class Flattener:
         self._made_inners = {}      # name -> type of an inner added at the top (5.4)
         self._lexical = []          # (instance, class) whose names are checked (5.3)
         self._function_classes = {}     # id(function) -> its flattened function class
+        self.removed = set()        # (id(instance), name) of conditional components removed
+        self.conditional = set()    # id() of the Instances and FlatVars declared with 'if'
+        self.strings = []           # StringVar of every String component
 
     # ------------------------------------------------------------ instantiate
     def run(self) -> FlatModel:
         top = Instance("", self.cls, None, "")
         self.top = top
         self.instantiate_into(top, self.cls, None, is_top=True)
+        self.connects = [(eq, ctx) for eq, ctx in self.connects
+                         if not (self.is_removed(eq.a, ctx) or self.is_removed(eq.b, ctx))]
         self.resolve_outers()
         self.check_record_connectors()
         for inst, cls in self._lexical:
@@ -179,6 +184,7 @@ class Flattener:
             ev.model_algorithm(stmts, ctx)
         self.binding_equations(ev)
         self.check_discrete_reals()
+        self.check_strings()
         if all(v.hidden or v.size == 0 for v in self.fm.vars):
             self.independent_variable()
         return self.fm
@@ -427,8 +433,9 @@ class Flattener:
         if mod is None:
             return
         for k, m in mod.subs.items():
-            if k in members or k in _ATTRS:
-                continue
+            if k in members or k in _ATTRS or any(
+                    c.name == k and c.condition is not None for c in cls.components):
+                continue        # (a modifier of a removed conditional component, 4.4.5)
             if m.redecl is not None and isinstance(m.redecl[0], A.ClassDef) and \
                     self.lib.member_class(cls, k) is not None:
                 continue
@@ -451,6 +458,82 @@ class Flattener:
             self.eq_sources.append((eq, ctx, initial))
 
     def component(self, inst, cls, comp, cmods, is_top, type_scope=None):
+        if comp.condition is not None and not self.condition_holds(inst, cls, comp):
+            self.removed.add((id(inst), comp.name))
+            return
+        before = dict(inst.members)
+        self._component(inst, cls, comp, cmods, is_top, type_scope)
+        if comp.condition is not None and comp.name not in before and comp.name in inst.members:
+            self.conditional.add(id(inst.members[comp.name]))
+
+    def string_var(self, inst, cls, comp, cmods, path, dims, prefixes):
+        """A String component: kept out of the flat model, its value found at export."""
+        if dims:
+            raise UnsupportedConstruct("array of String variables", cls.file, comp.line)
+        variability = ("constant" if "constant" in prefixes else
+                       "parameter" if "parameter" in prefixes else "discrete")
+        if prefixes & {"input", "output"}:
+            raise UnsupportedConstruct(f"String {'input' if 'input' in prefixes else 'output'} "
+                                       f"{path}", cls.file, comp.line)
+        sv = StringVar(path, variability, cls.file, comp.line,
+                       cmods.value if cmods is not None else None)
+        for k, m in (cmods.subs.items() if cmods is not None else ()):
+            if k not in ("start", "quantity", "fixed"):
+                raise ModelError(f"'{k}' is not an attribute of String (variable {path})",
+                                 cls.file, m.line or comp.line)
+        self.strings.append(sv)
+        inst.members[comp.name] = sv
+
+    def check_strings(self):
+        """Each String variable has one value: a binding or one equation (8.4), unless it is
+        a parameter (its start value, "" by default) or assigned in a when-clause."""
+        for sv in self.strings:
+            n = len(sv.defs) + (sv.binding is not None)
+            if sv.variability == "constant" and sv.binding is None:
+                raise ModelError(f"constant {sv.name} has no value (MLS 4.5.1 Constants)",
+                                 sv.file, sv.line)
+            if sv.variability == "discrete" and not sv.changing and n == 0:
+                raise ModelError(f"the String variable {sv.name} has no equation", sv.file,
+                                 sv.line)
+            if n > 1 or (sv.changing and n):
+                raise ModelError(f"the String variable {sv.name} is defined by more than one "
+                                 "equation", sv.file, sv.line)
+
+    def condition_holds(self, inst, cls, comp):
+        """The condition of ``Real x if b`` (section 4.4.5): a scalar Boolean parameter
+        expression, evaluated when the model is exported; a component whose condition is false
+        is removed, with the connect-equations that name it."""
+        ctx = Ctx(inst, cls)
+        why = "(MLS 4.4.5 Conditional Component Declaration)"
+        try:
+            val = Evaluator(self, quiet=True).value(comp.condition, ctx)
+        except ModelError as e:
+            if "unknown name" in str(e):
+                raise UnsupportedConstruct(f"condition of {comp.name} that refers to an element "
+                                           f"declared after it ({e})", cls.file, comp.line)
+            raise
+        if isinstance(val, np.ndarray):
+            raise ModelError(f"the condition of {comp.name} is an array: it must be a scalar "
+                             f"Boolean expression {why}", cls.file, comp.line)
+        if not self.evaluable(val):
+            raise ModelError(f"the condition of {comp.name} is not a parameter expression "
+                             f"{why}", cls.file, comp.line)
+        val = self.substitute_params(val, cls.file, comp.line)
+        if val not in (sp.true, sp.false):
+            raise ModelError(f"the condition of {comp.name} is not a Boolean expression {why}",
+                             cls.file, comp.line)
+        return val == sp.true
+
+    def is_removed(self, ref, ctx):
+        """Whether the connector reference ``ref`` names a removed conditional component."""
+        obj = ctx.inst
+        for name, _ in ref.parts:
+            if (id(obj), name) in self.removed:
+                return True
+            obj = obj.members.get(name) if isinstance(obj, Instance) else None
+        return False
+
+    def _component(self, inst, cls, comp, cmods, is_top, type_scope=None):
         path = f"{inst.path}.{comp.name}" if inst.path else comp.name
         if "outer" in comp.prefixes or "inner" in comp.prefixes:
             if self.inner_outer(inst, cls, comp, cmods, is_top, type_scope):
@@ -476,11 +559,16 @@ class Flattener:
         prefixes = comp.prefixes | tprefixes | inst.record_prefixes
         dims_ast = comp.dims + tdims      # R3 b[1] with R3 = Real[3]: b is 1x3 (10.1)
         ctx = Ctx(inst, cls)
-        dims = tuple(self.eval_int(d, ctx, cls.file, comp.line) for d in dims_ast)
+        dims = tuple(self.dim_size(d, ctx, cls.file, comp.line, cmods, k)
+                     for k, d in enumerate(dims_ast))
         semantics.check_dims(dims, cls.file, comp.line)
+        enum = base if enumeration_of(base) else None
+        if enum is not None:        # an enumeration variable is coded as its ordinal (4.9.5)
+            base = "Integer"
         if isinstance(base, str):
             if base == "String":
-                raise UnsupportedConstruct("String variable", cls.file, comp.line)
+                self.string_var(inst, cls, comp, cmods, path, dims, prefixes)
+                return
             mods = merge(cmods, tmods)
             # Integer and Boolean variables are discrete-time whatever their prefix (3.8.4):
             # 'discrete Integer n = e' is solved from its equation like 'Integer n = e' (the
@@ -494,15 +582,22 @@ class Flattener:
             v = FlatVar(path, base, dims, variability, causality, "flow" in prefixes,
                         description=comp.description, file=cls.file, line=comp.line,
                         protected=comp.name in cls.protected_names, top_level=is_top)
+            v.enum = enum
             if mods is not None:
                 if mods.value is not None:
                     v.binding = mods.value
                 for k, m in mods.subs.items():
                     if k not in _ATTRS:
-                        raise ModelError(f"'{k}' is not an attribute of {base} "
+                        raise ModelError(f"'{k}' is not an attribute of "
+                                         f"{enum.name if enum is not None else base} "
                                          f"(variable {path})", cls.file, m.line or comp.line)
                     if m.value is not None:
                         v.attrs[k] = m.value
+            if enum is not None and "start" not in v.attrs:
+                # the fallback value of an enumeration is its min bound (4.9.5.1)
+                v.attrs["start"] = v.attrs.get("min") or (A.Ref(
+                    [(n, []) for n in enum.full_name.split(".")] +
+                    [(enum.enum_literals[0][0], [])], True, line=comp.line), ctx)
             self.fm.add_var(v)
             inst.members[comp.name] = v
             return
@@ -513,6 +608,13 @@ class Flattener:
             raise ModelError(f"{comp.name} is declared of the partial class {base.full_name} "
                              "and not redeclared (MLS 4.4.2 Component Declarations)", cls.file,
                              comp.line)
+        up = inst
+        while up is not None:
+            if up.cls is base:
+                raise ModelError(f"{comp.name} is a component of class {base.full_name} inside "
+                                 f"an instance of that class: the model would contain itself "
+                                 "without end", cls.file, comp.line)
+            up = up.parent
         child = Instance(comp.name, base, inst, path)
         inst.members[comp.name] = child
         if base.kind == "record":
@@ -1185,6 +1287,57 @@ class Flattener:
             out += self.record_equations(A.EqSimple(lv[n], rv[n], line=eq.line), ctx)
         return out
 
+    def dim_size(self, d, ctx, file, line, cmods, k):
+        """The size of dimension ``k`` written ``d`` in a declaration: ``:`` takes it from the
+        binding (``Real x[:] = {1, 2}``, section 10.1), an enumeration type or Boolean has one
+        element per value (``Real x[E]``, section 10.1), else an Integer expression."""
+        if isinstance(d, A.Colon):
+            src = cmods.value if cmods is not None else None
+            for attr in ("start", "min", "max", "nominal", "fixed"):
+                if src is None and cmods is not None and attr in cmods.subs and \
+                        not cmods.subs[attr].each:
+                    src = cmods.subs[attr].value
+            if src is None and ctx.cls is not None and "expandable" in ctx.cls.prefixes:
+                raise UnsupportedConstruct("dimension ':' of an element of an expandable "
+                                           "connector (sized by its connections)", file, line)
+            if src is None:
+                raise ModelError(f"dimension {k + 1} is ':' but the declaration has no binding "
+                                 "and no array attribute to take its size from (MLS 10.1 "
+                                 "Array Declarations: the size cannot be determined from other "
+                                 "equations)", file, line)
+            expr, bctx = src
+            try:
+                val = Evaluator(self, quiet=True).value(expr, bctx)
+            except ModelError as e:
+                raise UnsupportedConstruct(f"dimension ':' whose size needs the binding "
+                                           f"evaluated before its elements are declared ({e})",
+                                           file, line)
+            shp = np.shape(val)
+            if k >= len(shp):
+                raise ModelError(f"dimension {k + 1} is ':' but the binding has {len(shp)} "
+                                 "dimensions", file, line)
+            return shp[k]
+        n = self.type_dim(d, ctx)
+        if n is not None:
+            return n
+        return self.eval_int(d, ctx, file, line)
+
+    def type_dim(self, d, ctx):
+        """The number of values of the type a dimension ``d`` names (an enumeration type, or
+        Boolean), else None."""
+        if not isinstance(d, A.Ref) or any(s for _, s in d.parts):
+            return None
+        if d.dotted == "Boolean" and not (isinstance(ctx.inst, Instance) and
+                                          "Boolean" in ctx.inst.members):
+            return 2
+        try:
+            t = self.resolve_type(A.Ref([(n, []) for n, _ in d.parts], d.global_,
+                                        line=d.line), ctx.cls, d.line)[0]
+        except ModelError:
+            return None
+        if t == "Boolean":          # type B = Boolean; Real x[B]
+            return 2
+        return len(t.enum_literals) if enumeration_of(t) else None
 
     def eval_int(self, expr, ctx, file, line):
         val = Evaluator(self, quiet=True).scalar(expr, ctx)
@@ -1449,6 +1602,11 @@ def _walk_vars(inst):
 def _close(name, options):
     import difflib
     return ", ".join(difflib.get_close_matches(name, list(options), n=3))
+
+
+def enumeration_of(t):
+    """Whether the class ``t`` is an enumeration type (``type E = enumeration(...)``)."""
+    return getattr(t, "enum_literals", None) is not None
 
 
 def const_value(e):

@@ -174,7 +174,7 @@ class Parser:
         cls = A.ClassDef(name=name, kind=kind, prefixes=prefixes, file=self.file, line=line)
         if self.accept("="):
             if self.at_kw("enumeration"):
-                self.unsupported("enumeration type", "use Integer parameters")
+                return self.enumeration(cls)
             if self.at_kw("der"):
                 self.unsupported("'der' short class definition")
             sp = set()
@@ -204,6 +204,36 @@ class Parser:
                     raise ModelError(f"{kind} {cls.name}: the element {comp.name} is declared "
                                      f"'{p}', which elements of a {kind} shall not be (MLS 4.7 "
                                      "Specialized Classes)", self.file, comp.line)
+        return cls
+
+    def enumeration(self, cls):
+        """``type E = enumeration(a "text", b, c) "text";`` (section 4.9.5): the literals, in
+        order, become ``cls.enum_literals`` [(name, description)]. Two literals of one name
+        and the names of the attributes (quantity, min, max, start, fixed) are errors."""
+        self.advance()      # 'enumeration'
+        self.expect("(")
+        if self.at(":"):
+            self.unsupported("unspecified enumeration 'enumeration(:)'")
+        lits = []
+        while not self.at(")"):
+            line = self.tok.line
+            name = self.expect_ident()
+            if name in ("quantity", "min", "max", "start", "fixed"):
+                raise ModelError(f"enumeration literal '{name}' of {cls.name} is the name of an "
+                                 "attribute of enumeration types (MLS 4.9.5 Enumeration Types)",
+                                 self.file, line)
+            if any(n == name for n, _ in lits):
+                raise ModelError(f"enumeration literal '{name}' appears twice in {cls.name} "
+                                 "(MLS 4.9.5 Enumeration Types)", self.file, line)
+            desc, _ = self.comment()
+            lits.append((name, desc))
+            if not self.accept(","):
+                break
+        self.expect(")")
+        if cls.kind != "type":
+            self.error(f"{cls.kind} {cls.name} = enumeration(...): an enumeration is a type")
+        cls.enum_literals = lits
+        cls.description, cls.annotation = self.comment()
         return cls
 
     def class_extends(self, kind, prefixes, line):
@@ -313,7 +343,9 @@ class Parser:
     def element_list(self, cls, protected):
         while True:
             if self.at_kw("import"):
-                self.unsupported("import clause", "refer to classes by their full name")
+                cls.imports.extend(self.import_clause(protected))
+                self.expect(";")
+                continue
             if self.at_kw("end", "public", "protected", "equation", "algorithm", "external",
                           "annotation") or (self.at_kw("initial") and
                                             self.peek().text in ("equation", "algorithm")):
@@ -322,6 +354,42 @@ class Parser:
                 return
             self.element(cls, protected)
             self.expect(";")
+
+    def import_clause(self, protected):
+        """The forms of section 13.2: ``import A.B.C;``, ``import D = A.B.C;``,
+        ``import A.B.*;`` and ``import A.B.{C, D};`` (one Import per imported name)."""
+        line = self.advance().line      # 'import'
+        short = None
+        if self.tok.kind == "ident" and self.peek().text == "=":
+            short = self.advance().text
+            self.advance()
+        path = [self.expect_ident()]
+        while True:
+            if self.at(".*"):
+                self.advance()
+                if short is not None:
+                    self.error("a renaming import cannot import '.*'")
+                return [A.Import(None, path, True, protected, line=line)]
+            if not self.at("."):
+                break
+            self.advance()
+            if self.at("*"):
+                self.advance()
+                if short is not None:
+                    self.error("a renaming import cannot import '.*'")
+                return [A.Import(None, path, True, protected, line=line)]
+            if self.at("{"):
+                if short is not None:
+                    self.error("a renaming import cannot import a list of definitions")
+                self.advance()
+                names = [self.expect_ident()]
+                while self.accept(","):
+                    names.append(self.expect_ident())
+                self.expect("}")
+                return [A.Import(n, path + [n], False, protected, line=line) for n in names]
+            path.append(self.expect_ident())
+        self.comment()
+        return [A.Import(short or path[-1], path, False, protected, line=line)]
 
     def element(self, cls, protected):
         line = self.tok.line
@@ -390,13 +458,15 @@ class Parser:
             name = self.expect_ident()
             dims = self.array_subscripts() if self.at("[") else []
             mod = self.modification() if (self.at("(") or self.at("=") or self.at(":=")) else None
+            cond = None
             if self.at_kw("if"):
-                self.unsupported("conditional component", "use a parameter set to zero instead")
+                self.advance()
+                cond = self.expression()
             desc, ann = self.comment()
             # Real[3, 2] x[4, 5] has type Real[4, 5, 3, 2]: the component's own dimensions
             # come first (section 10.1)
             comp = A.Component(type_name, name, dims + type_dims, mod, set(prefixes), desc,
-                               ann, type_dims=type_dims, line=cline)
+                               ann, type_dims=type_dims, condition=cond, line=cline)
             cls.components.append(comp)
             if protected:
                 cls.protected_names.add(name)
@@ -587,9 +657,7 @@ class Parser:
             name = self.expect_ident()
             rng = None
             if self.accept("in"):
-                rng = self.expression()
-            else:
-                self.unsupported("for-loop without range")
+                rng = self.expression()     # without 'in': deduced from subscripts (11.2.2.2)
             its.append((name, rng))
             if not self.accept(","):
                 break

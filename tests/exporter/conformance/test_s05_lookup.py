@@ -75,11 +75,9 @@ def test_class_used_as_a_value_is_an_error(tmp_path):
 
 @pytest.mark.parametrize("cls, marker, what", [
     ("BuiltinNotTranslated", "// built-in", "built-in terminal()"),
-    ("TypeAsRange", "// a type as range", "the type Boolean used as a value"),
 ])
 def test_valid_lookups_not_translated_are_refused(tmp_path, cls, marker, what):
-    """terminal() (3.7.4) and a type as a for-range (11.2.2.3) are valid Modelica the
-    exporter refuses, naming the construct."""
+    """terminal() (3.7.4) is valid Modelica the exporter refuses, naming the construct."""
     msg = refused(tmp_path, cls, marker, UnsupportedConstruct)
     assert "unsupported construct" in msg and what in msg, msg
 
@@ -92,3 +90,9 @@ def test_function_looked_up_through_a_component(cfmu, fmi_type):
                  fmi_type=fmi_type)
     for t in T:
         assert at(r, t, "x") == pytest.approx(2 * t)
+
+
+def test_type_as_range(cfmu, fmi_type):
+    """The type Boolean as a for-range (11.2.2.1): the body runs for false and for true."""
+    r = simulate(cfmu(MO, "Lookup.TypeAsRange"), ["x"], stop=0.5, dt=0.25, fmi_type=fmi_type)
+    assert at(r, 0.5, "x") == 2
