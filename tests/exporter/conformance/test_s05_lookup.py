@@ -92,6 +92,7 @@ def test_function_looked_up_through_a_component(cfmu, fmi_type):
         assert at(r, t, "x") == pytest.approx(2 * t)
 
 
+@BOTH
 def test_type_as_range(cfmu, fmi_type):
     """The type Boolean as a for-range (11.2.2.1): the body runs for false and for true."""
     r = simulate(cfmu(MO, "Lookup.TypeAsRange"), ["x"], stop=0.5, dt=0.25, fmi_type=fmi_type)

@@ -26,6 +26,7 @@ protected
   Real muN "Damping after one more trial";
   Real t[2] "Target: output of the initial weights plus the teaching signal";
   Real a1[3] "Hidden-layer output";
+  Boolean done "The output has reached the target to round-off";
 algorithm
   W1 := fill(W1_start, 3, 2);
   b1 := fill(b1_start, 3);
@@ -39,19 +40,22 @@ algorithm
   muN := mu0;
   (y, a1) := forward(W1, b1, W2, b2, x);
   t := y + e;
+  done := false;
   for it in 1:N loop
     // At round-off the remaining trials could only be rejected or change y below round-off:
-    // stop (a one-sample fit converges in a few trials; the rest would cost 17 x 17 solves).
-    if (t - y)*(t - y) <= 1e-26*(1 + t*t) then
-      break;
+    // skip them (a one-sample fit converges in a few trials; the rest would cost 17 x 17 solves).
+    if not done then
+      done := (t - y)*(t - y) <= 1e-26*(1 + t*t);
     end if;
-    // the residual is recomputed from the present weights: LM minimises |t - y(w)|^2
-    (W1n, b1n, W2n, b2n, muN) := lmStep(W1, b1, W2, b2, x, t - y, mu, beta, muMin, muMax);
-    W1 := W1n;
-    b1 := b1n;
-    W2 := W2n;
-    b2 := b2n;
-    mu := muN;
-    (y, a1) := forward(W1, b1, W2, b2, x);
+    if not done then
+      // the residual is recomputed from the present weights: LM minimises |t - y(w)|^2
+      (W1n, b1n, W2n, b2n, muN) := lmStep(W1, b1, W2, b2, x, t - y, mu, beta, muMin, muMax);
+      W1 := W1n;
+      b1 := b1n;
+      W2 := W2n;
+      b2 := b2n;
+      mu := muN;
+      (y, a1) := forward(W1, b1, W2, b2, x);
+    end if;
   end for;
 end thesisOutputLM;
