@@ -262,9 +262,7 @@ def test_unsupported_features_report_errors(fmus):
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    with pytest.raises(FMICallException):
-        fmu.getFMUstate()
-    assert "fmi2GetFMUstate: not supported" in log.text()
+    # (FMU state save and restore is supported: tests/exporter/test_fmu_state.py)
     with pytest.raises(FMICallException):
         fmu.getDirectionalDerivative([4], [0], [1.0])
     assert "fmi2GetDirectionalDerivative: not supported" in log.text()

@@ -81,9 +81,9 @@ FILES = {
         equation
           x = y;
         """, False),
-    # valid Modelica that the exporter refuses (records)
+    # valid Modelica that the exporter refuses (operator records, chapter 14)
     "Basic/RecordComponent.mo": _test_model("RecordComponent", """\
-        record R
+        operator record R
           Real a = 1;
         end R;
         R r;
@@ -193,7 +193,7 @@ def test_run_classifies(suite, tmp_path):
                               "false": {"rejected": 1, "accepted": 0, "crash": 0}}
     assert all(t["seconds"] >= 0 for t in data["tests"])
     assert "shouldPass=true : correct 1, wrong 0, refused 1, error 0" in p.stdout
-    assert "unsupported construct: record" in p.stdout
+    assert "unsupported construct: operator record" in p.stdout
     assert len(table.read_text().splitlines()) == 4
     assert not (ROOT / "ModelicaCompliance").exists()
 
