@@ -81,6 +81,16 @@ def _calls(node):
     return [x for x in _walk(node) if isinstance(x, A.Call)]
 
 
+def _assigned_names(node):
+    """First identifiers of every assignment target in ``node`` (statements)."""
+    names = set()
+    for st in _walk(node):
+        if isinstance(st, A.Assign):
+            targets = st.target.elements if isinstance(st.target, A.Tuple) else [st.target]
+            names |= {t.parts[0][0] for t in targets if isinstance(t, A.Ref)}
+    return names
+
+
 def elementwise(f, *args):
     arrs = [a for a in args if is_arr(a)]
     if not arrs:
@@ -110,6 +120,7 @@ class Evaluator:
         self.lib = flattener.lib
         self.mode = "eq"            # eq | alg | func | when
         self.no_event = False
+        self.static_locals = {}     # function locals whose value is known at export
         self.code = None            # C lines being written (alg/func/when modes)
         self.indent = 1
         self.reads = None
@@ -217,12 +228,18 @@ class Evaluator:
 
     def const_number(self, x, node, ctx):
         x = sp.sympify(x)
+        if self.static_locals:
+            x = x.xreplace(self.static_locals)
         if x.free_symbols:
             # parameters: use their values at export time (structural)
             try:
                 return self.fl.param_value(x, ctx.cls.file if ctx.cls else "", node.line)
             except ModelError:
-                raise self.err(f"'{x}' must be known when the model is exported", node, ctx)
+                # a function's local L_n[k] is the variable n (element k + 1) to the user
+                shown = re.sub(r"L_(\w+)\[0\]", r"\1", str(x))
+                shown = re.sub(r"L_(\w+)\[(\d+)\]",
+                               lambda m: f"{m.group(1)}[{int(m.group(2)) + 1}]", shown)
+                raise self.err(f"'{shown}' must be known when the model is exported", node, ctx)
         return float(x)
 
     def _v_ArrayCons(self, e, ctx):
@@ -1410,8 +1427,10 @@ class Evaluator:
             self.loop_depth = saved_depth
 
     def _compile_function(self, fd, fcls, ins, outs, locs, env):
-        saved = (self.mode, self.code, self.indent, self.reads, self.writes, self.no_event)
+        saved = (self.mode, self.code, self.indent, self.reads, self.writes, self.no_event,
+                 self.static_locals)
         self.mode, self.code, self.indent, self.reads, self.writes = "func", [], 1, None, None
+        self.static_locals = {}
         ctx = Ctx(None, fcls, dict(env))
         try:
             for name, dims in fd.locals:
@@ -1429,10 +1448,18 @@ class Evaluator:
                     raise self.err("the bindings of " + ", ".join(pending) + " in "
                                    f"{fcls.full_name} depend on each other",
                                    next(iter(pending.values())), ctx)
+                assigned = _assigned_names(fcls.algorithms)
                 for name in ready:
                     comp = pending.pop(name)
-                    self.assign_values(env[name].elements, self.value(comp.mod.value, ctx),
-                                       comp, ctx)
+                    val = self.value(comp.mod.value, ctx)
+                    self.assign_values(env[name].elements, val, comp, ctx)
+                    # a scalar local bound to a value known here (e.g. size(a, 1) of an
+                    # input, 12.4.5) and never assigned: a size expression may use it
+                    if name not in assigned and not is_arr(val) and \
+                            not sp.sympify(val).free_symbols and \
+                            isinstance(env[name].elements, np.ndarray) and \
+                            env[name].elements.ndim == 0:
+                        self.static_locals[env[name].elements.item()] = sp.sympify(val)
             if fcls.external_call is not None:      # external "C" (12.9)
                 self.code += self.fl.external_code(fcls, ins, outs)
                 fd.code = self.code
@@ -1453,7 +1480,7 @@ class Evaluator:
             fd.code = self.code
         finally:
             (self.mode, self.code, self.indent, self.reads, self.writes,
-             self.no_event) = saved
+             self.no_event, self.static_locals) = saved
 
     def call_function(self, fcls, e, ctx, first_only=False):
         """Evaluate a call; returns the list of output values (only the first when

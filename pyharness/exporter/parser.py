@@ -1002,4 +1002,12 @@ def parse_file(path) -> A.StoredDefinition:
         text = path.read_text(encoding="utf-8-sig")    # a byte order mark is allowed
     except OSError as exc:
         raise ModelicaSyntaxError(f"cannot read file: {exc.strerror}", str(path)) from exc
+    except UnicodeDecodeError as exc:
+        # "each Modelica file in the file system is stored in UTF-8 format" (MLS 13.4):
+        # say where the first byte that is not is
+        raw = path.read_bytes()
+        line = raw[:exc.start].count(b"\n") + 1
+        raise ModelicaSyntaxError(f"not UTF-8: byte 0x{raw[exc.start]:02x} at offset "
+                                  f"{exc.start} (Modelica files are UTF-8)", str(path),
+                                  line) from None
     return parse_string(text, str(path))

@@ -49,6 +49,16 @@ def test_syntax_error_names_file_and_line(tmp_path):
     assert f"SyntaxError.mo:{ei.value.line}" in str(ei.value)
 
 
+def test_file_not_in_utf8_names_file_line_and_byte(tmp_path):
+    """MLS 13.4: Modelica files are stored in UTF-8; a Latin-1 file gets one line naming
+    the file, the line and the first byte that is not UTF-8 (not a Python traceback)."""
+    src = tmp_path / "Latin1.mo"
+    src.write_bytes(b'model Latin1\n  Real x = 1 "caf\xe9";\nend Latin1;\n')
+    with pytest.raises(ModelicaSyntaxError) as ei:
+        build_fmu(src, "Latin1", tmp_path)
+    assert str(ei.value).startswith(f"{src}:2: not UTF-8: byte 0xe9")
+
+
 @pytest.mark.parametrize("cls, word", [("Errors.UnderDetermined", "missing"),
                                        ("Errors.OverDetermined", "too many")])
 def test_ill_posed_model_raises_model_error(tmp_path, cls, word):

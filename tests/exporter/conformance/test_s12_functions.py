@@ -90,6 +90,23 @@ def test_inlined_function_sized_by_an_input(cfmu, fmi_type):
         assert [at(r, t, f"w[{i}]") for i in (1, 2)] == pytest.approx([-t] * 2, abs=1e-12)
 
 
+@BOTH
+def test_size_from_a_protected_local_bound_to_an_input_size(cfmu, fmi_type):
+    """12.4.5: a dimension size given by the inputs: n = size(a, 1) of a protected Integer
+    that the algorithm never assigns sizes zeros(n) (s = sum(a) + n)."""
+    r = run(cfmu, "SizeFromLocal", ["y"], fmi_type)
+    for t in T:
+        assert at(r, t, "y") == pytest.approx(6 * t + 3, abs=1e-12)
+
+
+def test_size_from_an_assigned_local_is_refused_naming_it(tmp_path):
+    """Once assigned, the local's value is a run-time value: refused, naming n (not its C
+    storage)."""
+    msg = refused(tmp_path, "SizeFromAssignedLocal", "z := zeros(n); // refused here",
+                  ModelError, "'n' must be known when the model is exported")
+    assert "L_" not in msg
+
+
 def test_size_from_a_time_varying_argument_is_refused(tmp_path):
     msg = refused(tmp_path, "SizeFromVariable", "sum(ramp(k, time)); // refused here")
     assert "'n'" in msg and "ramp" in msg

@@ -75,6 +75,37 @@ package Functions "Conformance models for chapter 12 (functions)"
     Real w[m] = constant_vector(m, -time);
   end InlinedSized;
 
+  function zerosOfLocal "a protected Integer bound to the size of an input sizes zeros()"
+    input Real a[:];
+    output Real s;
+  protected
+    Integer n = size(a, 1);
+    Real z[size(a, 1)];
+  algorithm
+    z := zeros(n);
+    s := sum(z + a) + n;
+  end zerosOfLocal;
+
+  function zerosOfAssignedLocal "the same local, but assigned in the algorithm"
+    input Real a[:];
+    output Real s;
+  protected
+    Integer n = size(a, 1);
+    Real z[size(a, 1)];
+  algorithm
+    n := n + 0;
+    z := zeros(n); // refused here
+    s := sum(z) + n;
+  end zerosOfAssignedLocal;
+
+  model SizeFromLocal
+    Real y = zerosOfLocal({time, 2*time, 3*time});
+  end SizeFromLocal;
+
+  model SizeFromAssignedLocal
+    Real y = zerosOfAssignedLocal({time, 2*time, 3*time});
+  end SizeFromAssignedLocal;
+
   model SizeFromVariable "the size of a result from a time-varying argument"
     Integer k = if time < 0.5 then 2 else 3;
     Real y = sum(ramp(k, time)); // refused here
