@@ -197,6 +197,21 @@ class RunPlan:
     signals: list
 
 
+def _newton_matrix(g_of, u, g, before_each=None):
+    """``dg/du - I`` of the fixed point ``u = g(u)`` by forward differences (one evaluation of
+    ``g`` per element of ``u``, ``before_each`` called before each: e.g. restoring the FMU
+    states the evaluation steps from); ``g = g(u)`` is given."""
+    cols = []
+    for j in range(len(u)):
+        if before_each is not None:
+            before_each()
+        du = 1e-6 * (1.0 + abs(u[j]))
+        up = u.copy()
+        up[j] += du
+        cols.append((g_of(up) - g) / du)
+    return np.column_stack(cols) - np.eye(len(u))
+
+
 def plan_run(cfg, *, step=None, method=None, stop_time=None, scenario_dir=None,
              overrides=None):
     """Check a configuration and its overrides against its FMUs.
@@ -513,14 +528,8 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
                                     f"after {k} Newton steps (largest relative difference "
                                     f"{worst:.3g} > iteration_tolerance "
                                     f"{cfg.iteration_tolerance:g})")
-            cols = []
-            for j in range(len(u)):
-                du = 1e-6 * (1.0 + abs(u[j]))
-                up = u.copy()
-                up[j] += du
-                cols.append((g_of(up) - g) / du)
             evals += len(u)
-            u = u - np.linalg.solve(np.column_stack(cols) - np.eye(len(u)), r)
+            u = u - np.linalg.solve(_newton_matrix(g_of, u, g), r)
             g = g_of(u)
             evals += 1
         hold(u)
@@ -567,15 +576,8 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
                     f"FMUs' results may not be smooth in their inputs at this level (their "
                     f"solvers' internal steps): raise iteration_tolerance or max_iterations")
             if newton["A"] is None:
-                cols = []
-                for j in range(len(u)):
-                    restore()
-                    du = 1e-6 * (1.0 + abs(u[j]))
-                    up = u.copy()
-                    up[j] += du
-                    cols.append((g_of(up) - g) / du)
-                    passes += 1
-                newton["A"] = np.column_stack(cols) - np.eye(len(u))
+                newton["A"] = _newton_matrix(g_of, u, g, before_each=restore)
+                passes += len(u)
                 newton["jacobians"] += 1
             restore()
             try:
