@@ -21,7 +21,7 @@ H = 0.01
 
 
 class _CS:
-    def __init__(self, path, name="a"):
+    def __init__(self, path, name="a", names=NAMES):
         self.md = fmpy.read_model_description(path)
         self.dir = fmpy.extract(path)
         self.s = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
@@ -32,7 +32,7 @@ class _CS:
         self.s.enterInitializationMode()
         self.s.exitInitializationMode()
         vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.vrs = [vr[n] for n in NAMES]
+        self.vrs = [vr[n] for n in names]
         self.t = 0.0
 
     def run(self, n):
@@ -112,27 +112,17 @@ def test_cs_restore_is_needed(path):
 
 
 def test_state_of_another_model_is_refused(path, fmu):
-    other = fmu("DCMotor.mo", "DCMotor")
     a = _CS(path, "a")
-    md = fmpy.read_model_description(other)
-    d = fmpy.extract(other)
+    o = _CS(fmu("DCMotor.mo", "DCMotor"), "o", names=[])
     try:
-        s = FMU2Slave(guid=md.guid, unzipDirectory=d,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="o")
-        s.instantiate()
-        s.setupExperiment(startTime=0.0)
-        s.enterInitializationMode()
-        s.exitInitializationMode()
-        blob = s.serializeFMUstate(s.getFMUstate())
+        blob = o.s.serializeFMUstate(o.s.getFMUstate())
         with pytest.raises(Exception):
             a.s.deSerializeFMUstate(blob)
         with pytest.raises(Exception):
             a.s.deSerializeFMUstate(b"\0" * 16)
-        s.terminate()
-        s.freeInstance()
     finally:
         a.close()
-        shutil.rmtree(d, ignore_errors=True)
+        o.close()
 
 
 def test_me_restore_values_and_event_state(path):
