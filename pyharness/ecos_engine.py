@@ -107,6 +107,12 @@ def _proxy_workdir(active, logs):
         shutil.rmtree(tmp, ignore_errors=True)
 
 
+def _getter(sim, fmi_type):
+    """ecos's read function for a variable of FMI type ``fmi_type`` (Real by default)."""
+    return {"Integer": sim.get_integer, "Enumeration": sim.get_integer,
+            "Boolean": sim.get_bool}.get(fmi_type, sim.get_real)
+
+
 def _last_error(ecospy):
     try:
         return ecospy.EcosLib.get_last_error()
@@ -191,9 +197,7 @@ def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None
             raise fail("loading the system", cfg.start_time, exc) from exc
 
         ids = [(f"{fname}::{var.name}", var.type) for _col, fname, var in plan.signals]
-        getters = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool,
-                   "Enumeration": sim.get_integer}
-        read = [(i, getters.get(t, sim.get_real)) for i, t in ids]
+        read = [(i, _getter(sim, t)) for i, t in ids]
         n_rec = plan.n_total // plan.record_every + 1
         t_rec = np.empty(n_rec)
         data = np.empty((n_rec, len(read)))
@@ -281,9 +285,7 @@ def simulate_on_ecos(fmu, *, stop_time, step, names, parameters=None, start_time
             ss.add_parameter_set("p", {f"m::{k}": v for k, v in parameters.items()})
         sim = ecospy.EcosSimulation(structure=ss, step_size=step)
         sim.init(start_time=start_time, parameter_set="p" if parameters else None)
-        get = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool,
-               "Enumeration": sim.get_integer}
-        read = [(f"m::{k}", get.get(types.get(k), sim.get_real)) for k in names]
+        read = [(f"m::{k}", _getter(sim, types.get(k))) for k in names]
         ts = np.empty(n + 1)
         ys = np.empty((n + 1, len(names)))
         ts[0] = sim.get_time()
