@@ -21,24 +21,11 @@ The parameter values of a reference are those the scenario resolves to
 (its parameter sets) on top of the top-level defaults read from the
 scenario model's ``.mo`` file, so the exporter and the FMU are not consulted.
 
-Comparison (a tube, in the style of csv-compare / MoPyRegtest)
---------------------------------------------------------------
-For every actual sample time ``t`` the reference, linearly interpolated,
-defines the band ``[min(ref - tol), max(ref + tol)]`` over the window
-``[t - dt, t + dt]``, with ``tol = atol + rtol * |ref|`` taken pointwise.
-A sample outside its band fails. The time tolerance ``dt`` therefore
-forgives a small shift of a steep edge, and ``atol``/``rtol`` small value
-differences. The actual result must also cover the reference's time range
-(within ``dt``), contain every compared signal and no NaN.
-
-Signals and tolerances are configured in
-``tests/reference_results/tolerances.toml``: global defaults, the signals
-compared for each scenario, and per-scenario exceptions, each of which must
-carry a non-empty ``comment`` saying why it is needed.
-
-A failing comparison writes ``<out>/<scenario>.diff.csv`` (time, actual,
-reference, band and violation of every failed signal) and one
-``<out>/<scenario>.<signal>.png`` per failed signal.
+Comparison
+----------
+A result passes when every compared signal lies inside a tube around the
+reference; the tube, the tolerance file and the failure artefacts are described
+in :mod:`pyharness.tube`.
 """
 
 from __future__ import annotations
