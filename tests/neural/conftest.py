@@ -16,6 +16,10 @@ MODELS = {
     "otc_online": "ArmTracking.Scenarios.ArmOTCOnline",
     "fel_online": "ArmTracking.Scenarios.ArmFELOnline",
     "fel_lm": "ArmTracking.Scenarios.ArmFELLM",
+    "rct_training": "ArmTracking.Examples.RCTTraining",
+    "lewis_rates": "ArmTracking.Examples.NNLewisRates",
+    "rct": "ArmTracking.Scenarios.ArmRCT",
+    "nnlewis": "ArmTracking.Scenarios.ArmNNLewis",
 }
 
 

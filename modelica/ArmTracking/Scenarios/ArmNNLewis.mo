@@ -1,0 +1,49 @@
+within ArmTracking.Scenarios;
+model ArmNNLewis
+  "Scenario arm_nnlewis (issue 11 point 4): Lewis-Yesildirek-Liu neural controller on the motor angles, torque command turned into a voltage by the static inverse of the armature equation with the controller's Table 3.1 copies; no PD, no offline training; Table 3.1 plant and 2 N.m from 5 s"
+  extends PartialArmLearning;
+  parameter Real nn_Lambda(unit="1/s") = 50 "Filtered error r = de/dt + Lambda e";
+  parameter Real nn_Kv1(unit="N.m.s/rad") = 1e-2 "Gain on the shoulder motor's filtered error";
+  parameter Real nn_Kv2(unit="N.m.s/rad") = 2e-3 "Gain on the elbow motor's filtered error";
+  parameter Integer nn_nh = 6 "Hidden neurons [1]";
+  parameter Real nn_F(unit="1") = 0.02 "Output-layer adaptation gain";
+  parameter Real nn_G(unit="1") = 0.5 "Hidden-layer adaptation gain";
+  parameter Real nn_kappa(unit="1") = 0.01 "e-modification gain";
+  parameter Real nn_Kz(unit="N.m.s/rad") = 1e-4 "Robustifying gain";
+  parameter Real nn_Zb(unit="1") = 1 "Bound assumed on the ideal weights' norm";
+  parameter Real nn_V_scale(unit="1") = 0.5 "Amplitude of the initial hidden-layer weights";
+  parameter Units.Angle nn_eScale = 0.1 "Input scale of the errors";
+  parameter Units.AngularVelocity nn_deScale = 1 "Input scale of the error rates";
+  parameter Units.Angle nn_xScale = 10 "Input scale of the desired angle";
+  parameter Units.AngularVelocity nn_dxScale = 10 "Input scale of the desired velocity";
+  parameter Units.AngularAcceleration nn_d2xScale = 30 "Input scale of the desired acceleration";
+  parameter Units.Resistance ctrl_R = 3.5 "Controller's copy of the armature resistance (Table 3.1 inaccurate)";
+  parameter Units.TorqueConstant ctrl_Km = 0.047 "Controller's copy of the torque constant (Table 3.1 inaccurate)";
+  Neural.NNLewis nn(nx=7, nh=nn_nh, Kv={nn_Kv1, nn_Kv2}, F=nn_F, G=nn_G, kappa=nn_kappa, Kz=nn_Kz,
+    Zb=nn_Zb, V_scale=nn_V_scale)
+    "Lewis network: x = scaled errors, error rates, desired angle, velocity, acceleration";
+  output Real u_pd1(unit="V") "Voltage of the shoulder's Kv r term (the PD-like part)";
+  output Real u_pd2(unit="V") "Voltage of the elbow's Kv r term";
+  output Real r1(unit="rad/s") "Shoulder filtered error";
+  output Real r2(unit="rad/s") "Elbow filtered error";
+  output Real nn_y1(unit="N.m") "Network torque of the shoulder motor";
+  output Real nn_y2(unit="N.m") "Network torque of the elbow motor";
+  output Real nn_normZ "Frobenius norm of the weights";
+equation
+  r1 = de1 + nn_Lambda*e1;
+  r2 = de2 + nn_Lambda*e2;
+  nn.r = {r1, r2};
+  nn.x = {e1/nn_eScale, e2/nn_eScale, de1/nn_deScale, de2/nn_deScale,
+          ref.y/nn_xScale, ref.dy/nn_dxScale, ref.d2y/nn_d2xScale};
+  // Torque -> voltage: v = (R/Km) tau, the armature equation at rest of the inductance (L/R = 0.6 ms,
+  // far faster than the tracking loop); the back EMF is left to the plant (a passive damping the
+  // network sees as friction), so no measured current and no inner loop are needed.
+  motor1.v = (ctrl_R/ctrl_Km)*nn.tau[1];
+  motor2.v = (ctrl_R/ctrl_Km)*nn.tau[2];
+  u_pd1 = (ctrl_R/ctrl_Km)*nn_Kv1*r1;
+  u_pd2 = (ctrl_R/ctrl_Km)*nn_Kv2*r2;
+  nn_y1 = nn.y[1];
+  nn_y2 = nn.y[2];
+  nn_normZ = nn.normZ;
+  annotation(experiment(StopTime=10, Interval=1e-3, Tolerance=1e-6));
+end ArmNNLewis;
