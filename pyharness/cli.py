@@ -790,21 +790,22 @@ class SweepCommand:
 # =====================================================================
 
 class NNStudyCommand:
-    """``pyharness nn-study iterations|learning``: :func:`pyharness.nn_study.main`."""
+    """``pyharness nn-study iterations|learning|generalisation``: :func:`pyharness.nn_study.main`."""
 
     name = "nn-study"
     help = ("neural-controller studies: Table 4.1 errors against the iterations per "
-            "evaluation (from the nn_iterations sweep), learning curves over 20 periods")
+            "evaluation (from the nn_iterations sweep), learning curves over 20 periods, "
+            "generalisation to an unseen trajectory after learning")
 
     @staticmethod
     def setup(p):
-        p.add_argument("study", choices=("iterations", "learning"))
+        p.add_argument("study", choices=("iterations", "learning", "generalisation"))
         p.add_argument("--table", default="results/sweeps/nn_iterations.csv",
                        help="iterations: the sweep's result table")
         p.add_argument("--plot", help="PNG to write (default docs/figures/nn_<study>.png)")
         p.add_argument("--fmu-dir", default="fmus", help="learning: folder of the FMUs")
-        p.add_argument("--scenarios", nargs="*", help="learning: scenario names "
-                                                      "(default: all of LEARNING_SCENARIOS)")
+        p.add_argument("--scenarios", nargs="*", help="learning, generalisation: scenario "
+                       "names (default: LEARNING_SCENARIOS, GENERALISATION_SCENARIOS)")
         p.add_argument("--reuse", action="store_true",
                        help="learning: read results/nn_learning.csv instead of running")
 

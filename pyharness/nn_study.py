@@ -15,6 +15,12 @@ The command line (``pyharness nn-study``, in :mod:`pyharness.cli`) calls :func:`
     pick-and-place (100 s) and prints the RMS and peak tracking error of each motor
     in each period (:func:`period_errors`), and draws them per period on a log scale.
 
+``python -m pyharness nn-study generalisation``
+    Runs every controller of :data:`GENERALISATION_SCENARIOS` twice on the second
+    pick-and-place pattern of ``Sources.PickAndPlaceSwitched`` (other amplitude and speed):
+    continued from the weights learnt in the 20 periods (switch at t = 100 s, one run) and
+    from a fresh start (switch at t = 0), and prints the errors of each new period side by side.
+
 Data flow: FMU results (fmpy) or sweep tables -> NumPy metrics here -> text table and PNG.
 """
 
@@ -29,6 +35,8 @@ import numpy as np
 __all__ = [
     "TABLE41_KEYS",
     "LEARNING_SCENARIOS",
+    "GENERALISATION_SCENARIOS",
+    "VOLTAGE_LIMIT",
     "STUDY_DIR",
     "iteration_rows",
     "format_iteration_table",
@@ -39,6 +47,9 @@ __all__ = [
     "read_learning_csv",
     "format_learning_table",
     "plot_learning",
+    "run_generalisation",
+    "format_generalisation_table",
+    "learning_verdicts",
     "main",
 ]
 
@@ -55,10 +66,18 @@ LEARNING_SCENARIOS = (
     "arm_otc_online_learning", "arm_fel_online_learning",
     "arm_otc_lm_learning", "arm_fel_lm_learning",
     "arm_otc_lm_online_learning", "arm_fel_lm_online_learning",
+    "arm_rct_learning", "arm_nnlewis_learning",
 )
 """Scenario files (``scenarios/studies/``) of the learning curves: 20 periods, Table 3.1 plant,
 2 N.m from 5 s. They live beside the regression scenarios, not among them: 100 s runs of
 10 s FMUs, judged by ``tests/neural`` rather than by a reference CSV."""
+
+GENERALISATION_SCENARIOS = ("arm_rct_learning", "arm_nnlewis_learning")
+"""Learning-curve scenarios whose model has the switched reference (``ref_switchTime``,
+``Scenarios.PartialArmLearning``): the generalisation study runs these."""
+
+VOLTAGE_LIMIT = 12.0
+"""Motor rating used by the learning target [V]: the thesis's motors are of the 12 V class."""
 
 STUDY_DIR = Path(__file__).resolve().parents[1] / "scenarios" / "studies"
 """Folder of the study scenario files (the parameter sets stay those of ``scenarios/``)."""
@@ -182,6 +201,34 @@ def period_errors(t, ref, actual, period, start=0.0):
     return np.array(rms), np.array(peak)
 
 
+def _curves(name, fmu_dir, scenario_dir, overrides=None, stop_time=None, pattern=1, start=None):
+    """Run one study scenario; per-period errors of the chosen reference pattern (1 or 2)."""
+    import time
+
+    from . import scenarios as sc
+    from .runner import SimulationError, run_scenario
+    t0 = time.time()
+    try:
+        spec = sc.load_scenario(Path(scenario_dir) / f"{name}.toml",
+                                parameter_sets=sc.load_parameter_sets())
+        res = run_scenario(spec, fmu_dir=fmu_dir, write=False, overrides=overrides,
+                           stop_time=stop_time)
+    except (SimulationError, sc.ScenarioError, FileNotFoundError) as exc:
+        # a controller that fails is a row of the table, not a crash
+        return {"error": " ".join(str(exc).split())[:160]}
+    sig, par = res.signals, res.metadata["parameters"]
+    suffix = "" if pattern == 1 else "2"
+    period = 2 * (par[f"ref_holdTime{suffix}"] + par[f"ref_moveTime{suffix}"])
+    if start is None:
+        start = par["ref_startTime"]
+    m = res.time >= start - 1e-9
+    rms, peak = zip(*(period_errors(res.time[m], sig[f"{q}_ref"][m], sig[q][m], period, start)
+                      for q in ("qm1", "qm2")))
+    return {"rms": np.array(rms), "peak": np.array(peak),
+            "peak_v": tuple(float(np.max(np.abs(sig[v][m]))) for v in ("v1", "v2")),
+            "wall_time": time.time() - t0}
+
+
 def run_learning(names=LEARNING_SCENARIOS, fmu_dir="fmus", scenario_dir=STUDY_DIR):
     """Run each learning-curve scenario and compute its per-period errors.
 
@@ -191,28 +238,84 @@ def run_learning(names=LEARNING_SCENARIOS, fmu_dir="fmus", scenario_dir=STUDY_DI
         Scenario -> ``rms``/``peak`` (arrays of shape (2, periods): shoulder, elbow),
         ``peak_v`` (max |v1|, |v2| over the run [V]), ``wall_time`` [s], or ``error``.
     """
-    import time
+    return {name: _curves(name, fmu_dir, scenario_dir) for name in names}
 
-    from . import scenarios as sc
-    from .runner import SimulationError, run_scenario
+
+def run_generalisation(names=GENERALISATION_SCENARIOS, fmu_dir="fmus", scenario_dir=STUDY_DIR,
+                       switch_time=100.0, new_periods=10):
+    """Each controller on the second reference pattern, after learning and from a fresh start.
+
+    ``continued``: one run, the first pattern until ``switch_time`` (the 20 learning periods),
+    then ``new_periods`` periods of the second one with the weights carried over. ``fresh``:
+    the second pattern from t = 0 with the initial weights, the disturbance on from t = 0 too
+    (as it is during the whole second part of the continued run).
+
+    Returns
+    -------
+    dict of str to dict
+        Scenario -> {"continued": curves, "fresh": curves} (curves as :func:`run_learning`'s,
+        over the new pattern's periods only).
+    """
     out = {}
     for name in names:
-        t0 = time.time()
-        try:
-            spec = sc.load_scenario(Path(scenario_dir) / f"{name}.toml",
-                                    parameter_sets=sc.load_parameter_sets())
-            res = run_scenario(spec, fmu_dir=fmu_dir, write=False)
-        except (SimulationError, sc.ScenarioError, FileNotFoundError) as exc:
-            # a controller that fails is a row of the table, not a crash
-            out[name] = {"error": " ".join(str(exc).split())[:160]}
+        period2 = _pattern2_period(name, scenario_dir)
+        out[name] = {
+            "continued": _curves(name, fmu_dir, scenario_dir, {"ref_switchTime": switch_time},
+                                 switch_time + new_periods * period2, 2, switch_time),
+            "fresh": _curves(name, fmu_dir, scenario_dir,
+                             {"ref_switchTime": 0.0, "dist_startTime": 0.0},
+                             new_periods * period2, 2, 0.0)}
+    return out
+
+
+def _pattern2_period(name, scenario_dir):
+    """Period of the second reference pattern: the scenario's values or the model's defaults."""
+    from . import scenarios as sc
+    from .reference_routes import modelica_defaults
+    spec = sc.load_scenario(Path(scenario_dir) / f"{name}.toml",
+                            parameter_sets=sc.load_parameter_sets())
+    par = modelica_defaults(spec.fmu.replace("_", ".")) | dict(spec.parameters)
+    return 2 * (par["ref_holdTime2"] + par["ref_moveTime2"])
+
+
+def format_generalisation_table(gen, periods=(1, 2, 5, 10)):
+    """Markdown table: RMS error of each new period, continued beside fresh, peak voltages."""
+    cols = " | ".join(f"P{p}" for p in periods)
+    lines = [f"| controller | motor | start | RMS: {cols} | max abs v [V] |",
+             "|---|---|---|" + "---|" * (len(periods) + 1)]
+    for name, runs in gen.items():
+        for how in ("continued", "fresh"):
+            c = runs[how]
+            if "error" in c:
+                lines.append(f"| {name} | - | {how} | FAILED: {c['error']} |")
+                continue
+            for i, motor in enumerate(("shoulder", "elbow")):
+                r = c["rms"][i]
+                lines.append(f"| {name} | {motor} | {how} | " +
+                             " | ".join(f"{r[p - 1]:.2e}" for p in periods if p <= len(r)) +
+                             f" | {c['peak_v'][i]:.3g} |")
+    return "\n".join(lines)
+
+
+def learning_verdicts(curves, limit=VOLTAGE_LIMIT, target=1e-3, ratio=0.1):
+    """Issue 11's target per controller: last period <= ``ratio`` x first and < ``target`` on
+    both motors, and max |v| <= ``limit``. Returns scenario -> (met, reason)."""
+    out = {}
+    for name, c in curves.items():
+        if "error" in c:
+            out[name] = (False, "failed")
             continue
-        sig, par = res.signals, res.metadata["parameters"]
-        period = 2 * (par["ref_holdTime"] + par["ref_moveTime"])
-        rms, peak = zip(*(period_errors(res.time, sig[f"{m}_ref"], sig[m], period,
-                                        par["ref_startTime"]) for m in ("qm1", "qm2")))
-        out[name] = {"rms": np.array(rms), "peak": np.array(peak),
-                     "peak_v": tuple(float(np.max(np.abs(sig[v]))) for v in ("v1", "v2")),
-                     "wall_time": time.time() - t0}
+        first, last = c["rms"][:, 0], c["rms"][:, -1]
+        why = []
+        for i, motor in enumerate(("shoulder", "elbow")):
+            if last[i] > ratio * first[i]:
+                why.append(f"{motor} last/first {last[i] / first[i]:.2g} > {ratio:g}")
+            if last[i] >= target:
+                why.append(f"{motor} last {last[i]:.2g} rad >= {target:g}")
+        vmax = max(c["peak_v"])
+        if vmax > limit:
+            why.append(f"max |v| {vmax:.3g} V > {limit:g} V")
+        out[name] = (not why, "; ".join(why) or "met")
     return out
 
 
@@ -311,11 +414,19 @@ def main(study, table="results/sweeps/nn_iterations.csv", plot=None, fmu_dir="fm
         print(format_iteration_table(rows))
         print(f"\nplot: {plot_iterations(rows, plot)}")
         return 0
+    if study == "generalisation":
+        gen = run_generalisation(scenarios or GENERALISATION_SCENARIOS, fmu_dir=fmu_dir)
+        print(format_generalisation_table(gen))
+        return sum("error" in r for g in gen.values() for r in g.values())
     if reuse:
         curves = read_learning_csv(learning_csv)
     else:
         curves = run_learning(scenarios or LEARNING_SCENARIOS, fmu_dir=fmu_dir)
         write_learning_csv(curves, learning_csv)
     print(format_learning_table(curves))
+    print(f"\ntarget (last period <= 1/10 of the first and < 1e-3 rad on both motors, "
+          f"|v| <= {VOLTAGE_LIMIT:g} V):")
+    for name, (met, why) in learning_verdicts(curves).items():
+        print(f"  {name}: {'met' if met else 'not met'}" + ("" if met else f" ({why})"))
     print(f"\nplot: {plot_learning(curves, plot)}")
     return sum("error" in c for c in curves.values())

@@ -2,12 +2,12 @@ within ArmTracking.Scenarios;
 model ArmNNLewis
   "Scenario arm_nnlewis (issue 11 point 4): Lewis-Yesildirek-Liu neural controller on the motor angles, torque command turned into a voltage by the static inverse of the armature equation with the controller's Table 3.1 copies; no PD, no offline training; Table 3.1 plant and 2 N.m from 5 s"
   extends PartialArmLearning;
-  parameter Real nn_Lambda(unit="1/s") = 50 "Filtered error r = de/dt + Lambda e";
-  parameter Real nn_Kv1(unit="N.m.s/rad") = 1e-2 "Gain on the shoulder motor's filtered error";
-  parameter Real nn_Kv2(unit="N.m.s/rad") = 2e-3 "Gain on the elbow motor's filtered error";
+  parameter Real nn_Lambda(unit="1/s") = 100 "Filtered error r = de/dt + Lambda e";
+  parameter Real nn_Kv1(unit="N.m.s/rad") = 2e-2 "Gain on the shoulder motor's filtered error";
+  parameter Real nn_Kv2(unit="N.m.s/rad") = 5e-3 "Gain on the elbow motor's filtered error";
   parameter Integer nn_nh = 6 "Hidden neurons [1]";
-  parameter Real nn_F(unit="1") = 0.02 "Output-layer adaptation gain";
-  parameter Real nn_G(unit="1") = 0.5 "Hidden-layer adaptation gain";
+  parameter Real nn_F(unit="1") = 1 "Output-layer adaptation gain";
+  parameter Real nn_G(unit="1") = 10 "Hidden-layer adaptation gain";
   parameter Real nn_kappa(unit="1") = 0.01 "e-modification gain";
   parameter Real nn_Kz(unit="N.m.s/rad") = 1e-4 "Robustifying gain";
   parameter Real nn_Zb(unit="1") = 1 "Bound assumed on the ideal weights' norm";
@@ -29,6 +29,12 @@ model ArmNNLewis
   output Real nn_y1(unit="N.m") "Network torque of the shoulder motor";
   output Real nn_y2(unit="N.m") "Network torque of the elbow motor";
   output Real nn_normZ "Frobenius norm of the weights";
+  // Gains (measured over 20 s, Table 3.1 plant, 2 N.m from 5 s; RMS error of period 4, shoulder / elbow):
+  // Lambda 50, Kv {1e-2, 2e-3}, F 0.02, G 0.5: 6.7e-3 / 1.0e-2 rad; F 0.1, G 2: 1.9e-3 / 2.2e-3;
+  // Lambda 100, Kv {2e-2, 5e-3}, F 0.1, G 2: 8.7e-4 / 1.1e-3; F 0.3, G 5: 3.4e-4 / 3.7e-4;
+  // F 1, G 10 (the defaults): 1.0e-4 / 1.1e-4, peak voltage 11.5 V. Kv r alone (W = 0) is a PD of
+  // stiffness Kv Lambda = 2 and 0.5 N.m/rad on the motor side, closed-loop poles of the rotor
+  // plus reflected link inertia (7.4e-5 and 6.8e-6 kg.m2) well below the electrical pole R/L.
 equation
   r1 = de1 + nn_Lambda*e1;
   r2 = de2 + nn_Lambda*e2;

@@ -21,7 +21,12 @@ protected
   Real wr "Component of W r";
   Real rn "Euclidean norm of r";
 algorithm
-  xa[1] := 1;
+  // (whole values first: front ends that track loop-carried arrays need them)
+  xa := ones(size(x, 1) + 1);
+  sig := ones(size(V, 2) + 1);
+  ds := zeros(size(V, 2));
+  y := zeros(2);
+  n := 0;
   for l in 1:nx loop
     xa[l + 1] := x[l];
   end for;
@@ -36,25 +41,23 @@ algorithm
   end for;
   rn := sqrt(r[1]^2 + r[2]^2);
   for i in 1:2 loop
-    y[i] := 0;
     for j in 1:nh + 1 loop
       y[i] := y[i] + W[j, i]*sig[j];
     end for;
   end for;
   // sigma' V' x: the bias row of sigma' is zero, row j + 1 is ds[j] times hidden net input j.
   dW := W;
-  for j in 1:nh + 1 loop
-    if j == 1 then
-      n := 0;
-    else
-      n := 0;
-      for l in 1:nx + 1 loop
-        n := n + V[l, j - 1]*xa[l];
-      end for;
-      n := ds[j - 1]*n;
-    end if;
+  for i in 1:2 loop
+    dW[1, i] := F*r[i] - kappa*F*rn*W[1, i];
+  end for;
+  for j in 1:nh loop
+    n := 0;
+    for l in 1:nx + 1 loop
+      n := n + V[l, j]*xa[l];
+    end for;
+    n := ds[j]*n;
     for i in 1:2 loop
-      dW[j, i] := F*(sig[j] - n)*r[i] - kappa*F*rn*W[j, i];
+      dW[j + 1, i] := F*(sig[j + 1] - n)*r[i] - kappa*F*rn*W[j + 1, i];
     end for;
   end for;
   // sigma'' W r: component j is ds[j] (W r)[j + 1]
