@@ -10,6 +10,8 @@ SCENARIO_NAMES = ["motor_step", "motor_pd_step", "arm_open_loop", "arm_pd", "arm
                   "arm_ctc_ffc", "arm_ctc_ffc_structured", "arm_ctc_ffc_unstructured",
                   # chapter 4: the neural controllers, thesis mode and online mode
                   "arm_otc", "arm_fel", "arm_otc_online", "arm_fel_online",
+                  # issue 11: reference compensation and the Lewis controller
+                  "arm_rct", "arm_nnlewis",
                   # issue 12: joint-space pick-and-place of the n-joint manipulators
                   "puma560_pd", "puma560_ctc", "scara_pd", "scara_ctc",
                   "puma560_ctc_structured", "scara_ctc_structured",
