@@ -258,7 +258,7 @@ def run_generalisation(names=GENERALISATION_SCENARIOS, fmu_dir="fmus", scenario_
     """
     out = {}
     for name in names:
-        period2 = _pattern2_period(name, scenario_dir)
+        period2 = _pattern2_period(name, fmu_dir, scenario_dir)
         out[name] = {
             "continued": _curves(name, fmu_dir, scenario_dir, {"ref_switchTime": switch_time},
                                  switch_time + new_periods * period2, 2, switch_time),
@@ -268,14 +268,18 @@ def run_generalisation(names=GENERALISATION_SCENARIOS, fmu_dir="fmus", scenario_
     return out
 
 
-def _pattern2_period(name, scenario_dir):
-    """Period of the second reference pattern: the scenario's values or the model's defaults."""
+def _pattern2_period(name, fmu_dir, scenario_dir):
+    """Period of the second reference pattern: the scenario's values, else the FMU's start values."""
     from . import scenarios as sc
-    from .reference_routes import modelica_defaults
+    from .fmu import default_value, read_fmu
     spec = sc.load_scenario(Path(scenario_dir) / f"{name}.toml",
                             parameter_sets=sc.load_parameter_sets())
-    par = modelica_defaults(spec.fmu.replace("_", ".")) | dict(spec.parameters)
-    return 2 * (par["ref_holdTime2"] + par["ref_moveTime2"])
+    keys = ("ref_holdTime2", "ref_moveTime2")
+    par = dict(spec.parameters)
+    if not all(k in par for k in keys):
+        info = read_fmu(Path(fmu_dir) / f"{spec.fmu}.fmu")
+        par = {k: default_value(info.variables[k]) for k in keys} | par
+    return 2 * (par[keys[0]] + par[keys[1]])
 
 
 def format_generalisation_table(gen, periods=(1, 2, 5, 10)):

@@ -69,3 +69,65 @@ def test_lewis_rates_match_numpy(neural_fmus, seed):
     np.testing.assert_allclose(got_dW, dW, rtol=0, atol=1e-13 * scale)
     np.testing.assert_allclose(got_dV, dV, rtol=0, atol=1e-13 * scale)
     np.testing.assert_allclose([res["y[1]"], res["y[2]"]], y, rtol=0, atol=1e-13 * np.abs(y).max())
+
+
+# ------------------------------------------------------------------ 100 s learning runs
+
+def _run(fmu_dir, name, **over):
+    from pyharness import scenarios as sc
+    from pyharness.nn_study import STUDY_DIR
+    from pyharness.runner import run_scenario
+    spec = sc.load_scenario(STUDY_DIR / f"{name}.toml", parameter_sets=sc.load_parameter_sets())
+    return run_scenario(spec, fmu_dir=fmu_dir, write=False, overrides=over)
+
+
+def _rms(res, period=5.0, start=0.0):
+    from pyharness.nn_study import period_errors
+    m = res.time >= start - 1e-9
+    return np.array([period_errors(res.time[m], res.signals[f"{q}_ref"][m], res.signals[q][m],
+                                   period, start)[0] for q in ("qm1", "qm2")])
+
+
+@pytest.fixture(scope="module")
+def lewis_run(neural_fmus):
+    return _run(neural_fmus["nnlewis"].parent, "arm_nnlewis_learning")
+
+
+def test_lewis_learning_curve(lewis_run):
+    """Lewis controller over 20 periods: the last period's RMS error is below 1e-3 rad on both
+    motors (measured 1.0e-4 / 1.1e-4, a margin of 5 for solver and gain changes) and the shoulder's
+    is below a tenth of its first period's (measured 0.085); the elbow's first period, before the
+    disturbance, is already small (1.9e-4 rad), so its last/first ratio stays above 0.3 (measured
+    0.57): the issue's ratio target is missed on the elbow for that reason. Peak voltage below the
+    12 V rating."""
+    c = _rms(lewis_run)
+    assert c.shape == (2, 20)
+    assert np.all(c[:, -1] < 2e-4 * 5)
+    assert c[0, -1] < 0.1 * c[0, 0]
+    assert c[1, -1] > 0.3 * c[1, 0]
+    np.testing.assert_allclose(c[:, -1], c[:, 9], rtol=0.1)       # flat from period 10 on
+    assert max(np.abs(lewis_run.signals["v1"]).max(), np.abs(lewis_run.signals["v2"]).max()) < 12
+
+
+def test_lewis_weights_stay_bounded(lewis_run):
+    """||diag(W, V)||_F over the 100 s: finite, below 10 (the V start alone is 3.5) and no drift:
+    the largest value of the last 5 periods is within 1 % of the largest of periods 11-15
+    (e-modification keeps the weights from drifting under the persistent disturbance)."""
+    t, z = lewis_run.time, lewis_run.signals["nn_normZ"]
+    assert np.all(np.isfinite(z)) and z.max() < 10
+    late, mid = z[t >= 75].max(), z[(t >= 50) & (t < 75)].max()
+    assert late == pytest.approx(mid, rel=0.01)
+
+
+def test_rct_learning_curve(neural_fmus):
+    """Reference compensation over 20 periods: the shoulder's last-period RMS error is below a
+    tenth of its first (measured 0.066), the elbow's below 0.8 of its first (measured 0.65), both
+    still above 1e-3 rad (measured 1.3e-2 / 2.1e-2: the target is not met) and still falling
+    (period 20 below period 10 on both motors); peak voltage below 12 V (measured 11.86 V)."""
+    res = _run(neural_fmus["rct"].parent, "arm_rct_learning")
+    c = _rms(res)
+    assert c[0, -1] < 0.1 * c[0, 0]
+    assert c[1, -1] < 0.8 * c[1, 0]
+    assert np.all(c[:, -1] > 1e-3)
+    assert np.all(c[:, -1] < c[:, 9])
+    assert max(np.abs(res.signals["v1"]).max(), np.abs(res.signals["v2"]).max()) < 12

@@ -41,9 +41,14 @@ equation
   nn.r = {r1, r2};
   nn.x = {e1/nn_eScale, e2/nn_eScale, de1/nn_deScale, de2/nn_deScale,
           ref.y/nn_xScale, ref.dy/nn_dxScale, ref.d2y/nn_d2xScale};
-  // Torque -> voltage: v = (R/Km) tau, the armature equation at rest of the inductance (L/R = 0.6 ms,
-  // far faster than the tracking loop); the back EMF is left to the plant (a passive damping the
-  // network sees as friction), so no measured current and no inner loop are needed.
+  // Torque -> voltage: the feed-forward inverse of the armature equation (the electrical part of
+  // the motor model behind eq. 3.10), v = (R/Km) tau with the controller's Table 3.1 copies, the
+  // inductance left out (L/R = 0.6 ms, far faster than the tracking loop). The back EMF is not
+  // cancelled: it stays in the plant as a passive viscous term (Kb Km/R = 7e-4 N.m.s/rad) that the
+  // network learns with the rest, and it damps the loop. Chosen over an inner current loop because
+  // the thesis's controllers measure only angles and speeds, and a current loop would have to be
+  // faster than the electrical pole (R/L = 1.7e3 1/s), making the model stiffer for no gain here:
+  // the mismatch of R and Km (0.99 of the commanded torque) is a gain error Kv and the network absorb.
   motor1.v = (ctrl_R/ctrl_Km)*nn.tau[1];
   motor2.v = (ctrl_R/ctrl_Km)*nn.tau[2];
   u_pd1 = (ctrl_R/ctrl_Km)*nn_Kv1*r1;
