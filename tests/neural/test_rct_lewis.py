@@ -131,3 +131,17 @@ def test_rct_learning_curve(neural_fmus):
     assert np.all(c[:, -1] > 1e-3)
     assert np.all(c[:, -1] < c[:, 9])
     assert max(np.abs(res.signals["v1"]).max(), np.abs(res.signals["v2"]).max()) < 12
+
+
+def test_learning_verdicts():
+    """The target's verdict on made-up curves: met only when both motors end below 1e-3 rad and
+    a tenth of their first period, with |v| <= 12 V; each reason is named."""
+    from pyharness.nn_study import learning_verdicts
+    good = {"rms": np.array([[1e-2, 5e-4], [2e-2, 9e-4]]), "peak_v": (11.0, 2.0)}
+    ratio = {"rms": np.array([[1e-3, 5e-4], [2e-2, 9e-4]]), "peak_v": (11.0, 2.0)}
+    volts = {"rms": np.array([[1e-2, 5e-4], [2e-2, 9e-4]]), "peak_v": (12.5, 2.0)}
+    v = learning_verdicts({"good": good, "ratio": ratio, "volts": volts, "bad": {"error": "x"}})
+    assert v["good"] == (True, "met")
+    assert not v["ratio"][0] and "shoulder last/first 0.5" in v["ratio"][1]
+    assert not v["volts"][0] and "12.5 V > 12 V" in v["volts"][1]
+    assert v["bad"] == (False, "failed")
