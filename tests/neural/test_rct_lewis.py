@@ -145,3 +145,16 @@ def test_learning_verdicts():
     assert not v["ratio"][0] and "shoulder last/first 0.5" in v["ratio"][1]
     assert not v["volts"][0] and "12.5 V > 12 V" in v["volts"][1]
     assert v["bad"] == (False, "failed")
+
+
+def test_rct_generalisation_carries_over(neural_fmus):
+    """After the 20 periods, on the unseen pattern (amplitude 14 rad, moves of 1.2 s): the first
+    period's RMS error with the learnt weights is below a fifth of a fresh start's on the shoulder
+    (measured 0.09) and below the fresh start's on the elbow (measured 0.49)."""
+    from pyharness.nn_study import run_generalisation
+    g = run_generalisation(["arm_rct_learning"], fmu_dir=neural_fmus["rct"].parent,
+                           new_periods=2)["arm_rct_learning"]
+    cont, fresh = g["continued"]["rms"], g["fresh"]["rms"]
+    assert cont.shape == fresh.shape == (2, 2)
+    assert cont[0, 0] < 0.2 * fresh[0, 0]
+    assert cont[1, 0] < fresh[1, 0]
