@@ -1,10 +1,13 @@
-"""Run one scenario on fmpy and write its results.
+"""Run one scenario and write its results.
 
 :func:`run_scenario` resolves the parameter values of a scenario, checks them
 against the FMU's ``modelDescription.xml`` *before* simulating (names exist
 and are settable, signals exist, physical quantities are in range: see
-:mod:`pyharness.fmu`), runs ``fmpy.simulate_fmu`` with a logger that keeps
-the FMU's messages, and writes ``DIR/NAME.csv`` and ``DIR/NAME.json`` as one
+:mod:`pyharness.fmu`), runs it -- a Co-Simulation run without inputs through
+the harness's own loop (:mod:`pyharness.cs_loop`: the values fmpy would
+record, at a fraction of its cost per output point), Model Exchange and runs
+with inputs through ``fmpy.simulate_fmu`` -- with a logger that keeps the
+FMU's messages, and writes ``DIR/NAME.csv`` and ``DIR/NAME.json`` as one
 unit through :func:`pyharness.results.write_results`.
 
 The FMU helpers (:func:`read_fmu`, :func:`check_run`, :class:`LogCollector`)
@@ -19,9 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
+from . import cs_loop
 from . import scenarios as _sc
 from .errors import CheckError, FMUNotFoundError, SimulationError
-from .fmu import (POSITIVE_UNITS, FMUInfo, LogCollector, check_model, check_run, coerce_value,
+from .fmu import (POSITIVE_UNITS, FMUInfo, FMUInstance, LogCollector, check_model, check_run, coerce_value,
                   default_value, file_sha256, read_fmu, tunable_parameters, variable_unit)
 from .results import MAX_RESULT_VALUES, Result, fmu_metadata, timestamp, versions, write_results
 from .scenarios import Scenario
@@ -207,29 +211,16 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
         log.messages.clear()
     else:
         log = LogCollector()
-    reached = [scenario.start_time]
-
-    def step_finished(t, recorder):
-        reached[0] = t
-        return True
-
     t0 = _time.perf_counter()
-    try:
-        # with an instance, fmpy extracts nothing when given the unzipped folder
-        res = fmpy.simulate_fmu(
-            str(unzipdir if fmu_instance is not None else info.path), validate=False,
-            start_time=scenario.start_time,
-            stop_time=scenario.stop_time, relative_tolerance=rtol,
-            output_interval=interval, fmi_type=scenario.fmi_type,
-            start_values=start_values, output=outputs,
-            input=_input_array(scenario.inputs), logger=log,
-            step_finished=step_finished, model_description=md, fmu_instance=fmu_instance)
-    except Exception as exc:  # fmpy raises plain Exception subclasses from the solver
-        raise SimulationError(scenario.name, reached[0], scenario.stop_time,
-                              f"{type(exc).__name__}: {exc}", log.messages) from exc
+    if cs_loop.supports(md, scenario.fmi_type, scenario.inputs):
+        res = _run_own_loop(scenario, info, fmu_instance, log, rtol, interval, start_values,
+                            outputs)
+    else:
+        res = _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval,
+                        start_values, outputs, md)
     wall = _time.perf_counter() - t0
     if len(res) == 0 or res["time"][-1] < scenario.stop_time - 1e-9 * max(1.0, scenario.stop_time):
-        last = float(res["time"][-1]) if len(res) else reached[0]
+        last = float(res["time"][-1]) if len(res) else scenario.start_time
         raise SimulationError(scenario.name, last, scenario.stop_time,
                               "the simulation stopped early", log.messages)
 
@@ -278,3 +269,55 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     if write:
         write_results(result, out_dir or _sc.REPO_ROOT / "results")
     return result
+
+
+def _run_own_loop(scenario, info, fmu_instance, log, rtol, interval, start_values, outputs):
+    """The harness's own Co-Simulation loop (:mod:`pyharness.cs_loop`): the values
+    fmpy.simulate_fmu records, at a fraction of its cost per output point."""
+    from fmpy.util import auto_interval
+    own = None
+    if fmu_instance is None:
+        own = FMUInstance(info, "CoSimulation")
+        fmu_instance = own.fmu
+    reached = [scenario.start_time]
+    try:
+        return cs_loop.simulate_cs(
+            fmu_instance, info.model_description, start_time=scenario.start_time,
+            stop_time=scenario.stop_time, relative_tolerance=rtol,
+            output_interval=interval if interval is not None
+            else auto_interval(scenario.stop_time - scenario.start_time),
+            start_values=start_values, output=outputs, progress=reached)
+    except Exception as exc:  # fmpy's FMICallException, or a failure of its setters
+        if own is not None:
+            log.messages.extend(own.log.messages)
+            own.log.messages.clear()
+        raise SimulationError(scenario.name, reached[0], scenario.stop_time,
+                              f"{type(exc).__name__}: {exc}", log.messages) from exc
+    finally:
+        if own is not None:
+            log.messages.extend(own.log.messages)
+            own.close()
+
+
+def _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval, start_values,
+              outputs, md):
+    """fmpy.simulate_fmu: Model Exchange runs and runs with inputs."""
+    reached = [scenario.start_time]
+
+    def step_finished(t, recorder):
+        reached[0] = t
+        return True
+
+    try:
+        # with an instance, fmpy extracts nothing when given the unzipped folder
+        return fmpy.simulate_fmu(
+            str(unzipdir if fmu_instance is not None else info.path), validate=False,
+            start_time=scenario.start_time,
+            stop_time=scenario.stop_time, relative_tolerance=rtol,
+            output_interval=interval, fmi_type=scenario.fmi_type,
+            start_values=start_values, output=outputs,
+            input=_input_array(scenario.inputs), logger=log,
+            step_finished=step_finished, model_description=md, fmu_instance=fmu_instance)
+    except Exception as exc:  # fmpy raises plain Exception subclasses from the solver
+        raise SimulationError(scenario.name, reached[0], scenario.stop_time,
+                              f"{type(exc).__name__}: {exc}", log.messages) from exc

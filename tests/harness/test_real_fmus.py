@@ -47,3 +47,23 @@ def test_arm_ctc_move_error_is_the_velocity_lag(tmp_path):
     for q in ("qm1", "qm2"):
         assert m[q]["ss_hold"] < 1e-3
         assert m[q]["ss_move"] == pytest.approx(lag, rel=0.03)
+
+
+def test_runner_records_what_fmpy_records(tmp_path):
+    # the runner's own Co-Simulation loop against fmpy.simulate_fmu on the same
+    # FMU, grid, tolerance and start values: equal bit for bit
+    import fmpy
+    path = require_real_fmu("ArmTracking_Scenarios_ArmFEL")
+    s = sc.load_scenario("arm_fel", SCENARIO_DIR)
+    r = runner.run_scenario(s, fmu_dir=REAL_FMU_DIR, write=False, stop_time=0.5)
+    info = runner.read_fmu(path)
+    values, _ = sc.resolve_parameters(s, sc.load_parameter_sets(SCENARIO_DIR))
+    ref = fmpy.simulate_fmu(str(path), validate=False, stop_time=0.5,
+                            relative_tolerance=s.relative_tolerance,
+                            output_interval=s.output_interval,
+                            start_values={k: runner.coerce_value(info.variables[k], v)
+                                          for k, v in values.items()},
+                            output=list(s.signals))
+    assert np.array_equal(r.time, ref["time"])
+    for name in s.signals:
+        assert np.array_equal(r.signals[name], ref[name]), name

@@ -1,0 +1,89 @@
+"""The harness's own Co-Simulation loop records what fmpy.simulate_fmu records.
+
+pyharness.cs_loop replaces fmpy's Python loop over output points; the
+reference here is fmpy itself on the same FMU, grid and start values, and the
+comparison is exact (same dtype, same columns, equal values bit for bit).
+"""
+import fmpy
+import numpy as np
+import pytest
+from fmpy.fmi1 import FMICallException
+from fmpy.simulation import instantiate_fmu
+
+from pyharness.cs_loop import communication_points, simulate_cs
+
+
+def _both(fmu_path, output, **kw):
+    md = fmpy.read_model_description(str(fmu_path))
+    ref = fmpy.simulate_fmu(str(fmu_path), fmi_type="CoSimulation", output=output, **kw)
+    unzip = fmpy.extract(str(fmu_path))
+    fmu = instantiate_fmu(unzip, md, fmi_type="CoSimulation")
+    try:
+        own = simulate_cs(fmu, md, output=output, **kw)
+    finally:
+        fmu.freeInstance()
+    return ref, own
+
+
+def _assert_identical(ref, own):
+    assert own.dtype == ref.dtype
+    assert len(own) == len(ref)
+    for name in ref.dtype.names:
+        assert np.array_equal(own[name], ref[name]), name
+
+
+@pytest.mark.parametrize("interval", [1e-2, 0.03, 0.07])
+def test_same_values_as_fmpy_with_events_and_integers(fmus, interval):
+    # a bouncing ball: state events, an Integer output, a grid that does not
+    # divide the stop time (the last step is shortened onto it)
+    ref, own = _both(fmus["BouncingBall"], ["h", "v", "n_bounce", "t_bounce"],
+                     start_time=0.0, stop_time=1.5, output_interval=interval,
+                     relative_tolerance=1e-6)
+    _assert_identical(ref, own)
+    assert own["n_bounce"][-1] > 0
+
+
+def test_same_values_as_fmpy_when_the_model_terminates(fmus):
+    ref, own = _both(fmus["SampleCounter"], ["x", "count"], start_time=0.0, stop_time=1.05,
+                     output_interval=0.03, start_values={"stop_count": 5})
+    _assert_identical(ref, own)
+    assert abs(own["time"][-1] - 0.5) < 1e-9
+
+
+def test_start_values_reach_the_model(fmus):
+    ref, own = _both(fmus["DCMotor"], ["speed", "i", "w"], start_time=0.0, stop_time=0.2,
+                     output_interval=1e-3, start_values={"V": 2.0, "R": 3.0})
+    _assert_identical(ref, own)
+    # and they changed the run: with the default start values it differs
+    _, default = _both(fmus["DCMotor"], ["speed"], start_time=0.0, stop_time=0.2,
+                       output_interval=1e-3)
+    assert not np.array_equal(default["speed"], own["speed"])
+
+
+def test_failing_step_raises_fmpys_exception(fmus):
+    md = fmpy.read_model_description(str(fmus["DivZero"]))
+    fmu = instantiate_fmu(fmpy.extract(str(fmus["DivZero"])), md, fmi_type="CoSimulation")
+    progress = [None]
+    try:
+        with pytest.raises(FMICallException, match="fmi2DoStep"):
+            simulate_cs(fmu, md, start_time=0.0, stop_time=2.0, output_interval=0.01,
+                        output=[v.name for v in md.modelVariables
+                                if v.causality == "output"], progress=progress)
+    finally:
+        fmu.freeInstance()
+    assert 0.0 < progress[0] < 2.0
+
+
+@pytest.mark.parametrize("start, stop, dt", [(0.0, 10.0, 1e-3), (0.0, 1.0, 0.3),
+                                             (0.5, 1.05, 0.1)])
+def test_communication_points_are_fmpys(start, stop, dt):
+    # written out from fmpy's simulateCS loop: regular points start + (k + 1) dt,
+    # the last one moved onto the stop time
+    k = np.arange(1, int(np.floor((stop - start) / dt + 1e-9)) + 1)
+    expect = [start] + list(start + k * dt)
+    if not np.isclose(expect[-1], stop, rtol=1e-9, atol=0):
+        expect.append(stop)
+    got = communication_points(start, stop, dt)
+    assert len(got) == len(expect)
+    assert got[0] == start and got[-1] == pytest.approx(stop, rel=1e-12)
+    assert np.array_equal(got[1:-1], expect[1:-1])
