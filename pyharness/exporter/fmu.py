@@ -163,7 +163,7 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
              f'numberOfEventIndicators="{len(fm.relations)}">',
              f'  <ModelExchange modelIdentifier="{identifier}" '
              'canNotUseMemoryManagementFunctions="false" canGetAndSetFMUstate="true" '
-             'canSerializeFMUstate="true" providesDirectionalDerivative="false">',
+             'canSerializeFMUstate="true" providesDirectionalDerivative="true">',
              '    <SourceFiles>',
              *[f'      <File name="{n}"/>' for n in ["model.c"] + RUNTIME_SOURCES],
              '    </SourceFiles>',
@@ -172,7 +172,7 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
              'canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" '
              'maxOutputDerivativeOrder="0" canRunAsynchronuously="false" '
              'canNotUseMemoryManagementFunctions="false" canGetAndSetFMUstate="true" '
-             'canSerializeFMUstate="true" providesDirectionalDerivative="false">',
+             'canSerializeFMUstate="true" providesDirectionalDerivative="true">',
              '    <SourceFiles>',
              *[f'      <File name="{n}"/>' for n in ["model.c"] + RUNTIME_SOURCES],
              '    </SourceFiles>',

@@ -52,12 +52,12 @@ def model_description(identifier: str, guid: str, variables: list[Var],
         f'numberOfEventIndicators="{n_event_indicators}">',
         f'  <ModelExchange modelIdentifier="{identifier}" '
         f'canNotUseMemoryManagementFunctions="false" canGetAndSetFMUstate="false" '
-        f'canSerializeFMUstate="false" providesDirectionalDerivative="false"/>',
+        f'canSerializeFMUstate="false" providesDirectionalDerivative="true"/>',
         f'  <CoSimulation modelIdentifier="{identifier}" '
         f'canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" '
         f'maxOutputDerivativeOrder="0" canRunAsynchronuously="false" '
         f'canNotUseMemoryManagementFunctions="false" canGetAndSetFMUstate="false" '
-        f'canSerializeFMUstate="false" providesDirectionalDerivative="false"/>',
+        f'canSerializeFMUstate="false" providesDirectionalDerivative="true"/>',
         '  <DefaultExperiment startTime="%r" stopTime="%r" tolerance="%r"%s/>' % (
             start_time, stop_time, tolerance,
             "" if step_size is None else ' stepSize="%r"' % step_size),

@@ -262,10 +262,8 @@ def test_unsupported_features_report_errors(fmus):
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    # (FMU state save and restore is supported: tests/exporter/test_fmu_state.py)
-    with pytest.raises(FMICallException):
-        fmu.getDirectionalDerivative([4], [0], [1.0])
-    assert "fmi2GetDirectionalDerivative: not supported" in log.text()
+    # (FMU state save and restore is supported: tests/exporter/test_fmu_state.py,
+    # directional derivatives: test_directional_derivative.py)
     with pytest.raises(FMICallException):
         fmu.getString([0])
     assert "no String variables" in log.text()

@@ -3,6 +3,7 @@
  * Co-Simulation in one binary, unprefixed function names.  The model
  * itself is reached only through model_interface.h.
  */
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -42,6 +43,7 @@ typedef struct {
     double me_next_time; /* ME: next time event reported by fmi2NewDiscreteStates */
     RtIntegrator it;
     const char *last_warning; /* rt_log_warning: the message logged last */
+    double *dd_r;       /* [model_n_vars] fmi2GetDirectionalDerivative: r before it */
 } Instance;
 
 /* ---- logging ---------------------------------------------------------- */
@@ -220,6 +222,7 @@ static void free_instance(Instance *c)
     if (c->m.rel_pre) f(c->m.rel_pre);
     if (c->m.sample_next) f(c->m.sample_next);
     if (c->z) f(c->z);
+    if (c->dd_r) f(c->dd_r);
     if (c->name) f(c->name);
     f(c);
 }
@@ -266,8 +269,9 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType,
     c->m.rel_pre = (int *)mem_alloc(c, model_n_relations, sizeof(int));
     c->m.sample_next = (double *)mem_alloc(c, model_n_samples, sizeof(double));
     c->z = (double *)mem_alloc(c, model_n_relations, sizeof(double));
+    c->dd_r = (double *)mem_alloc(c, model_n_vars, sizeof(double));
     int bad = !c->name || !c->m.r || !c->m.pre || !c->m.rel || !c->m.rel_pre ||
-              !c->m.sample_next || !c->z;
+              !c->m.sample_next || !c->z || !c->dd_r;
     if (!bad && fmuType == fmi2CoSimulation)
         bad = rt_integrator_init(&c->it, model_n_states, model_n_relations, 1e-6,
                                  c->cb.allocateMemory);
@@ -354,9 +358,11 @@ fmi2Status fmi2Terminate(fmi2Component comp)
     if (c->type == fmi2CoSimulation) {
         logmsg(c, fmi2OK, "logAll",
                "integrator statistics: steps=%ld rejected=%ld (indicators %ld) rhs=%ld "
-               "jacobians=%ld state_events=%ld time_events=%ld",
+               "jacobians=%ld state_events=%ld time_events=%ld (continuous part unchanged "
+               "%ld)%s",
                c->it.n_steps, c->it.n_rejected, c->it.n_zrejected, c->it.n_rhs, c->it.n_jac,
-               c->it.n_state_events, c->it.n_time_events);
+               c->it.n_state_events, c->it.n_time_events, c->it.n_quiet_events,
+               c->it.legacy ? " [legacy solver]" : "");
     }
     c->state = ST_TERMINATED;
     return fmi2OK;
@@ -709,18 +715,63 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte b[], size_
     return fmi2OK;
 }
 
-fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,
+/* Directional derivative dvUnknown = (d unknowns / d knowns) dvKnown at the
+ * current point (FMI 2.0, 2.1.9): central differences of the continuous-time
+ * evaluation model_eval, the one the Co-Simulation solver's Jacobian
+ * differences, with the relations frozen (the derivative of the present branch).
+ * The step along dvKnown is h = cbrt(eps) (1 + max |known|) / max |dvKnown|, so
+ * the result has about 10 correct digits on smooth equations.  Knowns are states
+ * or inputs, unknowns derivatives or outputs; r is left as it was. */
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp,
                                         const fmi2ValueReference vUnknown_ref[], size_t nUnknown,
                                         const fmi2ValueReference vKnown_ref[], size_t nKnown,
                                         const fmi2Real dvKnown[], fmi2Real dvUnknown[])
 {
-    (void)vUnknown_ref;
-    (void)nUnknown;
-    (void)vKnown_ref;
-    (void)nKnown;
-    (void)dvKnown;
-    (void)dvUnknown;
-    return unsupported(c, "fmi2GetDirectionalDerivative");
+    Instance *c = (Instance *)comp;
+    const char *fn = "fmi2GetDirectionalDerivative";
+    if (bad_state(c, fn, ST_RUNNING | ST_TERMINATED)) return fmi2Error;
+    if (check_vrs(c, fn, vUnknown_ref, nUnknown) || check_vrs(c, fn, vKnown_ref, nKnown))
+        return fmi2Error;
+    if ((nKnown > 0 && !dvKnown) || (nUnknown > 0 && !dvUnknown)) {
+        logmsg(c, fmi2Error, "logStatusError", "%s: value array is NULL", fn);
+        return fmi2Error;
+    }
+    fmi2Status s = refresh(c, fn);
+    if (s != fmi2OK) return s;
+    ModelData *m = &c->m;
+    double xmax = 0.0, vmax = 0.0;
+    for (size_t j = 0; j < nKnown; j++) {
+        xmax = fmax(xmax, fabs(m->r[vKnown_ref[j]]));
+        vmax = fmax(vmax, fabs(dvKnown[j]));
+    }
+    if (!(vmax > 0.0)) {
+        for (size_t i = 0; i < nUnknown; i++) dvUnknown[i] = 0.0;
+        return fmi2OK;
+    }
+    double h = cbrt(DBL_EPSILON) * (1.0 + xmax) / vmax;
+    memcpy(c->dd_r, m->r, model_n_vars * sizeof(double));
+    int rc = 0;
+    for (int side = 0; side < 2 && !rc; side++) {
+        double sg = side == 0 ? 1.0 : -1.0;
+        for (size_t j = 0; j < nKnown; j++)
+            m->r[vKnown_ref[j]] = c->dd_r[vKnown_ref[j]] + sg * h * dvKnown[j];
+        rc = model_eval(m);
+        if (rc) break;
+        for (size_t i = 0; i < nUnknown; i++) {
+            double u = m->r[vUnknown_ref[i]];
+            dvUnknown[i] = side == 0 ? u : (dvUnknown[i] - u) / (2.0 * h);
+        }
+        /* a known listed twice (or also as unknown) must not accumulate */
+        for (size_t j = 0; j < nKnown; j++) m->r[vKnown_ref[j]] = c->dd_r[vKnown_ref[j]];
+    }
+    memcpy(m->r, c->dd_r, model_n_vars * sizeof(double));
+    if (rc) {
+        logmsg(c, fmi2Error, "logStatusError", "%s: model evaluation failed at t = %.17g: %s",
+               fn, m->time, m->error[0] ? m->error : "(no message)");
+        m->error[0] = '\0';
+        return fmi2Error;
+    }
+    return fmi2OK;
 }
 
 /* ---- Model Exchange --------------------------------------------------- */

@@ -31,6 +31,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <stddef.h>
+#include <stdlib.h>
 #include "integrator.h"
 
 #define RT_EVENT_ITER_MAX 100
@@ -85,6 +86,10 @@ int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
     rt_integrator_set_tolerance(it, rtol);
     it->next_time = 1e300;
     it->t_stop = 1e300;
+    /* PYHARNESS_RT_SOLVER=legacy: a restart after every event, also one that left
+     * the continuous part unchanged (the solver before; side-by-side benchmarks) */
+    const char *mode = getenv("PYHARNESS_RT_SOLVER");
+    it->legacy = mode != NULL && strcmp(mode, "legacy") == 0;
 
     size_t nd = (22 + NSTAGE) * n + 10 * nz + 2 * n * n + 2;
     it->nblock = nd;
@@ -179,6 +184,7 @@ void rt_integrator_restart(RtIntegrator *it)
     it->h_scale = 0.0;
     it->ahead = 0;
     it->ev_pending = 0;
+    it->jac_valid = 0;
 }
 
 int rt_event_iteration(ModelData *m, int *terminate, double *next_time,
@@ -558,7 +564,6 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         return 1;
     }
 
-    int need_jac = 1;
     int fresh = 1;      /* r holds the evaluation at (t, y) */
     long steps = 0;
     int n_near_events = 0;
@@ -613,11 +618,26 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
                 return 1;
             }
             it->n_time_events++;
+            /* the solution and its derivative just before the event (f0 is f(t, y)
+             * unless a gap below time resolution was skipped: then the comparison
+             * below fails and the solver restarts, as after any event) */
+            double h_keep = it->h, t_keep = t;
+            memcpy(it->k1, it->y, n * sizeof(double));
+            memcpy(it->k2, it->f0, n * sizeof(double));
             if (handle_event(it, m, t)) return 1;   /* at next_time if just ahead */
             if (it->terminated) return 0;
             t = m->time;
-            need_jac = 1;
             fresh = 1;
+            if (!it->legacy && t == t_keep && h_keep > 0.0
+                && memcmp(it->k1, it->y, n * sizeof(double)) == 0
+                && memcmp(it->k2, it->f0, n * sizeof(double)) == 0) {
+                /* the event changed only discrete variables the continuous part does
+                 * not see here (the same states, the same derivatives, bit for bit):
+                 * the step-size history stays */
+                it->h = h_keep;
+                it->h_scale = 0.0;
+                it->n_quiet_events++;
+            }
             continue;                     /* the next time event may be near t_end */
         }
         if (t >= t_end) break;
@@ -665,9 +685,9 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
             if (t + 1.1 * h >= target) { h = target - t; clipped = 1; capped = 0; }
             tnew = clipped ? target : t + h;
 
-            if (need_jac) {
+            if (!it->jac_valid) {
                 if (jacobian(it, m, t, it->y, it->f0)) return 1;
-                need_jac = 0;
+                it->jac_valid = 1;
             }
 
             /* W = (1/(gamma h)) I - J */
@@ -807,7 +827,7 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
             if (handle_event(it, m, t)) return 1;   /* may move t onto a time event */
             if (it->terminated) return 0;
             t = m->time;
-            need_jac = 1;
+            it->jac_valid = 0;
             fresh = 1;
             continue;
         }
@@ -820,7 +840,10 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         memcpy(it->y, it->ynew, n * sizeof(double));
         memcpy(it->f0, it->f2, n * sizeof(double));
         if (nz > 0) memcpy(it->za, it->zb, nz * sizeof(double));
-        need_jac = 1;
+        /* RODAS4's order conditions and its error estimate need the Jacobian at
+         * the step's start: a Jacobian one step old multiplied the steps by 4-6 on
+         * the arm scenarios (most of them rejected), so every step gets its own */
+        it->jac_valid = 0;
         fresh = !sample;   /* sampling left r at an interior point */
     }
 

@@ -56,8 +56,15 @@ typedef struct RtIntegrator {
     int    *zvar;       /* [nz] 1 once the indicator has changed                  */
     int     zref_set;
 
+    int    legacy;      /* 1: a restart after every event, also after a time event that
+                         * left states and derivatives unchanged (the solver before;
+                         * PYHARNESS_RT_SOLVER=legacy, for side-by-side benchmarks) */
+    int    jac_valid;   /* J, dfdt hold the Jacobian at the current (t, y): the retry of
+                         * a rejected step reuses it */
+
     /* statistics */
     long n_steps, n_rejected, n_rhs, n_jac, n_state_events, n_time_events;
+    long n_quiet_events;/* time events after which states and derivatives were unchanged */
     long n_zrejected;   /* steps rejected because the indicators were not resolved */
 
     /* work storage (one allocation of nblock doubles) */
