@@ -35,6 +35,7 @@ test: fmus
 	$(PY) -m pytest -q
 
 bench: fmus
+	$(PY) benchmarks/bench_speed.py
 	$(PY) benchmarks/bench_exporter.py
 
 clean:

@@ -27,6 +27,7 @@ class CodeGen:
         self.out = []
         self.helpers = []             # residual functions for Newton blocks
         self.n_newton = 0
+        self.n_memo = 0               # call sites of pure functions with a last-call memo
 
     def c(self, e):
         return self.p.c(e)
@@ -209,12 +210,57 @@ class CodeGen:
                         lines.append(f"        double out{k}[{len(vals)}];")
                         names.append(f"out{k}")
                         outs_flat.append(vals)
-                    lines.append(f"        if ({fd.c_name}({', '.join(names)})) return rt_fail_call(m, "
-                                 f"{_cstr('function ' + fd.name + ' failed')});")
+                    lines.extend(self.call_lines(fd, names, args, outs_flat))
                     for k, vals in enumerate(outs_flat):
                         for j, x in enumerate(vals):
                             lines.append(f"        r[{self.fm.vr_of(x)}] = out{k}[{j}];")
                     lines.append("    }")
+        return lines
+
+    def call_lines(self, fd, names, args, outs_flat):
+        """The call of a function block; a pure function with loops remembers, per call
+        site and thread, its last inputs and outputs and is not run again on the same inputs
+        (bit for bit): the solver's Jacobian columns and the evaluations after an
+        event repeat the arguments of the previous call (a network trained at every
+        evaluation: 29 % of its calls in the FEL scenario)."""
+        call = (f"{fd.c_name}({', '.join(names)})) return rt_fail_call(m, "
+                f"{_cstr('function ' + fd.name + ' failed')});")
+        prefixes = getattr(fd.cls, "prefixes", None) or set()
+        body = "\n".join(map(str, fd.code or []))
+        # only functions with loops: for a few arithmetic lines the comparison costs as
+        # much as the call
+        looping = "for (" in body or "while (" in body
+        if "impure" in prefixes or getattr(fd.cls, "external", False) or not looping:
+            return [f"        if ({call}"]
+        n_in = [len(a.reshape(-1)) if isinstance(a, np.ndarray) else 1 for a in args]
+        n_out = [len(v) for v in outs_flat]
+        nin, nout = sum(n_in), sum(n_out)
+        if nin == 0 or nout == 0:
+            return [f"        if ({call}"]
+        self.n_memo += 1
+        k = self.n_memo
+        lines = [f"        static _Thread_local double memo{k}_in[{nin}], memo{k}_out[{nout}];",
+                 f"        static _Thread_local int memo{k}_ok;",
+                 f"        double memo{k}_key[{nin}];"]
+        off = 0
+        for j, n in enumerate(n_in):
+            lines.append(f"        memcpy(memo{k}_key + {off}, in{j}, {n} * sizeof(double));")
+            off += n
+        lines.append(f"        if (rt_function_memo && memo{k}_ok && "
+                     f"memcmp(memo{k}_key, memo{k}_in, sizeof memo{k}_key) == 0) {{")
+        off = 0
+        for j, n in enumerate(n_out):
+            lines.append(f"            memcpy(out{j}, memo{k}_out + {off}, {n} * sizeof(double));")
+            off += n
+        lines += ["        } else {",
+                  f"            memo{k}_ok = 0;",
+                  f"            if ({call}"]
+        lines.append(f"            memcpy(memo{k}_in, memo{k}_key, sizeof memo{k}_key);")
+        off = 0
+        for j, n in enumerate(n_out):
+            lines.append(f"            memcpy(memo{k}_out + {off}, out{j}, {n} * sizeof(double));")
+            off += n
+        lines += [f"            memo{k}_ok = 1;", "        }"]
         return lines
 
     def zero_crossings(self):

@@ -67,3 +67,21 @@ def test_runner_records_what_fmpy_records(tmp_path):
     assert np.array_equal(r.time, ref["time"])
     for name in s.signals:
         assert np.array_equal(r.signals[name], ref[name]), name
+
+
+def test_function_memo_returns_what_the_call_returns(monkeypatch):
+    # the thesis-mode network is a pure function with loops: its call sites remember
+    # the last call; with the memo off (PYHARNESS_RT_SOLVER=legacy, read at
+    # fmi2Instantiate) every call runs. Without time events (the online learner's
+    # sample period past the stop time) nothing else differs between the two, so the
+    # runs must be equal bit for bit.
+    require_real_fmu("ArmTracking_Scenarios_ArmFEL")
+    s = sc.load_scenario("arm_fel", SCENARIO_DIR)
+    kw = dict(fmu_dir=REAL_FMU_DIR, write=False, stop_time=1.0, overrides={"nn_Ts": 100.0})
+    on = runner.run_scenario(s, **kw)
+    monkeypatch.setenv("PYHARNESS_RT_SOLVER", "legacy")
+    off = runner.run_scenario(s, **kw)
+    monkeypatch.delenv("PYHARNESS_RT_SOLVER")
+    for name in s.signals:
+        assert np.array_equal(on.signals[name], off.signals[name]), name
+    assert np.ptp(on.signals["nn_y1"]) > 0.1   # the network acts

@@ -64,6 +64,8 @@ static void logmsg(Instance *c, fmi2Status status, const char *category,
                  category, "%s", buf);
 }
 
+int rt_function_memo = 1;
+
 void rt_log_warning(ModelData *m, const char *msg)
 {
     Instance *c = (Instance *)m;   /* ModelData is the first member of Instance */
@@ -270,6 +272,10 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType,
     c->m.sample_next = (double *)mem_alloc(c, model_n_samples, sizeof(double));
     c->z = (double *)mem_alloc(c, model_n_relations, sizeof(double));
     c->dd_r = (double *)mem_alloc(c, model_n_vars, sizeof(double));
+    {
+        const char *mode = getenv("PYHARNESS_RT_SOLVER");
+        rt_function_memo = !(mode != NULL && strcmp(mode, "legacy") == 0);
+    }
     int bad = !c->name || !c->m.r || !c->m.pre || !c->m.rel || !c->m.rel_pre ||
               !c->m.sample_next || !c->z || !c->dd_r;
     if (!bad && fmuType == fmi2CoSimulation)

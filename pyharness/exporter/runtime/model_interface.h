@@ -84,6 +84,11 @@ int rt_solve_nonlinear(int n, double *x, rt_residual_fn residual, void *ctx,
 
 /* ---- services provided by the runtime (fmi2_runtime.c) to the generated code ---- */
 
+/* 1: a pure function with loops called again with the inputs of its last call at the
+ * same call site returns the outputs remembered from it (the default); 0 with
+ * PYHARNESS_RT_SOLVER=legacy (read at fmi2Instantiate), for side-by-side benchmarks. */
+extern int rt_function_memo;
+
 /* Log a warning of the model (a failed assert with level = AssertionLevel.warning) through
  * the importer's logger; the same message is not repeated until another one was logged. */
 void rt_log_warning(ModelData *m, const char *msg);
