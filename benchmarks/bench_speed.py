@@ -1,7 +1,8 @@
 """Where users wait: the scenarios on their own tolerance and output grid, side by side.
 
-Measured in one run on this machine and printed as ratios (the machine is
-shared and noisy; only ratios of figures measured together mean something):
+Measured in one run on this machine, in CPU seconds of the process (see
+:func:`best`), and printed as ratios (the machine is shared and noisy; only
+ratios of figures measured together mean something):
 
 1. the 10 s thesis-mode FEL and OTC scenarios (``arm_fel``, ``arm_otc``) at
    their scenario tolerance and 1 ms grid: today's route (fmpy's Co-Simulation
@@ -28,6 +29,10 @@ from __future__ import annotations
 
 import argparse
 import os
+
+# one thread for NumPy's BLAS: its idle worker threads would count in the CPU time
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
 import re
 import sys
 import time
@@ -114,11 +119,15 @@ class _solver:
 
 
 def best(fn, repeat):
+    """Best of ``repeat`` runs in CPU seconds of this process: every route runs here
+    (the FMU is a library loaded into it, fmpy's CVODE too), single-threaded, so on an
+    idle machine this is the wall time, and on a shared one it leaves out the time
+    the process waited for a core."""
     times = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         fn()
-        times.append(time.perf_counter() - t0)
+        times.append(time.process_time() - t0)
     return min(times)
 
 
@@ -160,9 +169,9 @@ def bench_neural(name, repeat, with_me):
             ("  solver alone (one communication step)", alone)]
     if with_me:
         rows.append(("peer: fmpy Model Exchange + CVODE", best(c.fmpy_me, 1)))
-    print(f"  {'route':62s} {'best [s]':>9s} {'/ today':>8s}")
+    print(f"  {'route':62s} {'best [cpu s]':>12s} {'/ today':>8s}")
     for label, w in rows:
-        print(f"  {label:62s} {w:9.3f} {w / today:8.3f}")
+        print(f"  {label:62s} {w:12.3f} {w / today:8.3f}")
     print(f"  now / today = {now / today:.3f} (target <= 0.1); results of the two routes "
           f"identical: {same(c.fmpy_cs(legacy=True), c.own(legacy=True))} (same solver), "
           f"max |change| of the solution over the signals with the new solver: "
@@ -204,9 +213,9 @@ def bench_arm(name, repeat, with_me):
         rows.append(("peer: fmpy Model Exchange + CVODE", best(c.fmpy_me, 1)))
     rows.append(("peer: scipy LSODA on NumPy equations", best(closed_loop_lsoda(name, c), 1)))
     n = len(c.own())
-    print(f"  {'route':62s} {'best [s]':>9s} {'/ alone':>8s}")
+    print(f"  {'route':62s} {'best [cpu s]':>12s} {'/ alone':>8s}")
     for label, w in rows:
-        print(f"  {label:62s} {w:9.3f} {w / alone:8.2f}")
+        print(f"  {label:62s} {w:12.3f} {w / alone:8.2f}")
     print(f"  grid / alone = {grid / alone:.2f} (target <= 2); cost per output point: harness "
           f"{(grid - alone) / n * 1e6:.2f} us, fmpy {(fmpy_loop - alone) / n * 1e6:.2f} us "
           f"(FMU's interpolation and output evaluation included)")

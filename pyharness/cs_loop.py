@@ -9,7 +9,11 @@ but its loop over the output points calls ``fmi2DoStep`` and ``fmi2GetReal``
 its own, with the value references in one array per type and every value
 written straight into a NumPy buffer allocated once for the whole run.
 fmpy's loop builds a Python tuple per output point and checks every call
-through its wrapper: some 20-90 us per point; this loop costs 1-3 us.
+through its wrapper: some 30-100 us per point.  The loop itself runs in C
+(``cs_loop.c``, compiled once with the C compiler the exporter uses and kept
+in ``~/.cache/pyharness``, or ``$PYHARNESS_CACHE``): well under 1 us per
+point besides the FMU's own work; without a compiler the same loop runs in
+Python through the same ctypes prototypes (2-3 us per point).
 
 Runs with inputs, Model Exchange runs and FMI versions other than 2.0 stay
 with fmpy (:func:`supports` says which).
@@ -18,7 +22,12 @@ with fmpy (:func:`supports` says which).
 from __future__ import annotations
 
 import ctypes
+import hashlib
+import os
+import subprocess
+import tempfile
 from math import isclose
+from pathlib import Path
 
 import numpy as np
 
@@ -31,6 +40,53 @@ _FMI2_LAST_SUCCESSFUL = 2     # fmi2StatusKind fmi2LastSuccessfulTime
 _DTYPES = (("Real", np.float64, ctypes.c_double, "fmi2GetReal"),
            ("Integer", np.int32, ctypes.c_int, "fmi2GetInteger"),
            ("Boolean", np.int32, ctypes.c_int, "fmi2GetBoolean"))
+
+
+_NATIVE = None     # the compiled loop: a ctypes function, False when unavailable
+
+
+def native_loop():
+    """The C loop (``cs_loop.c``) as a ctypes function, compiled on first use into
+    the cache folder (named by the source's hash; written under a temporary name and
+    renamed, so concurrent workers do not see half a file); None without a compiler."""
+    global _NATIVE
+    if _NATIVE is None:
+        _NATIVE = _build_native() or False
+    return _NATIVE or None
+
+
+def _build_native():
+    src = Path(__file__).with_name("cs_loop.c")
+    try:
+        code = src.read_bytes()
+    except OSError:
+        return None
+    cache = Path(os.environ.get("PYHARNESS_CACHE")
+                 or Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+                 / "pyharness")
+    so = cache / f"cs_loop-{hashlib.sha256(code).hexdigest()[:16]}.so"
+    if not so.is_file():
+        try:
+            cache.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(suffix=".so", dir=cache)
+            os.close(fd)
+            cc = os.environ.get("CC", "gcc")
+            proc = subprocess.run([cc, "-shared", "-fPIC", "-O2", str(src), "-o", tmp],
+                                  capture_output=True)
+            if proc.returncode != 0:
+                os.unlink(tmp)
+                return None
+            os.replace(tmp, so)
+        except OSError:   # no compiler, no writable cache folder
+            return None
+    try:
+        fn = ctypes.CDLL(str(so)).cs_loop_run
+    except OSError:
+        return None
+    p = ctypes.c_void_p
+    fn.argtypes = [p, p, p, ctypes.c_long, ctypes.c_int, p, p, p, p, p, p, p, p]
+    fn.restype = ctypes.c_int
+    return fn
 
 
 def supports(model_description, fmi_type, inputs) -> bool:
@@ -102,7 +158,7 @@ def _initialize(fmu, md, start_time, stop_time, relative_tolerance, start_values
 
 def simulate_cs(fmu, model_description, *, start_time, stop_time, output_interval,
                 relative_tolerance=None, start_values=None, output=(), terminate=True,
-                progress=None):
+                progress=None, native=None):
     """Initialize an instantiated (or reset) fmpy ``FMU2Slave`` and run it.
 
     Parameters
@@ -119,8 +175,10 @@ def simulate_cs(fmu, model_description, *, start_time, stop_time, output_interva
     terminate : bool
         Call ``fmi2Terminate`` at the end.
     progress : list, optional
-        ``progress[0]`` is set to the last time reached after every step
-        (read it when the run fails).
+        ``progress[0]`` is set to the last time reached (read it when the run
+        fails).
+    native : bool, optional
+        False: the loop in Python; default: in C when it could be compiled.
 
     Returns
     -------
@@ -174,7 +232,26 @@ def simulate_cs(fmu, model_description, *, start_time, stop_time, output_interva
     if progress is not None:
         progress[0] = start_time
     # the hot loop: one doStep and one getter call per type and output point
-    if len(readers) == 1:
+    run = native_loop() if native is not False else None
+    st = _OK
+    if run is not None and n > 1:
+        pts = np.asarray(times, dtype=np.float64)
+        nt = len(readers)
+        addr = ctypes.cast(dll.fmi2DoStep, ctypes.c_void_p).value
+        getters = (ctypes.c_void_p * nt)(
+            *[ctypes.cast(getattr(dll, r[5]), ctypes.c_void_p).value for r in readers])
+        vrs = (ctypes.c_void_p * nt)(*[r[1] for r in readers])
+        nvr = (ctypes.c_size_t * nt)(*[r[2] for r in readers])
+        bases = (ctypes.c_void_p * nt)(*[r[3] for r in readers])
+        strides = (ctypes.c_size_t * nt)(*[r[4] for r in readers])
+        c_last, c_status, c_which = ctypes.c_long(0), ctypes.c_int(0), ctypes.c_int(0)
+        rc = run(comp, addr, pts.ctypes.data, n, nt, getters, vrs, nvr, bases, strides,
+                 ctypes.byref(c_last), ctypes.byref(c_status), ctypes.byref(c_which))
+        last = c_last.value
+        if rc == 2:
+            raise FMICallException(readers[c_which.value][5], c_status.value)
+        st = c_status.value
+    elif len(readers) == 1:
         get, vra, nv, base, stride, fname, _vr = readers[0]
         for k in range(1, n):
             t0 = times[k - 1]

@@ -10,16 +10,24 @@ import pytest
 from fmpy.fmi1 import FMICallException
 from fmpy.simulation import instantiate_fmu
 
-from pyharness.cs_loop import communication_points, simulate_cs
+from pyharness.cs_loop import communication_points, native_loop, simulate_cs
 
 
-def _both(fmu_path, output, **kw):
+@pytest.fixture(params=[None, False], ids=["C loop", "Python loop"], autouse=True)
+def loop(request):
+    """Every test runs with the C loop (cs_loop.c) and with its Python fallback."""
+    if request.param is None:
+        assert native_loop() is not None, "cs_loop.c did not compile"
+    return request.param
+
+
+def _both(fmu_path, output, native=None, **kw):
     md = fmpy.read_model_description(str(fmu_path))
     ref = fmpy.simulate_fmu(str(fmu_path), fmi_type="CoSimulation", output=output, **kw)
     unzip = fmpy.extract(str(fmu_path))
     fmu = instantiate_fmu(unzip, md, fmi_type="CoSimulation")
     try:
-        own = simulate_cs(fmu, md, output=output, **kw)
+        own = simulate_cs(fmu, md, output=output, native=native, **kw)
     finally:
         fmu.freeInstance()
     return ref, own
@@ -33,25 +41,25 @@ def _assert_identical(ref, own):
 
 
 @pytest.mark.parametrize("interval", [1e-2, 0.03, 0.07])
-def test_same_values_as_fmpy_with_events_and_integers(fmus, interval):
+def test_same_values_as_fmpy_with_events_and_integers(fmus, interval, loop):
     # a bouncing ball: state events, an Integer output, a grid that does not
     # divide the stop time (the last step is shortened onto it)
-    ref, own = _both(fmus["BouncingBall"], ["h", "v", "n_bounce", "t_bounce"],
+    ref, own = _both(fmus["BouncingBall"], ["h", "v", "n_bounce", "t_bounce"], loop,
                      start_time=0.0, stop_time=1.5, output_interval=interval,
                      relative_tolerance=1e-6)
     _assert_identical(ref, own)
     assert own["n_bounce"][-1] > 0
 
 
-def test_same_values_as_fmpy_when_the_model_terminates(fmus):
-    ref, own = _both(fmus["SampleCounter"], ["x", "count"], start_time=0.0, stop_time=1.05,
+def test_same_values_as_fmpy_when_the_model_terminates(fmus, loop):
+    ref, own = _both(fmus["SampleCounter"], ["x", "count"], loop, start_time=0.0, stop_time=1.05,
                      output_interval=0.03, start_values={"stop_count": 5})
     _assert_identical(ref, own)
     assert abs(own["time"][-1] - 0.5) < 1e-9
 
 
-def test_start_values_reach_the_model(fmus):
-    ref, own = _both(fmus["DCMotor"], ["speed", "i", "w"], start_time=0.0, stop_time=0.2,
+def test_start_values_reach_the_model(fmus, loop):
+    ref, own = _both(fmus["DCMotor"], ["speed", "i", "w"], loop, start_time=0.0, stop_time=0.2,
                      output_interval=1e-3, start_values={"V": 2.0, "R": 3.0})
     _assert_identical(ref, own)
     # and they changed the run: with the default start values it differs
@@ -60,7 +68,7 @@ def test_start_values_reach_the_model(fmus):
     assert not np.array_equal(default["speed"], own["speed"])
 
 
-def test_failing_step_raises_fmpys_exception(fmus):
+def test_failing_step_raises_fmpys_exception(fmus, loop):
     md = fmpy.read_model_description(str(fmus["DivZero"]))
     fmu = instantiate_fmu(fmpy.extract(str(fmus["DivZero"])), md, fmi_type="CoSimulation")
     progress = [None]
@@ -68,7 +76,8 @@ def test_failing_step_raises_fmpys_exception(fmus):
         with pytest.raises(FMICallException, match="fmi2DoStep"):
             simulate_cs(fmu, md, start_time=0.0, stop_time=2.0, output_interval=0.01,
                         output=[v.name for v in md.modelVariables
-                                if v.causality == "output"], progress=progress)
+                                if v.causality == "output"], progress=progress,
+                        native=loop)
     finally:
         fmu.freeInstance()
     assert 0.0 < progress[0] < 2.0
