@@ -196,7 +196,7 @@ def _counters(c, alone):
               f"{st.get('jacobians', 0)}, time events {st.get('time_events', 0)} (continuous "
               f"part unchanged {st.get('quiet', 0)})"
               + ("" if legacy else f"; {alone / max(st.get('rhs', 1), 1) * 1e6:.2f} us per "
-                 "rhs (solver-alone wall / rhs)"))
+                 "rhs (solver-alone CPU time / rhs)"))
 
 
 def bench_arm(name, repeat, with_me):
