@@ -48,6 +48,7 @@ from fmpy.simulation import instantiate_fmu  # noqa: E402
 from pyharness import runner  # noqa: E402
 from pyharness import scenarios as sc  # noqa: E402
 from pyharness.cs_loop import simulate_cs  # noqa: E402
+from pyharness.fmu import LogCollector  # noqa: E402
 
 LEGACY = "PYHARNESS_RT_SOLVER"
 
@@ -76,8 +77,11 @@ class Case:
         if interval is not None:
             kw["output_interval"] = interval
         with _solver(legacy):
+            # always a logger of its own (fmpy's default one forwards through its
+            # logging proxy to the logger registered last, maybe a freed one)
             fmu = instantiate_fmu(self.unzip, self.md, fmi_type="CoSimulation",
-                                  debug_logging=log is not None, logger=log)
+                                  debug_logging=log is not None,
+                                  logger=log if log is not None else LogCollector())
         try:
             return simulate_cs(fmu, self.md, output=self.output, **kw)
         finally:
@@ -87,11 +91,13 @@ class Case:
         with _solver(legacy):
             # fmpy reads the variable at fmi2Instantiate, inside simulate_fmu
             return fmpy.simulate_fmu(self.unzip, model_description=self.md, validate=False,
-                                     fmi_type="CoSimulation", output=self.output, **self.kw)
+                                     fmi_type="CoSimulation", output=self.output,
+                                     logger=LogCollector(), **self.kw)
 
     def fmpy_me(self):
         return fmpy.simulate_fmu(self.unzip, model_description=self.md, validate=False,
-                                 fmi_type="ModelExchange", output=self.output, **self.kw)
+                                 fmi_type="ModelExchange", output=self.output,
+                                 logger=LogCollector(), **self.kw)
 
     def statistics(self, legacy=False):
         msgs = []

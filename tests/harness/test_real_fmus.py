@@ -63,7 +63,7 @@ def test_runner_records_what_fmpy_records(tmp_path):
                             output_interval=s.output_interval,
                             start_values={k: runner.coerce_value(info.variables[k], v)
                                           for k, v in values.items()},
-                            output=list(s.signals))
+                            output=list(s.signals), logger=runner.LogCollector())
     assert np.array_equal(r.time, ref["time"])
     for name in s.signals:
         assert np.array_equal(r.signals[name], ref[name]), name

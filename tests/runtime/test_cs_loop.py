@@ -11,6 +11,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.simulation import instantiate_fmu
 
 from pyharness.cs_loop import communication_points, native_loop, simulate_cs
+from runtime_fmu_helper import LogCollector
 
 
 @pytest.fixture(params=[None, False], ids=["C loop", "Python loop"], autouse=True)
@@ -25,7 +26,9 @@ def _both(fmu_path, output, native=None, **kw):
     md = fmpy.read_model_description(str(fmu_path))
     ref = fmpy.simulate_fmu(str(fmu_path), fmi_type="CoSimulation", output=output, **kw)
     unzip = fmpy.extract(str(fmu_path))
-    fmu = instantiate_fmu(unzip, md, fmi_type="CoSimulation")
+    # a logger of its own: fmpy's default one goes through its logging proxy, which
+    # forwards to the logger registered last, maybe one of a freed instance
+    fmu = instantiate_fmu(unzip, md, fmi_type="CoSimulation", logger=LogCollector())
     try:
         own = simulate_cs(fmu, md, output=output, native=native, **kw)
     finally:
@@ -70,7 +73,9 @@ def test_start_values_reach_the_model(fmus, loop):
 
 def test_failing_step_raises_fmpys_exception(fmus, loop):
     md = fmpy.read_model_description(str(fmus["DivZero"]))
-    fmu = instantiate_fmu(fmpy.extract(str(fmus["DivZero"])), md, fmi_type="CoSimulation")
+    log = LogCollector()
+    fmu = instantiate_fmu(fmpy.extract(str(fmus["DivZero"])), md, fmi_type="CoSimulation",
+                          logger=log)
     progress = [None]
     try:
         with pytest.raises(FMICallException, match="fmi2DoStep"):
@@ -81,6 +86,7 @@ def test_failing_step_raises_fmpys_exception(fmus, loop):
     finally:
         fmu.freeInstance()
     assert 0.0 < progress[0] < 2.0
+    assert "division by zero" in log.text()
 
 
 @pytest.mark.parametrize("start, stop, dt", [(0.0, 10.0, 1e-3), (0.0, 1.0, 0.3),
