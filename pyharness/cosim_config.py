@@ -15,7 +15,7 @@ from typing import Mapping
 from . import scenarios as _sc
 from .errors import CosimConfigError, MissingFileError, close_matches
 from .fmu import variable_unit
-from .tomlfile import read_toml
+from .tomlfile import INTEGER, NUMBER, check_keys, merge_problems, read_toml
 
 __all__ = ["FMUSpec", "CosimConfig", "METHODS", "DEFAULT_COSIM_DIR", "load_config",
            "config_from_data"]
@@ -104,10 +104,13 @@ class CosimConfig:
     iteration_tolerance: float = 1e-10
 
 
-_TOP_KEYS = {"name", "description", "start_time", "stop_time", "step", "method", "order",
-             "init_iterations", "relative_tolerance", "output_interval", "fmus",
-             "connections", "signals", "max_iterations", "iteration_tolerance"}
-_FMU_KEYS = {"fmu", "parameters", "parameter_sets"}
+_TOP_KEYS = {"name": str, "description": str, "start_time": NUMBER, "stop_time": NUMBER,
+             "step": NUMBER, "method": str, "order": list, "init_iterations": INTEGER,
+             "relative_tolerance": NUMBER, "output_interval": NUMBER, "fmus": dict,
+             "connections": list, "signals": (list, dict), "max_iterations": INTEGER,
+             "iteration_tolerance": NUMBER}
+"""Schema of a co-simulation file's top level (:func:`pyharness.tomlfile.check_keys`)."""
+_FMU_KEYS = {"fmu": str, "parameters": dict, "parameter_sets": list}
 
 
 def _num(v):
@@ -117,12 +120,6 @@ def _num(v):
 def _close_text(name, candidates):
     m = close_matches(name, candidates)
     return f" (close matches: {m})" if m else " (no close match)"
-
-
-def _check_keys(data, allowed, where, problems):
-    for k in data:
-        if k not in allowed:
-            problems.append(f"{where}unknown key '{k}'{_close_text(k, sorted(allowed))}")
 
 
 def config_from_data(data, *, name="cosim", base_dir=None, fmu_dir=None, path=None):
@@ -152,7 +149,7 @@ def config_from_data(data, *, name="cosim", base_dir=None, fmu_dir=None, path=No
     problems = []
     if not isinstance(data, Mapping):
         raise CosimConfigError("the configuration must be a table", source=str(path or name))
-    _check_keys(data, _TOP_KEYS, "", problems)
+    schema = check_keys(data, _TOP_KEYS)
     base = Path(base_dir) if base_dir else Path.cwd()
     fdir = Path(fmu_dir or _sc.DEFAULT_FMU_DIR)
 
@@ -187,7 +184,7 @@ def config_from_data(data, *, name="cosim", base_dir=None, fmu_dir=None, path=No
         if not isinstance(spec, Mapping):
             problems.append(f"{where}expected a table")
             continue
-        _check_keys(spec, _FMU_KEYS, where, problems)
+        schema += check_keys(spec, _FMU_KEYS, f"fmus.{fname}")
         ref = spec.get("fmu")
         if not isinstance(ref, str) or not ref:
             problems.append(f"{where}missing key 'fmu' (file stem in fmus/ or a .fmu path)")
@@ -232,6 +229,7 @@ def config_from_data(data, *, name="cosim", base_dir=None, fmu_dir=None, path=No
         problems.append(f"'order' = {order!r} must name every FMU ({', '.join(fmus)}) once")
         order = list(fmus)
 
+    problems = merge_problems(schema, problems)
     if problems:
         raise CosimConfigError(problems, source=str(path or name))
     cfg = CosimConfig(name=data.get("name", name), fmus=fmus, connections=connections,

@@ -48,6 +48,7 @@ from types import MappingProxyType
 from typing import Iterable, Mapping
 
 from .errors import MissingFileError, ScenarioError, SchemaError, close_matches
+from .tomlfile import NUMBER, check_keys, merge_problems, type_name as _type_name
 
 __all__ = [
     "ScenarioError",
@@ -132,11 +133,6 @@ def _is_number(v) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 
 
-def _type_name(v) -> str:
-    return {bool: "boolean", int: "integer", float: "float", str: "string",
-            list: "array", dict: "table"}.get(type(v), type(v).__name__)
-
-
 def _check_number(data, key, problems, *, required=False, positive=False,
                   nonnegative=False):
     if key not in data:
@@ -165,9 +161,14 @@ def _check_values_table(values, key, problems):
                             f"got {_type_name(v)} {v!r}")
 
 
-_SCENARIO_KEYS = {"name", "description", "fmu", "stop_time", "start_time", "interface",
-                  "relative_tolerance", "output_interval", "signals", "parameter_sets",
-                  "parameters", "inputs", "metrics"}
+_SCENARIO_KEYS = {"name": str, "description": str, "fmu": str, "stop_time": NUMBER,
+                  "start_time": NUMBER, "interface": str, "relative_tolerance": NUMBER,
+                  "output_interval": NUMBER, "signals": list, "parameter_sets": list,
+                  "parameters": dict, "inputs": dict, "metrics": dict}
+"""Schema of a scenario file's top level (:func:`pyharness.tomlfile.check_keys`)."""
+_METRICS_KEYS = {"trajectory": str, "band": NUMBER}
+_SET_KEYS = {"description": str, "values": dict, "from_reference": list}
+_REF_KEYS = {"source": str, "prefix": str, "only": list}
 
 
 def validate_scenario_data(data, *, known_fmus=None, known_sets=None, stem=None):
@@ -189,12 +190,16 @@ def validate_scenario_data(data, *, known_fmus=None, known_sets=None, stem=None)
     list of str
         Problems, each naming the key; empty when the data is valid.
     """
-    problems = []
     if not isinstance(data, dict):
         return ["top level: expected a table"]
-    for key in sorted(set(data) - _SCENARIO_KEYS):
-        close = _close(key, _SCENARIO_KEYS)
-        problems.append(f"key '{key}': unknown key" + (f" (did you mean {close}?)" if close else ""))
+    schema = check_keys(data, _SCENARIO_KEYS)
+    if isinstance(data.get("metrics"), dict):
+        schema += check_keys(data["metrics"], _METRICS_KEYS, "metrics")
+    return merge_problems(schema, _scenario_problems(data, known_fmus, known_sets, stem))
+
+
+def _scenario_problems(data, known_fmus, known_sets, stem):
+    problems = []
 
     if "name" in data:
         if not isinstance(data["name"], str):
@@ -291,8 +296,6 @@ def validate_scenario_data(data, *, known_fmus=None, known_sets=None, stem=None)
         if not isinstance(m, dict):
             problems.append(f"key 'metrics': expected a table, got {_type_name(m)}")
         else:
-            for key in sorted(set(m) - {"trajectory", "band"}):
-                problems.append(f"key 'metrics.{key}': unknown key")
             if "trajectory" in m and m["trajectory"] != "pick_and_place":
                 problems.append(f"key 'metrics.trajectory': expected 'pick_and_place', "
                                 f"got {m['trajectory']!r}")
@@ -323,10 +326,10 @@ def validate_parameter_set_data(data):
         if not isinstance(spec, dict):
             problems.append(f"set '{name}': expected a table, got {_type_name(spec)}")
             continue
-        for key in sorted(set(spec) - {"description", "values", "from_reference"}):
-            problems.append(f"key '{name}.{key}': unknown key")
-        if "description" in spec and not isinstance(spec["description"], str):
-            problems.append(f"key '{name}.description': expected a string")
+        schema = check_keys(spec, _SET_KEYS, name)
+        problems += schema
+        if schema:
+            continue
         if "values" in spec:
             _check_values_table(spec["values"], f"{name}.values", problems)
         refs = spec.get("from_reference", [])
@@ -338,8 +341,7 @@ def validate_parameter_set_data(data):
             if not isinstance(ref, dict):
                 problems.append(f"key '{k}': expected a table")
                 continue
-            for key in sorted(set(ref) - {"source", "prefix", "only"}):
-                problems.append(f"key '{k}.{key}': unknown key")
+            problems += check_keys(ref, _REF_KEYS, k)
             src = ref.get("source")
             if src not in _REFERENCE_SOURCES:
                 problems.append(f"key '{k}.source': expected one of "

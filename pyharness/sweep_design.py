@@ -17,7 +17,7 @@ import numpy as np
 
 from . import scenarios as _sc
 from .errors import MissingFileError, SweepError
-from .tomlfile import read_toml
+from .tomlfile import INTEGER, NUMBER, check_keys, merge_problems, read_toml
 
 __all__ = ["BACKENDS", "BASE_COLUMNS", "TRACKING_KEYS", "SIGNAL_STATS", "DEFAULT_SWEEP_DIR",
            "DEFAULT_TIMEOUT", "ParameterRange", "parse_range", "parse_space", "unit_design",
@@ -262,8 +262,10 @@ class SweepSpec:
     timeout: float = 300.0
 
 
-_SWEEP_KEYS = {"description", "scenario", "method", "samples", "seed", "parameter_sets",
-               "fixed", "metrics", "out", "parameters", "timeout"}
+_SWEEP_KEYS = {"description": str, "scenario": (str, list), "method": str, "samples": INTEGER,
+               "seed": INTEGER, "parameter_sets": list, "fixed": dict, "metrics": list,
+               "out": str, "parameters": dict, "timeout": NUMBER}
+"""Schema of a sweep file's top level (:func:`pyharness.tomlfile.check_keys`)."""
 
 
 def load_sweep(path):
@@ -290,9 +292,8 @@ def load_sweep(path):
     if not p.is_file():
         raise MissingFileError(f"{p}: no such sweep file")
     data = read_toml(p, SweepError)
+    schema = check_keys(data, _SWEEP_KEYS)
     problems = []
-    for k in sorted(set(data) - _SWEEP_KEYS):
-        problems.append(f"unknown key '{k}'")
     scen = data.get("scenario")
     if isinstance(scen, str):
         scen = [scen]
@@ -334,6 +335,7 @@ def load_sweep(path):
                 ranges.append(parse_range(k, v))
             except SweepError as exc:
                 problems.append(str(exc))
+    problems = merge_problems(schema, problems)
     if problems:
         raise SweepError(f"{p}: " + "; ".join(problems))
     return SweepSpec(name=p.stem, scenarios=tuple(scen), ranges=tuple(ranges),

@@ -33,6 +33,7 @@ import numpy as np
 from . import scenarios as _sc
 from .errors import ToleranceConfigError
 from .results import write_csv
+from .tomlfile import NUMBER, check_keys, read_toml
 
 __all__ = ["REFERENCE_DIR", "TOLERANCE_FILE", "ROUTES", "Tolerance", "ScenarioConfig",
            "RegressionConfig", "load_config", "tube_bounds", "SignalComparison",
@@ -130,6 +131,10 @@ class RegressionConfig:
                 f"(configured: {', '.join(sorted(self.scenarios)) or 'none'})") from None
 
 
+_TOL_KEYS = {"atol": NUMBER, "rtol": NUMBER, "dt": NUMBER}
+"""Schema of a tolerance table (:func:`pyharness.tomlfile.check_keys`)."""
+
+
 def _tol_value(table, key, default, where):
     v = table.get(key, default)
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
@@ -155,27 +160,29 @@ def load_config(path=None) -> RegressionConfig:
         On unknown keys, bad numbers, an exception without a ``comment``, or
         an exception naming a signal the scenario does not compare.
     """
-    from .tomlfile import read_toml
     p = Path(path) if path is not None else REFERENCE_DIR / TOLERANCE_FILE
     if not p.is_file():
         raise ToleranceConfigError(f"tolerance file {p} not found")
     data = read_toml(p, ToleranceConfigError)
-    unknown = set(data) - {"defaults", "scenarios"}
-    if unknown:
-        raise ToleranceConfigError(f"{p}: unknown top-level keys {sorted(unknown)}")
+
+    def schema(table, keys, where):
+        problems = check_keys(table, keys, where)
+        if problems:
+            raise ToleranceConfigError(f"{p}: " + "; ".join(problems))
+
+    schema(data, {"defaults": dict, "scenarios": dict}, "")
     d = data.get("defaults", {})
-    bad = set(d) - {"atol", "rtol", "dt"}
-    if bad:
-        raise ToleranceConfigError(f"{p} [defaults]: unknown keys {sorted(bad)}")
+    schema(d, _TOL_KEYS, "defaults")
     defaults = Tolerance(_tol_value(d, "atol", 1e-6, "[defaults]"),
                          _tol_value(d, "rtol", 1e-3, "[defaults]"),
                          _tol_value(d, "dt", 0.0, "[defaults]"))
     scen = {}
     for name, s in data.get("scenarios", {}).items():
         where = f"{p.name} [scenarios.{name}]"
-        bad = set(s) - {"signals", "route", "reference_interval", "exceptions"}
-        if bad:
-            raise ToleranceConfigError(f"{where}: unknown keys {sorted(bad)}")
+        if not isinstance(s, dict):
+            raise ToleranceConfigError(f"{where}: expected a table")
+        schema(s, {"signals": list, "route": str, "reference_interval": NUMBER,
+                   "exceptions": list}, f"scenarios.{name}")
         sig = s.get("signals")
         if (not isinstance(sig, list) or not sig
                 or not all(isinstance(x, str) and x for x in sig)):
@@ -194,9 +201,10 @@ def load_config(path=None) -> RegressionConfig:
         comments = {}
         for k, ex in enumerate(s.get("exceptions", [])):
             ew = f"{where} exception {k + 1}"
-            bad = set(ex) - {"signals", "atol", "rtol", "dt", "comment"}
-            if bad:
-                raise ToleranceConfigError(f"{ew}: unknown keys {sorted(bad)}")
+            if not isinstance(ex, dict):
+                raise ToleranceConfigError(f"{ew}: expected a table")
+            schema(ex, {**_TOL_KEYS, "signals": (list, str), "comment": str},
+                   f"scenarios.{name}.exceptions[{k}]")
             comment = ex.get("comment")
             if not isinstance(comment, str) or not comment.strip():
                 raise ToleranceConfigError(f"{ew}: every exception needs a non-empty "

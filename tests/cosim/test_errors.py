@@ -112,7 +112,7 @@ def test_schema_errors():
                           "fmus": {"a": {"fmu": "X", "paramters": {}}}})
     msg = str(ei.value)
     assert "stop_time" in msg and "'methd'" in msg and "'method'" in msg
-    assert "'paramters'" in msg
+    assert "'fmus.a.paramters'" in msg
     with pytest.raises(CosimConfigError, match="multiple of the step"):
         config_from_data({"stop_time": 1, "step": 1e-3, "output_interval": 1.5e-3,
                           "fmus": {"a": {"fmu": "X"}}})

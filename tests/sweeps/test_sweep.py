@@ -338,7 +338,8 @@ def test_sweep_file_and_cli(tmp_path, sweep_scenario_dir):
 @pytest.mark.parametrize("extra, match", [
     ('method = "sobol"', "method"),
     ("samples = 0", "samples"),
-    ("bogus = 1", "unknown key 'bogus'"),
+    ("bogus = 1", "key 'bogus': unknown key"),
+    ("sampels = 3", r"key 'sampels': unknown key \(did you mean 'samples'"),
     ("timeout = -1", "timeout"),
 ])
 def test_bad_sweep_files(tmp_path, sweep_scenario_dir, extra, match):
