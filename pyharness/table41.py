@@ -1,10 +1,13 @@
 """``python -m pyharness table41``: Table 4.1 of the thesis with our rows beside it.
 
-For every controller (computed torque + feed-forward under the structured and
-under the unstructured uncertainty, OTC, FEL, OTC online, FEL online, and the
-Levenberg-Marquardt forms of the four networks) the FMU
-is simulated directly with fmpy and the steady-state errors of Table 4.1 are
-computed with :func:`pyharness.metrics.tracking_metrics`: per motor, the mean
+Every row is a scenario (``scenarios/NAME.toml``, or ``studies/NAME`` for the
+files of ``scenarios/studies/``) run through :func:`pyharness.runner.run_scenario`
+with its parameter sets, so the Table 3.1 values are typed once, in
+``pyharness.reference.params``. The table is the list :data:`CONTROLLERS`:
+adding a controller is one line naming its scenario.
+
+The steady-state errors of Table 4.1 come from
+:func:`pyharness.metrics.tracking_metrics`: per motor, the mean
 ``|qm_ref - qm|`` over the second half of every complete hold ("horizontal
 part") and of every complete move cruise ("vertical part"), averaged over the
 phases. The same runs are repeated on a second trajectory (amplitude and speed
@@ -18,7 +21,6 @@ decaying to" figures refer to).
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 
@@ -26,113 +28,109 @@ import numpy as np
 __all__ = ["THESIS_ROWS", "CONTROLLERS", "run_controller", "table_rows", "format_table", "main"]
 
 THESIS_ROWS = {
-    "ctc_ffc_structured": (0.5, 0.5, 0.04, 0.12),
-    "fel": (0.04, 0.03, 0.005, 0.001),
-    "otc": (0.006, 0.006, 0.006, 0.006),
+    "arm_ctc_ffc_structured": (0.5, 0.5, 0.04, 0.12),
+    "arm_fel": (0.04, 0.03, 0.005, 0.001),
+    "arm_otc": (0.006, 0.006, 0.006, 0.006),
 }
-"""Thesis values (shoulder hold, shoulder move, elbow hold, elbow move) [rad]: Table 4.1's two
-rows and the OTC text of section 4.4.1 ("approximately 0.006 rad for both motors")."""
+"""Thesis values (shoulder hold, shoulder move, elbow hold, elbow move) [rad] by scenario:
+Table 4.1's two rows and the OTC text of section 4.4.1 ("approximately 0.006 rad for both
+motors")."""
 
-_ACCURATE = {"plant_R": 4, "plant_L": 2.4e-3, "plant_K": 0.053, "plant_Jm": 4.2e-6,
-             "plant_Bm": 1e-3, "plant_a1": 0.35, "plant_a2": 0.30, "plant_m1": 2.3,
-             "plant_m2": 1.2}
+CONTROLLERS = (
+    # (scenario, label): one line per controller
+    ("arm_ctc_ffc_structured", "CTC + FFC, structured (Table 3.1)"),
+    ("arm_ctc_ffc_unstructured", "CTC + FFC, unstructured (2.5 / 2 N.m at 5 s)"),
+    ("arm_otc", "OTC thesis mode, structured + 2 N.m"),
+    ("arm_fel", "FEL thesis mode, structured + 2 N.m"),
+    ("arm_otc_online", "OTC online, structured + 2 N.m"),
+    ("arm_fel_online", "FEL online, structured + 2 N.m"),
+    ("studies/arm_otc_lm", "OTC thesis mode, Levenberg-Marquardt"),
+    ("studies/arm_fel_lm", "FEL thesis mode, Levenberg-Marquardt"),
+    ("studies/arm_otc_lm_online", "OTC online, Levenberg-Marquardt (mu >= 250)"),
+    ("studies/arm_fel_lm_online", "FEL online, Levenberg-Marquardt (mu >= 10)"),
+)
+"""The rows of the table: a scenario name (a bare name also works: the label is then the
+name) and its label."""
 
-CONTROLLERS = [
-    # (key, label, FMU stem, start values)
-    ("ctc_ffc_structured", "CTC + FFC, structured (Table 3.1)", "ArmTracking_Scenarios_ArmCTCFFC",
-     dict(_ACCURATE)),
-    ("ctc_ffc_unstructured", "CTC + FFC, unstructured (2.5 / 2 N.m at 5 s)",
-     "ArmTracking_Scenarios_ArmCTCFFC", {"dist_tau1": 2.5, "dist_tau2": 2.0, "dist_startTime": 5}),
-    ("otc", "OTC thesis mode, structured + 2 N.m", "ArmTracking_Scenarios_ArmOTC", {}),
-    ("fel", "FEL thesis mode, structured + 2 N.m", "ArmTracking_Scenarios_ArmFEL", {}),
-    ("otc_online", "OTC online, structured + 2 N.m", "ArmTracking_Scenarios_ArmOTCOnline", {}),
-    ("fel_online", "FEL online, structured + 2 N.m", "ArmTracking_Scenarios_ArmFELOnline", {}),
-    ("otc_lm", "OTC thesis mode, Levenberg-Marquardt", "ArmTracking_Scenarios_ArmOTCLM", {}),
-    ("fel_lm", "FEL thesis mode, Levenberg-Marquardt", "ArmTracking_Scenarios_ArmFELLM", {}),
-    ("otc_lm_online", "OTC online, Levenberg-Marquardt (mu >= 250)",
-     "ArmTracking_Scenarios_ArmOTCLM", {"nn_online": True}),
-    ("fel_lm_online", "FEL online, Levenberg-Marquardt (mu >= 10)",
-     "ArmTracking_Scenarios_ArmFELLM", {"nn_online": True}),
-]
-"""The controllers of the table; every run uses the FMU's own defaults plus these values."""
+_NEEDED = ("qm1", "qm2", "qm1_ref", "qm2_ref", "u_pd1", "u_pd2")
 
 
-def _parameters(md, start):
-    vals = {}
-    for v in md.modelVariables:
-        if v.causality == "parameter" and "." not in v.name and v.start is not None:
-            try:
-                vals[v.name] = float(v.start)
-            except ValueError:
-                pass
-    vals.update(start)
-    return vals
+def _entry(entry):
+    return (entry, entry) if isinstance(entry, str) else tuple(entry)
 
 
-def run_controller(fmu, start=None, stop_time=10.0, output_interval=1e-3):
-    """Simulate one arm FMU and compute its Table 4.1 metrics.
+def run_controller(scenario, overrides=None, *, fmu_dir=None, scenario_dir=None,
+                   stop_time=None):
+    """Run one controller's scenario and compute its Table 4.1 metrics.
 
     Parameters
     ----------
-    fmu : path-like
-    start : mapping, optional
-        Start values (parameters) applied to the FMU.
-    stop_time, output_interval : float
+    scenario : str or Scenario
+        A scenario name (``"arm_fel"``, ``"studies/arm_fel_lm"``) or a loaded scenario.
+    overrides : mapping, optional
+        Parameter values applied after the scenario's (``--set``).
+    fmu_dir, scenario_dir : path-like, optional
+        Default ``fmus/`` and ``scenarios/``.
+    stop_time : float, optional
+        Instead of the scenario's.
 
     Returns
     -------
     dict
         ``metrics`` (:class:`pyharness.metrics.TrackingMetrics`), ``pd_final``
-        (RMS of ``u_pd1``, ``u_pd2`` over the last second), ``result`` (fmpy record array).
+        (RMS of ``u_pd1``, ``u_pd2`` over the last second), ``result`` (the runner's Result).
+
+    Raises
+    ------
+    CheckError
+        The scenario does not record the signals the table needs.
     """
-    import fmpy
-    from fmpy import read_model_description
-
+    from .errors import CheckError
     from .metrics import tracking_metrics
-    start = dict(start or {})
-    md = read_model_description(str(fmu))
-    names = {v.name for v in md.modelVariables}
-    outs = [n for n in ("qm1", "qm2", "qm1_ref", "qm2_ref", "u_pd1", "u_pd2", "u_ff1", "u_ff2",
-                        "nn_y1", "nn_y2", "nn_E") if n in names]
-    r = fmpy.simulate_fmu(str(fmu), start_values=start, stop_time=stop_time,
-                          output_interval=output_interval, output=outs)
-    sig = {n: np.asarray(r[n]) for n in r.dtype.names}
-    m = tracking_metrics(sig["time"], sig, _parameters(md, start))
-    last = sig["time"] >= stop_time - 1.0
-    pd_final = tuple(float(np.sqrt(np.mean(sig[k][last] ** 2))) for k in ("u_pd1", "u_pd2"))
-    return {"metrics": m, "pd_final": pd_final, "result": r}
+    from .thesis_table import simulate
+
+    res = simulate(scenario, overrides=overrides, fmu_dir=fmu_dir, scenario_dir=scenario_dir,
+                   stop_time=stop_time, interface=None)
+    missing = [n for n in _NEEDED if n not in res.signals]
+    if missing:
+        raise CheckError([f"Table 4.1 needs the signals {', '.join(missing)}"],
+                         source=res.metadata.get("scenario_file") or res.name)
+    m = tracking_metrics(res.time, res.signals, res.metadata["parameters"])
+    last = res.time >= res.time[-1] - 1.0
+    pd_final = tuple(float(np.sqrt(np.mean(res[k][last] ** 2))) for k in ("u_pd1", "u_pd2"))
+    return {"metrics": m, "pd_final": pd_final, "result": res}
 
 
-def table_rows(fmu_dir="fmus", trajectory=None, controllers=CONTROLLERS):
+def table_rows(fmu_dir=None, trajectory=None, controllers=CONTROLLERS, scenario_dir=None):
     """Run every controller and collect one row each.
 
     Parameters
     ----------
-    fmu_dir : path-like
+    fmu_dir : path-like, optional
     trajectory : mapping, optional
-        Extra ``ref_*`` start values (the generalisation trajectory).
+        Extra ``ref_*`` parameter values (the generalisation trajectory).
     controllers : sequence
-        As :data:`CONTROLLERS`.
+        As :data:`CONTROLLERS`: scenario names or ``(scenario, label)`` pairs.
+    scenario_dir : path-like, optional
 
     Returns
     -------
     list of dict
-        ``key``, ``label``, ``ours`` (4 steady-state errors), ``rms``, ``peak``, ``pd_final``,
-        ``thesis`` (4 values or None), or ``error`` when the FMU is missing or fails.
+        ``key`` (the scenario), ``label``, ``ours`` (4 steady-state errors), ``rms``,
+        ``peak``, ``pd_final``, ``thesis`` (4 values or None), or ``error`` when the FMU
+        is missing or the run fails.
     """
+    from .errors import HarnessError
+
     rows = []
-    for key, label, stem, start in controllers:
-        path = Path(fmu_dir) / f"{stem}.fmu"
+    for entry in controllers:
+        key, label = _entry(entry)
         row = {"key": key, "label": label, "thesis": THESIS_ROWS.get(key) if not trajectory
                else None}
-        if not path.is_file():
-            row["error"] = f"{path} not built (make fmus)"
-            rows.append(row)
-            continue
         try:
-            out = run_controller(path, {**start, **(trajectory or {})})
-        except Exception as exc:  # a diverging run is a result of the table, not a crash
-            row["error"] = " ".join(str(exc).split())[:120]
+            out = run_controller(key, trajectory, fmu_dir=fmu_dir, scenario_dir=scenario_dir)
+        except HarnessError as exc:  # a missing FMU or a diverging run is a row, not a crash
+            row["error"] = " ".join(str(exc).split())[:160]
             rows.append(row)
             continue
         mm = out["metrics"].motors
@@ -175,12 +173,14 @@ def format_table(rows, title):
         vals = [*r["ours"], *r["rms"], *r["peak"], *r["pd_final"]]
         lines.append(f"{r['label']:46s} {'ours':6s} " + " ".join(f"{_f(v):>8s}" for v in vals))
     return "\n".join(lines)
-def main(fmu_dir="fmus", amplitude=20.0, move_time=1.0, hold_time=1.0):
+
+
+def main(fmu_dir=None, amplitude=20.0, move_time=1.0, hold_time=1.0):
     """Print Table 4.1 on the thesis trajectory and on the generalisation trajectory.
 
     Parameters
     ----------
-    fmu_dir : path-like
+    fmu_dir : path-like, optional
     amplitude, move_time, hold_time : float
         The second trajectory (motor-angle amplitude [rad], move and hold times [s]).
 

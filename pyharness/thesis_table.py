@@ -56,25 +56,45 @@ class Row:
 
 # ------------------------------------------------------------------ simulation
 
-def simulate(name, *, interface="cs", overrides=None, fmu_dir=None):
+def simulate(name, *, interface="cs", overrides=None, fmu_dir=None, scenario_dir=None,
+             stop_time=None):
     """Run one scenario without writing results; returns the runner's Result.
+
+    Parameters
+    ----------
+    name : str or Scenario
+        A scenario name in ``scenario_dir`` (``"studies/NAME"`` for a file of a
+        subfolder; the parameter sets are always those of ``scenario_dir``) or a
+        loaded scenario.
+    interface : {"cs", "me", None}
+        FMI interface; None keeps the scenario's.
+    overrides : mapping, optional
+    fmu_dir, scenario_dir : path-like, optional
+    stop_time : float, optional
 
     Raises
     ------
-    FileNotFoundError
+    FMUNotFoundError
         If the scenario's FMU is not built.
     """
     from . import scenarios as sc
     from .runner import run_scenario
 
     fdir = Path(fmu_dir or sc.DEFAULT_FMU_DIR)
-    scen = sc.load_scenario(name)
+    sdir = Path(scenario_dir or sc.DEFAULT_SCENARIO_DIR)
+    sets = sc.load_parameter_sets(sdir)
+    if isinstance(name, sc.Scenario):
+        scen = name
+    else:
+        path = sdir / f"{name}.toml"
+        scen = sc.load_scenario(path if path.is_file() else name, sdir, parameter_sets=sets)
     path = fdir / f"{scen.fmu}.fmu"
     if not path.is_file():
         raise FMUNotFoundError(f"{path} not found: build the FMUs first (`make fmus`)")
-    if interface != scen.interface:
+    if interface is not None and interface != scen.interface:
         scen = dataclasses.replace(scen, interface=interface)
-    return run_scenario(scen, overrides=overrides, fmu_dir=fdir, write=False)
+    return run_scenario(scen, overrides=overrides, fmu_dir=fdir, write=False,
+                        parameter_sets=sets, stop_time=stop_time)
 
 
 # ------------------------------------------------------------------ numbers

@@ -14,9 +14,15 @@ import fmpy
 from nn_numpy import forward, initial_weights, thesis_output, train_step
 from pyharness.table41 import run_controller
 
+SCENARIO_OF = {"ArmTracking_Scenarios_ArmOTC": "arm_otc", "ArmTracking_Scenarios_ArmFEL": "arm_fel",
+               "ArmTracking_Scenarios_ArmOTCOnline": "arm_otc_online",
+               "ArmTracking_Scenarios_ArmFELOnline": "arm_fel_online",
+               "ArmTracking_Scenarios_ArmFELLM": "studies/arm_fel_lm"}
 
-def _errors(fmu, start=None, stop_time=10.0):
-    out = run_controller(fmu, start, stop_time=stop_time)
+
+def _errors(fmu, start=None, stop_time=None):
+    # the scenario of the same name as the FMU's model, run on the FMU built for the test
+    out = run_controller(SCENARIO_OF[fmu.stem], start, fmu_dir=fmu.parent, stop_time=stop_time)
     mm = out["metrics"].motors
     return mm["qm1"], mm["qm2"], out
 

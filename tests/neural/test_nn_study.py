@@ -16,8 +16,8 @@ from pyharness.nn_study import period_errors
 from pyharness.table41 import run_controller
 
 
-def _table41(fmu, start):
-    mm = run_controller(fmu, start)["metrics"].motors
+def _table41(fmu, start, scenario):
+    mm = run_controller(scenario, start, fmu_dir=fmu.parent)["metrics"].motors
     return np.array([mm["qm1"].ss_hold, mm["qm1"].ss_move, mm["qm2"].ss_hold, mm["qm2"].ss_move])
 
 
@@ -54,16 +54,16 @@ def test_thesis_gain_grows_linearly_with_N():
 def test_fel_errors_fall_as_one_over_N(neural_fmus):
     """Thesis-mode FEL: doubling N from 80 to 160 halves all four Table 4.1 errors (within 2 %:
     the error is (v - y0)/(Kp (1 + c N)), and 1/(1 + c N) halves to 0.6 % at c N >= 25)."""
-    e80 = _table41(neural_fmus["fel"], {"nn_N": 80})
-    e160 = _table41(neural_fmus["fel"], {"nn_N": 160})
+    e80 = _table41(neural_fmus["fel"], {"nn_N": 80}, "arm_fel")
+    e160 = _table41(neural_fmus["fel"], {"nn_N": 160}, "arm_fel")
     np.testing.assert_allclose(e80 / e160, 2.0, rtol=0.02)
 
 
 def test_otc_move_error_does_not_fall_with_N(neural_fmus):
     """Thesis-mode OTC: the hold errors fall as 1/N (N 40 -> 160: a quarter, within 2 %), the move
     errors stay at the PD cruise lag u_ff/Kp = (R Bm + Kb Km)/(Km Kp) * speed (within 1 %)."""
-    e40 = _table41(neural_fmus["otc"], {"nn_N": 40})
-    e160 = _table41(neural_fmus["otc"], {"nn_N": 160})
+    e40 = _table41(neural_fmus["otc"], {"nn_N": 40}, "arm_otc")
+    e160 = _table41(neural_fmus["otc"], {"nn_N": 160}, "arm_otc")
     np.testing.assert_allclose(e40[[0, 2]] / e160[[0, 2]], 4.0, rtol=0.02)
     lag = (3.5 * 1e-4 + 0.047 ** 2) / (0.047 * 9.42) * 10 / (1.5 - 0.3)
     np.testing.assert_allclose(e160[[1, 3]], lag, rtol=0.01)
