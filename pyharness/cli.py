@@ -230,6 +230,11 @@ class RunCommand:
                             "(pyharness list SCENARIO --signals lists them)")
         p.add_argument("--stop-time", type=float, default=None,
                        help="end time in s instead of the scenario's")
+        p.add_argument("--format", dest="formats", default="csv", metavar="FMT[,FMT]",
+                       help="table files written beside NAME.json: csv (default), parquet or "
+                            "csv,parquet (parquet "
+                            "needs pyarrow; units are in the JSON's 'units' and in each "
+                            "Parquet field's metadata)")
         p.add_argument("--name", dest="result_name", default=None,
                        help="name of the result files OUT/NAME.csv and .json (default: the "
                             "scenario's name, plus a tag of --set/--params/--signals/"
@@ -241,7 +246,9 @@ class RunCommand:
     def run(args):
         from pathlib import Path
 
+        from .results import check_formats
         from .runner import run_scenario
+        formats = check_formats(x.strip() for x in args.formats.split(",") if x.strip())
         overrides = parse_sets(args.sets)
         signals = None
         if args.signals is not None:
@@ -255,9 +262,10 @@ class RunCommand:
         r = run_scenario(args.name, overrides=overrides, extra_sets=args.params,
                          out_dir=args.out, fmu_dir=args.fmu_dir,
                          scenario_dir=args.scenario_dir, name=check_name(name),
-                         signals=signals, stop_time=args.stop_time)
+                         signals=signals, stop_time=args.stop_time, formats=formats)
+        files = ", ".join(str(p) for p in (r.csv_path, r.parquet_path, r.json_path) if p)
         print(f"{r.metadata['scenario']}: {len(r.time)} samples to t = {r.time[-1]:g} s in "
-              f"{r.metadata['wall_time_s']:.2f} s -> {r.csv_path}, {r.json_path}")
+              f"{r.metadata['wall_time_s']:.2f} s -> {files}")
         _print_metrics(r.metadata.get("metrics"))
         return 0
 

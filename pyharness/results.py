@@ -2,8 +2,11 @@
 
 A run's result is two files in a result folder: ``NAME.csv`` (a ``time``
 column, then one column per recorded signal) and ``NAME.json`` (metadata:
-what ran, with which values, on which FMU and software, and the SHA-256 of
-the CSV it belongs to).
+what ran, with which values, on which FMU and software, the unit of every
+column under ``units``, and the SHA-256 of the CSV it belongs to). With
+``formats=("parquet",)`` or ``("csv", "parquet")`` the table is (also) written
+as ``NAME.parquet`` (pyarrow; every column's unit in its field metadata under
+``unit``); the JSON records each file and its SHA-256.
 
 Writes are atomic and per run: each file is written to a temporary file in
 the same folder and renamed into place, and the pair is replaced while
@@ -39,11 +42,14 @@ from .errors import ResultError
 
 __all__ = [
     "MAX_RESULT_VALUES",
+    "FORMATS",
     "Result",
     "write_results",
     "read_result",
     "read_csv",
+    "read_parquet",
     "write_csv",
+    "check_formats",
     "atomic_write",
     "atomic_write_text",
     "versions",
@@ -56,6 +62,10 @@ __all__ = [
 MAX_RESULT_VALUES = 50_000_000
 """Largest result a run may record (samples times columns: 400 MB of float64 in
 memory, about 1 GB of CSV); a bigger one is refused before it starts."""
+
+
+FORMATS = ("csv", "parquet")
+"""Table formats a result can be written in (the JSON sidecar is always written)."""
 
 
 # ------------------------------------------------------------ the object
@@ -73,7 +83,7 @@ class Result:
         One array per recorded signal, same length as ``time``.
     metadata : dict
         What goes into ``NAME.json``.
-    csv_path, json_path : Path or None
+    csv_path, json_path, parquet_path : Path or None
         Where the result was written (or read from), if it was.
     """
 
@@ -83,6 +93,7 @@ class Result:
     metadata: dict = field(default_factory=dict)
     csv_path: Path | None = None
     json_path: Path | None = None
+    parquet_path: Path | None = None
 
     def __getitem__(self, name):
         return self.time if name == "time" else self.signals[name]
@@ -118,9 +129,10 @@ class Result:
         df.attrs["units"] = {"time": "s", **self.units}
         return df
 
-    def write(self, out_dir):
-        """Write ``NAME.csv`` and ``NAME.json`` into ``out_dir``; see :func:`write_results`."""
-        return write_results(self, out_dir)
+    def write(self, out_dir, formats=("csv",)):
+        """Write ``NAME.csv`` (and/or ``.parquet``) and ``NAME.json`` into ``out_dir``;
+        see :func:`write_results`."""
+        return write_results(self, out_dir, formats)
 
     @classmethod
     def read(cls, name, results_dir="results"):
@@ -251,46 +263,107 @@ def _csv_text(t, signals, names):
     return "\n".join(lines) + "\n"
 
 
-def write_results(result: Result, out_dir):
-    """Write ``NAME.csv`` and ``NAME.json`` as one unit.
+def check_formats(formats):
+    """Validate a sequence of table formats; returns it as a tuple.
+
+    Raises
+    ------
+    pyharness.errors.UsageError
+        An unknown or repeated format, none at all, or ``parquet`` without pyarrow.
+    """
+    from .errors import UsageError
+    fmts = tuple(formats)
+    bad = [f for f in fmts if f not in FORMATS]
+    if bad or not fmts or len(set(fmts)) != len(fmts):
+        raise UsageError(f"result formats {', '.join(map(repr, fmts)) or '(none)'}: give one "
+                         f"or both of {', '.join(FORMATS)}, each once")
+    if "parquet" in fmts:
+        try:
+            import pyarrow  # noqa: F401
+        except ImportError:
+            raise UsageError("parquet output needs pyarrow, which is not installed "
+                             "(pip install -r requirements.txt)") from None
+    return fmts
+
+
+def _parquet_bytes(result, names):
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+    units = {"time": "s", **result.units}
+    cols = {"time": np.asarray(result.time, dtype=float),
+            **{n: np.asarray(result.signals[n], dtype=float) for n in names}}
+    fields = [pa.field(n, pa.float64(), metadata={"unit": units.get(n, "")}) for n in cols]
+    table = pa.table(list(cols.values()), schema=pa.schema(
+        fields, metadata={"pyharness.result": result.scenario}))
+    sink = pa.BufferOutputStream()
+    pq.write_table(table, sink)
+    return sink.getvalue().to_pybytes()
+
+
+def write_results(result: Result, out_dir, formats=("csv",)):
+    """Write the table (``NAME.csv`` and/or ``NAME.parquet``) and ``NAME.json`` as one unit.
 
     Parameters
     ----------
     result : Result
     out_dir : path-like
         Created if needed; an empty name is refused.
+    formats : sequence of {"csv", "parquet"}
+        Table formats; the JSON (metadata, units per column, SHA-256 of each table
+        file) is always written.
 
     Returns
     -------
     (Path, Path)
-        CSV and JSON paths (also stored on ``result``).
+        Table (the CSV, else the Parquet file) and JSON paths (also stored on
+        ``result``; ``result.parquet_path`` is the Parquet file or None).
 
     Raises
     ------
     pyharness.errors.UsageError
-        ``out_dir`` is empty.
+        ``out_dir`` is empty, or a format is unknown or needs a missing package.
     ResultError
         The folder cannot be created or written.
     """
     out = check_out_dir(out_dir)
+    fmts = check_formats(formats)
     names = list(result.signals)
-    csv_text = _csv_text(result.time, result.signals, names)
-    csv_path, json_path = out / f"{result.scenario}.csv", out / f"{result.scenario}.json"
+    files = {}
+    if "csv" in fmts:
+        files["csv"] = _csv_text(result.time, result.signals, names).encode()
+    if "parquet" in fmts:
+        files["parquet"] = _parquet_bytes(result, names)
+    paths = {f: out / f"{result.scenario}.{f}" for f in files}
+    json_path = out / f"{result.scenario}.json"
     meta = dict(result.metadata)
-    meta["csv_file"] = csv_path.name
-    meta["csv_sha256"] = hashlib.sha256(csv_text.encode()).hexdigest()
+    meta["units"] = {"time": "s", **result.units}
+    for f, data in files.items():
+        meta[f"{f}_file"] = paths[f].name
+        meta[f"{f}_sha256"] = hashlib.sha256(data).hexdigest()
+    for f in FORMATS:
+        if f not in files:
+            meta.pop(f"{f}_file", None)
+            meta.pop(f"{f}_sha256", None)
     json_text = json.dumps(_json_clean(meta), indent=2, default=_json_default) + "\n"
     try:
         out.mkdir(parents=True, exist_ok=True)
         with _run_lock(out):
-            atomic_write_text(csv_path, csv_text)
+            for f, data in files.items():
+                with atomic_write(paths[f], "wb") as fh:
+                    fh.write(data)
+            for f in FORMATS:  # a table of an older run under the same name would mislead
+                stale = out / f"{result.scenario}.{f}"
+                if f not in files and stale.is_file():
+                    stale.unlink()
             atomic_write_text(json_path, json_text)
     except OSError as exc:
         raise ResultError(f"{out}: cannot write the result of '{result.scenario}' "
                           f"({exc.strerror or exc})") from None
-    result.csv_path, result.json_path = csv_path, json_path
+    result.csv_path = paths.get("csv")
+    result.parquet_path = paths.get("parquet")
+    result.json_path = json_path
     result.metadata = meta
-    return csv_path, json_path
+    return paths.get("csv", paths.get("parquet")), json_path
 
 
 # --------------------------------------------------------------- reading
@@ -359,8 +432,45 @@ def write_csv(path, t, signals, names=None, fmt="%.10g"):
                    comments="")
 
 
+def read_parquet(path):
+    """Read a result table written as Parquet.
+
+    Returns
+    -------
+    t : numpy.ndarray
+    signals : dict of str to numpy.ndarray
+    units : dict of str to str
+        Column -> unit from the fields' metadata.
+
+    Raises
+    ------
+    ResultError
+        If the file is missing, not Parquet, or has no ``time`` column first.
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise ResultError(f"{p}: no such result file")
+    try:
+        import pyarrow.parquet as pq
+    except ImportError:
+        raise ResultError(f"{p}: reading Parquet needs pyarrow, which is not installed "
+                          f"(pip install -r requirements.txt)") from None
+    try:
+        table = pq.read_table(p)
+    except Exception as exc:  # pyarrow raises ArrowInvalid / OSError subclasses
+        raise ResultError(f"{p}: not a result Parquet file ({' '.join(str(exc).split())})") \
+            from None
+    names = table.column_names
+    if not names or names[0] != "time":
+        raise ResultError(f"{p}: the first column must be 'time', got {names[:1]}")
+    cols = {n: np.asarray(table.column(n).to_numpy(), dtype=float) for n in names}
+    units = {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in table.schema}
+    t = cols.pop("time")
+    return t, cols, units
+
+
 def read_result(name, results_dir="results"):
-    """Read ``NAME.csv`` and ``NAME.json`` of a run.
+    """Read a run's ``NAME.csv`` (or, without one, ``NAME.parquet``) and ``NAME.json``.
 
     Parameters
     ----------
@@ -375,27 +485,35 @@ def read_result(name, results_dir="results"):
     Raises
     ------
     ResultError
-        If the CSV is missing or broken, or the JSON describes another CSV
-        (its ``csv_sha256`` differs: two runs wrote into the same name).
+        If the table is missing or broken, or the JSON describes another table
+        (its SHA-256 differs: two runs wrote into the same name).
     """
     d = Path(results_dir)
-    csv, js = d / f"{name}.csv", d / f"{name}.json"
-    if not csv.is_file():
+    csv, pqt, js = d / f"{name}.csv", d / f"{name}.parquet", d / f"{name}.json"
+    table = csv if csv.is_file() or not pqt.is_file() else pqt
+    kind = table.suffix[1:]
+    if not table.is_file():
         raise ResultError(f"no result {csv} (run `pyharness run {name}`)")
     with _run_lock(d, shared=True):
-        raw = csv.read_bytes()
+        raw = table.read_bytes()
         meta = {}
         if js.is_file():
             try:
                 meta = json.loads(js.read_text(encoding="utf-8"))
             except (ValueError, UnicodeDecodeError) as exc:
                 raise ResultError(f"{js}: not a result JSON ({exc})") from None
-    want = meta.get("csv_sha256")
+    want = meta.get(f"{kind}_sha256")
     if want and hashlib.sha256(raw).hexdigest() != want:
-        raise ResultError(f"{csv} does not belong to {js} (the CSV's SHA-256 is not the "
+        raise ResultError(f"{table} does not belong to {js} (the file's SHA-256 is not the "
                           f"one the JSON records): rerun `pyharness run {name}`")
-    t, sig = _parse_csv(raw, csv)
-    return Result(name, t, sig, meta, csv, js if js.is_file() else None)
+    if kind == "csv":
+        t, sig = _parse_csv(raw, csv)
+    else:
+        t, sig, units = read_parquet(pqt)
+        meta.setdefault("units", units)
+    r = Result(name, t, sig, meta, csv if kind == "csv" else None, js if js.is_file() else None)
+    r.parquet_path = pqt if pqt.is_file() else None
+    return r
 
 
 # -------------------------------------------------------------- metadata

@@ -23,7 +23,7 @@ from . import scenarios as _sc
 from .errors import CheckError, FMUNotFoundError, SimulationError
 from .fmu import (POSITIVE_UNITS, FMUInfo, LogCollector, check_model, check_run, coerce_value,
                   default_value, file_sha256, read_fmu, tunable_parameters, variable_unit)
-from .results import MAX_RESULT_VALUES, Result, fmu_metadata, timestamp, versions, write_results
+from .results import MAX_RESULT_VALUES, Result, check_formats, fmu_metadata, timestamp, versions, write_results
 from .scenarios import Scenario
 
 __all__ = [
@@ -104,7 +104,8 @@ def _with_changes(scenario, signals, stop_time):
 def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_dir=None,
                  scenario_dir=None, write=True, parameter_sets=None, fmu_info=None,
                  instance=None, name=None, fmu_instance=None, unzipdir=None, fmu_log=None,
-                 max_values=MAX_RESULT_VALUES, signals=None, stop_time=None):
+                 max_values=MAX_RESULT_VALUES, signals=None, stop_time=None,
+                 formats=("csv",)):
     """Run one scenario and (by default) write its CSV and JSON.
 
     Parameters
@@ -151,6 +152,8 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
         --signals`` lists them).
     stop_time : float, optional
         End time [s] instead of the scenario's.
+    formats : sequence of {"csv", "parquet"}
+        Table files written beside the JSON (checked before the run starts).
 
     Returns
     -------
@@ -170,6 +173,8 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     """
     import fmpy
 
+    if write:
+        formats = check_formats(formats)
     sdir = Path(scenario_dir or _sc.DEFAULT_SCENARIO_DIR)
     fdir = Path(fmu_dir or _sc.DEFAULT_FMU_DIR)
     sets = parameter_sets if parameter_sets is not None else _sc.load_parameter_sets(sdir)
@@ -276,5 +281,5 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
         band = scenario.metrics.get("band")
         meta["metrics"] = tracking_metrics(t, signals, all_params, band=band).as_dict()
     if write:
-        write_results(result, out_dir or _sc.REPO_ROOT / "results")
+        write_results(result, out_dir or _sc.REPO_ROOT / "results", formats)
     return result

@@ -136,3 +136,89 @@ def test_to_pandas_keeps_units():
     df = r.to_pandas()
     assert isinstance(df, pd.DataFrame) and list(df.columns) == ["time", "x", "y"]
     assert df.attrs["units"] == {"time": "s", "x": "rad", "y": ""}
+
+
+# ------------------------------------------------------------ units, Parquet
+
+def test_the_json_sidecar_carries_the_unit_of_every_column(tmp_path):
+    r = _result("r", 2, n=5)
+    r.metadata["units"] = {"x": "rad", "y": "V"}
+    rs.write_results(r, tmp_path)
+    meta = json.loads((tmp_path / "r.json").read_text())
+    assert meta["units"] == {"time": "s", "x": "rad", "y": "V"}
+    back = rs.read_result("r", tmp_path)
+    assert back.to_pandas().attrs["units"] == {"time": "s", "x": "rad", "y": "V"}
+
+
+def test_parquet_round_trip_keeps_values_and_units(tmp_path):
+    pytest.importorskip("pyarrow")
+    import pyarrow.parquet as pq
+    r = _result("r", 3, n=7)
+    r.metadata["units"] = {"x": "rad", "y": "V"}
+    rs.write_results(r, tmp_path, formats=("parquet",))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.json", "r.parquet"]
+    # read by pyarrow itself, not by the harness's reader
+    table = pq.read_table(tmp_path / "r.parquet")
+    assert table.column_names == ["time", "x", "y"]
+    assert table.schema.field("x").metadata[b"unit"] == b"rad"
+    assert table.schema.field("time").metadata[b"unit"] == b"s"
+    np.testing.assert_array_equal(table.column("x").to_numpy(), np.linspace(0, 1, 7) * 3)
+    meta = json.loads((tmp_path / "r.json").read_text())
+    assert meta["parquet_sha256"] == hashlib.sha256((tmp_path / "r.parquet").read_bytes()
+                                                     ).hexdigest()
+    assert "csv_sha256" not in meta
+    back = rs.read_result("r", tmp_path)
+    np.testing.assert_array_equal(back.signals["y"], np.full(7, 3.0))
+    assert back.units == {"x": "rad", "y": "V"}
+
+
+def test_both_formats_and_a_stale_table_removed(tmp_path):
+    pytest.importorskip("pyarrow")
+    rs.write_results(_result("r", 1, n=5), tmp_path, formats=("csv", "parquet"))
+    meta = json.loads((tmp_path / "r.json").read_text())
+    assert meta["csv_file"] == "r.csv" and meta["parquet_file"] == "r.parquet"
+    rs.write_results(_result("r", 2, n=5), tmp_path)  # CSV only: the old Parquet would mislead
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.csv", "r.json"]
+    assert "parquet_sha256" not in json.loads((tmp_path / "r.json").read_text())
+
+
+def test_a_parquet_file_from_another_run_is_refused(tmp_path):
+    pytest.importorskip("pyarrow")
+    rs.write_results(_result("r", 1, n=5), tmp_path, formats=("parquet",))
+    other = tmp_path / "other"
+    rs.write_results(_result("r", 2, n=5), other, formats=("parquet",))
+    os.replace(other / "r.parquet", tmp_path / "r.parquet")
+    with pytest.raises(ResultError, match="does not belong to"):
+        rs.read_result("r", tmp_path)
+
+
+@pytest.mark.parametrize("formats, match", [
+    (("xlsx",), "give one or both of csv, parquet"),
+    ((), "give one or both"),
+    (("csv", "csv"), "each once"),
+])
+def test_bad_formats(tmp_path, formats, match):
+    with pytest.raises(UsageError, match=match):
+        rs.write_results(_result("r", 1), tmp_path, formats=formats)
+
+
+def test_parquet_without_pyarrow_is_one_line(tmp_path, monkeypatch):
+    import sys
+    monkeypatch.setitem(sys.modules, "pyarrow", None)
+    with pytest.raises(UsageError, match="parquet output needs pyarrow"):
+        rs.write_results(_result("r", 1), tmp_path, formats=("parquet",))
+
+
+def test_run_format_parquet_from_the_command_line(scenario_dir, fixture_fmu_dir, tmp_path,
+                                                  capsys):
+    pytest.importorskip("pyarrow")
+    write_scenario(scenario_dir, "good", MOTOR_SCENARIO)
+    out = tmp_path / "res"
+    assert main(["run", "good", "--scenario-dir", str(scenario_dir), "--fmu-dir",
+                 str(fixture_fmu_dir), "--out", str(out), "--format", "csv,parquet"]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["good.csv", "good.json", "good.parquet"]
+    assert "good.parquet" in capsys.readouterr().out
+    a, b = rs.read_csv(out / "good.csv"), rs.read_parquet(out / "good.parquet")
+    np.testing.assert_allclose(b[0], a[0], rtol=1e-15)
+    assert main(["run", "good", "--scenario-dir", str(scenario_dir), "--fmu-dir",
+                 str(fixture_fmu_dir), "--out", str(out), "--format", "hdf5"]) == 1
