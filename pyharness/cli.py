@@ -230,6 +230,9 @@ class RunCommand:
                             "(pyharness list SCENARIO --signals lists them)")
         p.add_argument("--stop-time", type=float, default=None,
                        help="end time in s instead of the scenario's")
+        p.add_argument("--max-time", type=float, default=3600.0, metavar="SECONDS",
+                       help="refuse a run estimated (output samples times the cost of one) "
+                            "to take longer than this before it starts (default 3600; 0: no limit)")
         p.add_argument("--format", dest="formats", default="csv", metavar="FMT[,FMT]",
                        help="table files written beside NAME.json: csv (default), parquet or "
                             "csv,parquet (parquet "
@@ -262,7 +265,8 @@ class RunCommand:
         r = run_scenario(args.name, overrides=overrides, extra_sets=args.params,
                          out_dir=args.out, fmu_dir=args.fmu_dir,
                          scenario_dir=args.scenario_dir, name=check_name(name),
-                         signals=signals, stop_time=args.stop_time, formats=formats)
+                         signals=signals, stop_time=args.stop_time, formats=formats,
+                         max_seconds=args.max_time if args.max_time > 0 else None)
         files = ", ".join(str(p) for p in (r.csv_path, r.parquet_path, r.json_path) if p)
         print(f"{r.metadata['scenario']}: {len(r.time)} samples to t = {r.time[-1]:g} s in "
               f"{r.metadata['wall_time_s']:.2f} s -> {files}")

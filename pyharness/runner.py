@@ -41,6 +41,9 @@ __all__ = [
     "file_sha256",
     "POSITIVE_UNITS",
     "MAX_RESULT_VALUES",
+    "MAX_RUN_SECONDS",
+    "SECONDS_PER_SAMPLE",
+    "estimate_run",
 ]
 
 
@@ -64,21 +67,87 @@ def outputs_of(scenario, info):
     return list(scenario.signals) + [c for c in calculated if c not in scenario.signals]
 
 
-def _check_size(scenario, interval, n_columns, max_values):
+SECONDS_PER_SAMPLE = 20e-6
+"""Wall time of one output sample of the cheapest run measured (motor_step: 24 us per sample
+at 1 ms, 6 columns; the arm scenarios take 50-230 us): the floor of a run's time estimate."""
+
+MAX_RUN_SECONDS = 3600.0
+"""A run estimated to take longer is refused before it starts (``max_seconds`` /
+``run --max-time`` allow it)."""
+
+
+def _measured_cost(previous):
+    """Seconds per output sample measured by an earlier result JSON (None if unknown)."""
+    import json
+    try:
+        meta = json.loads(Path(previous).read_text(encoding="utf-8"))
+        wall, n = float(meta["wall_time_s"]), int(meta["n_samples"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+    return wall / n if n > 0 and wall > 0 else None
+
+
+def estimate_run(scenario, interval, n_columns, previous=None):
+    """Size and duration of a run, estimated from its output grid before it starts.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    interval : float or None
+        Output interval [s] (None: fmpy's 500 steps).
+    n_columns : int
+        Recorded columns besides ``time``.
+    previous : path-like, optional
+        An earlier result JSON of the same run: its measured seconds per sample
+        replace :data:`SECONDS_PER_SAMPLE` when larger.
+
+    Returns
+    -------
+    dict
+        ``samples``, ``values`` (samples times columns), ``seconds`` (estimated wall
+        time), ``per_sample`` [s] and ``source`` (where the per-sample cost comes from).
+    """
+    span = scenario.stop_time - scenario.start_time
+    n = span / interval + 1 if interval else 501  # fmpy's default grid: 500 steps
+    per, source = SECONDS_PER_SAMPLE, "the cheapest run measured"
+    measured = _measured_cost(previous) if previous is not None else None
+    if measured is not None and measured > per:
+        per, source = measured, f"measured by {previous}"
+    return {"samples": n, "values": n * (n_columns + 1), "seconds": n * per,
+            "per_sample": per, "source": source}
+
+
+def _duration_text(seconds):
+    if seconds >= 3600:
+        return f"{seconds / 3600:.3g} h"
+    return f"{seconds / 60:.3g} min" if seconds >= 60 else f"{seconds:.3g} s"
+
+
+def _check_size(scenario, interval, n_columns, max_values, max_seconds=None, previous=None):
     span = scenario.stop_time - scenario.start_time
     where = str(scenario.path) if scenario.path else f"scenario '{scenario.name}'"
     if interval is not None and interval > span:
         raise CheckError([f"output interval {interval:g} s is longer than the run "
                           f"({span:g} s)"], source=where)
-    # fmpy's default grid without an interval: 500 steps
-    n = span / interval + 1 if interval else 501
-    values = n * (n_columns + 1)
+    est = estimate_run(scenario, interval, n_columns, previous)
+    n, values = est["samples"], est["values"]
+    problems = []
+    if max_seconds is not None and est["seconds"] > max_seconds:
+        problems.append(f"the run would take about {_duration_text(est['seconds'])} "
+                        f"({n:.3g} output samples to t = {scenario.stop_time:g} s at "
+                        f"{est['per_sample'] * 1e6:.3g} us each, {est['source']}), more "
+                        f"than the {_duration_text(max_seconds)} allowed: raise "
+                        f"output_interval or lower the stop time, or allow it with "
+                        f"--max-time SECONDS (max_seconds= in Python)")
     if max_values is not None and values > max_values:
-        raise CheckError([f"the run would record {n:.3g} samples of {n_columns + 1} columns "
-                          f"({values * 8 / 1e9:.3g} GB in memory, about "
-                          f"{values * 20 / 1e9:.3g} GB of CSV), more than the "
-                          f"{max_values:.3g} values allowed: raise output_interval or "
-                          f"record fewer signals"], source=where)
+        problems.append(f"the run would record {n:.3g} samples of {n_columns + 1} columns "
+                        f"({values * 8 / 1e9:.3g} GB in memory, about "
+                        f"{values * 20 / 1e9:.3g} GB of CSV), more than the "
+                        f"{max_values:.3g} values allowed: raise output_interval or "
+                        f"record fewer signals")
+    if problems:
+        raise CheckError(problems, source=where)
+    return est
 
 
 def _with_changes(scenario, signals, stop_time):
@@ -105,7 +174,7 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
                  scenario_dir=None, write=True, parameter_sets=None, fmu_info=None,
                  instance=None, name=None, fmu_instance=None, unzipdir=None, fmu_log=None,
                  max_values=MAX_RESULT_VALUES, signals=None, stop_time=None,
-                 formats=("csv",)):
+                 formats=("csv",), max_seconds=MAX_RUN_SECONDS):
     """Run one scenario and (by default) write its CSV and JSON.
 
     Parameters
@@ -154,6 +223,10 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
         End time [s] instead of the scenario's.
     formats : sequence of {"csv", "parquet"}
         Table files written beside the JSON (checked before the run starts).
+    max_seconds : float or None
+        Refuse a run whose estimated wall time (:func:`estimate_run`: output
+        samples times the cost per sample, measured by an earlier result of the
+        same name in ``out_dir`` when there is one) is longer; None: no limit.
 
     Returns
     -------
@@ -201,7 +274,9 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     interval = scenario.output_interval or (de.stepSize if de and de.stepSize else None)
     rtol = float(rtol) if rtol is not None else None
     interval = float(interval) if interval is not None else None
-    _check_size(scenario, interval, len(outputs_of(scenario, info)), max_values)
+    previous = Path(out_dir or _sc.REPO_ROOT / "results") / f"{name or scenario.name}.json"
+    _check_size(scenario, interval, len(outputs_of(scenario, info)), max_values, max_seconds,
+                previous if previous.is_file() else None)
     start_values = {k: coerce_value(info.variables[k], v) for k, v in values.items()}
     outputs = outputs_of(scenario, info)
     calculated = [n for n, v in info.variables.items()

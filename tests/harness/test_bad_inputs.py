@@ -122,6 +122,46 @@ def test_a_large_run_within_the_limit_starts(motor_dir, fixture_fmu_dir, tmp_pat
     assert _run(motor_dir, fixture_fmu_dir, tmp_path / "out", "fine") == 0
 
 
+def test_estimate_is_the_output_grid_times_the_cost_of_a_sample(motor_dir):
+    from pyharness.runner import SECONDS_PER_SAMPLE, estimate_run
+    from pyharness.scenarios import load_scenario
+    scen = load_scenario(motor_dir / "good.toml", known_fmus=["HarnessMotor"])
+    est = estimate_run(scen, 1e-3, 7)
+    assert est["samples"] == pytest.approx(1001)          # 1 s / 1 ms + 1
+    assert est["values"] == pytest.approx(1001 * 8)
+    assert est["seconds"] == pytest.approx(1001 * SECONDS_PER_SAMPLE)
+
+
+def test_a_run_that_would_take_hours_is_refused_before_it_starts(motor_dir, fixture_fmu_dir,
+                                                                 tmp_path, capsys):
+    # 1e6 s every 1 ms, one signal: 1e9 values would fit no memory limit below, so the
+    # refusal is the duration's: 1e9 samples at >= 20 us each = 5.6 h at least
+    write_scenario(motor_dir, "long", MOTOR_SCENARIO.replace("stop_time = 1.0",
+                                                             "stop_time = 1e6"))
+    out = tmp_path / "out"
+    assert _run(motor_dir, fixture_fmu_dir, out, "long", "--signals", "theta_m") == 1
+    err = _one_line_error(capsys, motor_dir / "long.toml", "would take about 5.56 h",
+                          "1e+09 output samples", "--max-time")
+    assert "more than the 1 h allowed" in err
+    assert not out.exists()
+
+
+def test_the_estimate_uses_the_cost_measured_by_an_earlier_run(motor_dir, fixture_fmu_dir,
+                                                               tmp_path, capsys):
+    import json
+    out = tmp_path / "out"
+    assert _run(motor_dir, fixture_fmu_dir, out, "good") == 0
+    meta = json.loads((out / "good.json").read_text())
+    # pretend the earlier run was slow: 1 s for 10 samples = 0.1 s a sample
+    meta.update(wall_time_s=1.0, n_samples=10)
+    (out / "good.json").write_text(json.dumps(meta))
+    # 1001 samples at 0.1 s = 100 s > 60 s
+    assert _run(motor_dir, fixture_fmu_dir, out, "good", "--max-time", "60") == 1
+    _one_line_error(capsys, "would take about 1.67 min", f"measured by {out / 'good.json'}")
+    # and allowed when told
+    assert _run(motor_dir, fixture_fmu_dir, out, "good", "--max-time", "0") == 0
+
+
 def test_cosim_negative_step(capsys):
     cfg = REPO / "cosim" / "arm_pd.toml"
     assert main(["cosim", str(cfg), "--step", "-1e-3", "--out", "unused_out"]) == 1
