@@ -626,9 +626,9 @@ class PlotCommand:
         p.add_argument("--results", default="results",
                        help="result folder (default results/)")
         p.add_argument("--out", default=None, help="plot folder (default RESULTS/plots)")
-        p.add_argument("--gif", default=GIF_SCENARIO,
-                       help=f"scenario to animate (default {GIF_SCENARIO}; "
-                            f"'none' for no animation)")
+        p.add_argument("--gif", default="auto",
+                       help=f"scenario to animate (default: the first arm scenario named, or "
+                            f"{GIF_SCENARIO} when none is named; 'none' for no animation)")
         p.add_argument("--signal", default=None, metavar="NAME[,NAME]",
                        help="plot these recorded signals of the runs (SCENARIO ... or "
                             "--runs) into one PNG instead of the figure set")

@@ -11,7 +11,10 @@ For an arm scenario (``q1``, ``q2``, ``qm*`` ... in its CSV):
 * ``<name>_ee3d.png`` -- end-effector path ``(x_ee, y_ee)`` over time as a 3D
   curve against the desired path, i.e. the forward kinematics of the motor
   references divided by the gear ratios (figures 2.17, 3.6, 3.9, 3.15, 3.17,
-  4.14).
+  4.14), beside it the x-y path and the Cartesian error in mm;
+* ``<name>_zoom.png`` and ``<name>_network.png`` for a network scenario, and
+  ``<name>_total_disturbance.png`` (figures 4.10-4.11) from :func:`plot_all`:
+  :mod:`pyharness.thesis_figures`.
 
 For an n-joint manipulator scenario (``q[j]``, ``q_ref[j]``, ``e[j]``, ``tau[j]``,
 ``p_ee[k]``, ArmTracking.Manipulators.Scenarios): ``<name>_angles.png``,
@@ -22,8 +25,8 @@ path (the toolbox's forward kinematics of ``q_ref``, where the robot is known).
 For the open-loop scenario (no references) the joint angles replace the
 angle/error figures and the 3D view has no desired path. For a motor
 scenario (``theta_m`` ...) the step-response figures 2.9-2.12 / 3.3 are drawn.
-:func:`animate_arm` writes a GIF of the two links moving with the
-end-effector trace.
+:func:`animate_arm` (:mod:`pyharness.animation`) writes a GIF of the two links
+moving with the end-effector trace and a magnified window on the end effector.
 """
 
 from __future__ import annotations
@@ -202,9 +205,17 @@ def _clip_initial_transient(ax, t, unit=""):
     return True
 
 
-def _title(meta, name):
-    d = meta.get("description") or ""
-    return f"{name}: {d}" if len(d) < 70 else f"{name}\n{d[:110]}{'...' if len(d) > 110 else ''}"
+def _title(meta, name, width=100):
+    """``name: description`` wrapped to lines of ``width`` characters (two at most, the
+    second cut with '...'), so a 9-inch figure's title fits at font size 10."""
+    import textwrap
+    d = " ".join((meta.get("description") or "").split())
+    if len(name) + 2 + len(d) <= width:
+        return f"{name}: {d}" if d else name
+    lines = textwrap.wrap(f"{name}: {d}", width)
+    if len(lines) > 2:
+        lines = [lines[0], textwrap.shorten(" ".join(lines[1:]), width, placeholder=" ...")]
+    return "\n".join(lines)
 
 
 def arm_figures(name, t, sig, meta):
@@ -310,17 +321,28 @@ def arm_figures(name, t, sig, meta):
         ax.set_title(title + "\ndisturbance torques", fontsize=10)
         figs["disturbance"] = _finish(fig, ax, t)
 
+    from .thesis_figures import network_figure, zoom_figure
+    for key, make in (("network", network_figure), ("zoom", zoom_figure)):
+        fig = make(name, t, sig, meta)
+        if fig is not None:
+            figs[key] = fig
+
     figs["ee3d"] = _ee3d(name, t, sig, meta, refs, title)
     return figs
 
 
 def _ee3d(name, t, sig, meta, refs, title):
-    fig = plt.figure(figsize=(8, 6.5))
-    ax = fig.add_subplot(projection="3d")
+    """The end-effector path: over time in 3D, as x-y, and the Cartesian error in mm."""
+    fig = plt.figure(figsize=(15, 5.6))
+    grid = fig.add_gridspec(2, 3, width_ratios=[1.25, 1, 1], height_ratios=[1, 1])
+    ax = fig.add_subplot(grid[:, 0], projection="3d")
+    xy = fig.add_subplot(grid[:, 1])
     if refs:
         xd, yd = desired_path(sig, meta)
         ax.plot(xd, yd, t, color="black", ls="--", lw=1.2, label="desired (FK of references)")
+        xy.plot(xd, yd, color="black", ls="--", lw=1.2, label="desired")
     ax.plot(sig["x_ee"], sig["y_ee"], t, color="tab:red", lw=1.2, label="actual end effector")
+    xy.plot(sig["x_ee"], sig["y_ee"], color="tab:red", lw=1.0, label="actual")
     ax.set_xlabel("x_ee [m]")
     ax.set_ylabel("y_ee [m]")
     ax.set_zlabel("time [s]")
@@ -329,10 +351,34 @@ def _ee3d(name, t, sig, meta, refs, title):
     from matplotlib.ticker import MaxNLocator
     ax.xaxis.set_major_locator(MaxNLocator(4))
     ax.yaxis.set_major_locator(MaxNLocator(5))
-    sub = "end-effector path over time" + ("" if refs else " (open loop: no desired path)")
-    ax.set_title(title + "\n" + sub, fontsize=10)
     ax.view_init(elev=22, azim=-60)
     ax.legend(loc="upper left", fontsize=8)
+    ax.set_title("over time", fontsize=9)
+    xy.set_xlabel("x_ee [m]")
+    xy.set_ylabel("y_ee [m]")
+    xy.xaxis.set_major_locator(MaxNLocator(4))
+    xy.grid(alpha=0.3)
+    xy.legend(loc="best", fontsize=8)
+    xy.set_title("x-y plane", fontsize=9)
+    if refs:
+        ex, ey = 1e3 * (sig["x_ee"] - xd), 1e3 * (sig["y_ee"] - yd)
+        er = fig.add_subplot(grid[0, 2])
+        er.plot(t, np.hypot(ex, ey), color="tab:red", lw=1.1, label="|p - p_d|")
+        er.set_ylabel("distance [mm]")
+        er.set_title("Cartesian error", fontsize=9)
+        comp = fig.add_subplot(grid[1, 2], sharex=er)
+        comp.plot(t, ex, color=_C1, lw=1.0, label="x - x_d")
+        comp.plot(t, ey, color=_C2, lw=1.0, label="y - y_d")
+        comp.axhline(0, color="gray", lw=0.6)
+        comp.set_ylabel("components [mm]")
+        comp.set_xlabel("time [s]")
+        for a in (er, comp):
+            a.grid(alpha=0.3)
+            a.legend(loc="best", fontsize=8)
+            a.set_xlim(float(t[0]), float(t[-1]))
+            _clip_initial_transient(a, t, "mm")
+    sub = "end-effector path" + ("" if refs else " (open loop: no desired path)")
+    fig.suptitle(title + "\n" + sub, fontsize=10)
     fig.tight_layout()
     return fig
 
@@ -368,6 +414,14 @@ def motor_figures(name, t, sig, meta):
             ax.plot(ms, ref, color="black", ls="--", lw=1.0, label="theta_ref")
             ax.fill_between(ms, 0.98 * ref, 1.02 * ref, color="gray", alpha=0.2,
                             label="+-2 % band")
+            from .thesis_figures import settling_time
+            final = float(ref[-1])
+            ts = settling_time(t, sig[s], final, 0.02 * abs(final))
+            if np.isfinite(ts) and ts > 0:
+                ax.axvline(1e3 * ts, color=_C1, ls="-.", lw=1.0,
+                           label=f"ours: 2 % settling time {1e3 * ts:.3g} ms")
+            ax.axvline(20.0, color="black", ls="--", lw=1.0,
+                       label="thesis: t_s = 20 ms (section 3.1)")
         if "tau_L" in sig and np.any(sig["tau_L"] != 0):
             t_on = float(t[np.argmax(sig["tau_L"] != 0)])
             ax.axvline(1e3 * t_on, color="gray", ls=":", lw=1.0,
@@ -619,79 +673,7 @@ def plot_signals(signals, runs, results_dir="results", out_path=None, *, tmin=No
     return out_path
 
 
-def animate_arm(name, results_dir="results", out_path=None, *, duration=5.0, fps=12,
-                dpi=70):
-    """GIF of the arm moving: both links, the end-effector trace, the desired path.
-
-    Parameters
-    ----------
-    name : str
-        An arm scenario with results in ``results_dir``.
-    results_dir : path-like
-    out_path : path-like, optional
-        Default ``<results_dir>/plots/<name>_arm.gif``.
-    duration : float
-        Length of the animation [s] (the run is time-lapsed to fit).
-    fps : int
-    dpi : int
-
-    Returns
-    -------
-    Path
-
-    Raises
-    ------
-    PlotError
-        If the result has no joint angles.
-    """
-    from matplotlib.animation import FuncAnimation, PillowWriter
-    t, sig, meta = load_result(name, results_dir)
-    if "q1" not in sig or "q2" not in sig:
-        raise PlotError(f"{name}: no joint angles q1, q2 to animate")
-    arm = _arm_params(meta)
-    out = Path(out_path) if out_path else Path(results_dir) / "plots" / f"{name}_arm.gif"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    n = max(2, int(round(duration * fps)))
-    frames = np.linspace(0, len(t) - 1, n).round().astype(int)
-    q1, q2 = sig["q1"], sig["q2"]
-    x1, y1 = arm.a1 * np.cos(q1), arm.a1 * np.sin(q1)
-    x2, y2 = x1 + arm.a2 * np.cos(q1 + q2), y1 + arm.a2 * np.sin(q1 + q2)
-    reach = arm.a1 + arm.a2
-    fig, ax = plt.subplots(figsize=(4.6, 4.6))
-    if _has_refs(sig, meta):
-        xd, yd = desired_path(sig, meta)
-        ax.plot(xd, yd, color="black", ls="--", lw=0.8, label="desired path")
-    ax.set_xlim(-0.15 * reach, 1.1 * reach)
-    # the pick-and-place motion spans a few centimetres in y: a square box would
-    # show it as a line, so the y range is the motion's, padded
-    ys = np.r_[y1, y2, 0.0]
-    pad = max(0.02, 0.15 * float(ys.max() - ys.min()))
-    ax.set_ylim(float(ys.min()) - pad, float(ys.max()) + pad)
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.grid(alpha=0.3)
-    ax.plot([0], [0], "ks", ms=6)
-    (links,) = ax.plot([], [], "o-", color="tab:blue", lw=3, ms=5, label="links")
-    (trace,) = ax.plot([], [], color="tab:red", lw=1.0, label="end-effector trace")
-    label = ax.text(0.02, 0.95, "", transform=ax.transAxes, fontsize=9, va="top")
-    ax.set_title(f"{name}: arm motion", fontsize=9)
-    ax.legend(loc="lower right", fontsize=7)
-    fig.tight_layout()
-
-    def update(k):
-        i = frames[k]
-        links.set_data([0, x1[i], x2[i]], [0, y1[i], y2[i]])
-        trace.set_data(x2[:i + 1], y2[:i + 1])
-        label.set_text(f"t = {t[i]:5.2f} s")
-        return links, trace, label
-
-    anim = FuncAnimation(fig, update, frames=len(frames), blit=False)
-    anim.save(str(out), writer=PillowWriter(fps=fps), dpi=dpi)
-    plt.close(fig)
-    return out
-
-
-def plot_all(names=None, results_dir="results", out_dir=None, gif=DEFAULT_GIF_SCENARIO):
+def plot_all(names=None, results_dir="results", out_dir=None, gif="auto"):
     """Plot several scenarios and animate one.
 
     Parameters
@@ -702,20 +684,43 @@ def plot_all(names=None, results_dir="results", out_dir=None, gif=DEFAULT_GIF_SC
     out_dir : path-like, optional
         Default ``<results_dir>/plots``.
     gif : str or None
-        Scenario to animate (skipped when it is not among ``names`` or has no
-        result); None for no animation.
+        Scenario to animate; ``"auto"``: the first arm scenario of ``names`` when
+        they are given, else :data:`DEFAULT_GIF_SCENARIO`; None for no animation.
+        Skipped when the scenario has no result.
 
     Returns
     -------
     list of Path
+        The PNGs of every scenario, ``<name>_total_disturbance.png`` for each
+        network run whose run without the network
+        (:data:`pyharness.thesis_figures.WITHOUT_NETWORK`) is in the folder too,
+        and the GIF.
     """
+    from .thesis_figures import WITHOUT_NETWORK, disturbance_figure
     rdir = Path(results_dir)
+    given = bool(names)
     if not names:
         names = sorted(p.stem for p in rdir.glob("*.csv"))
     out = Path(out_dir) if out_dir is not None else rdir / "plots"
     paths = []
+    arms = []
     for n in names:
         paths += plot_scenario(n, rdir, out)
+        if any(p.name == f"{n}_ee3d.png" for p in paths):
+            arms.append(n)
+    for n in names:
+        other = WITHOUT_NETWORK.get(n)
+        if other and (rdir / f"{other}.csv").is_file():
+            fig = disturbance_figure(n, load_result(n, rdir), other, load_result(other, rdir))
+            p = out / f"{n}_total_disturbance.png"
+            fig.savefig(p, dpi=100)
+            plt.close(fig)
+            paths.append(p)
+    if gif == "auto":
+        gif = (arms[0] if arms else None) if given else DEFAULT_GIF_SCENARIO
     if gif and gif in names and (rdir / f"{gif}.csv").is_file():
         paths.append(animate_arm(gif, rdir, out / f"{gif}_arm.gif"))
     return paths
+
+
+from .animation import animate_arm  # noqa: E402  (animation.py draws on this module's helpers)

@@ -25,7 +25,7 @@ HARNESS_MODULES = ["scenarios", "fmu", "results", "runner", "cosim", "metrics", 
                    "cosim_config", "regression", "tube", "reference_routes", "sweep",
                    "sweep_design",
                    "sweep_table", "sweep_worker", "table41",
-                   "thesis_table"]
+                   "thesis_table", "thesis_figures", "animation"]
 
 # where each error class lived before pyharness/errors.py
 OLD_HOMES = {
