@@ -42,7 +42,8 @@ THESIS_DECAY = {
 """The thesis's decay claims: time [s], the levels reached [V] per motor, what decays."""
 
 WITHOUT_NETWORK = {"arm_otc": "arm_ctc_ffc_disturbed", "arm_otc_online": "arm_ctc_ffc_disturbed"}
-"""Network run -> the computed-torque run under the same conditions (figure 4.10)."""
+"""Network run -> the computed-torque run under the same conditions (figure 4.10;
+``pyharness run scenarios/studies/arm_ctc_ffc_disturbed.toml``)."""
 
 
 def settling_time(t, y, final, band):
