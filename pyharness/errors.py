@@ -116,17 +116,30 @@ class SimulationError(HarnessError, RuntimeError):
     cause : str
     log : list of str
         The FMU's log messages (``status category: message``).
+    kind : {"diverged", "solver", "unknown"}
+        Whether the recorded signals were growing when the run stopped
+        (:func:`pyharness.metrics.failure_kind`).
+    detail : str
+        What ``kind`` was judged by.
     """
 
-    def __init__(self, scenario, time_reached, stop_time, cause, log):
+    _KIND_TEXT = {"diverged": "the controller diverged (states growing)",
+                  "solver": "the solver gave up (states bounded)",
+                  "unknown": "diverged or solver: cannot tell"}
+
+    def __init__(self, scenario, time_reached, stop_time, cause, log, kind="unknown",
+                 detail=""):
         self.scenario = scenario
         self.time_reached = time_reached
         self.stop_time = stop_time
         self.cause = cause
         self.log = list(log)
+        self.kind = kind
+        self.detail = detail
         tail = " | ".join(self.log[-5:]) if self.log else "(no FMU log messages)"
+        why = self._KIND_TEXT.get(kind, kind) + (f": {detail}" if detail else "")
         super().__init__(f"scenario '{scenario}' failed at t = {time_reached:.6g} s "
-                         f"(of {stop_time:g} s): {cause}; FMU log: {tail}")
+                         f"(of {stop_time:g} s), {why}; {cause}; FMU log: {tail}")
 
 
 class ResultError(HarnessError, OSError):

@@ -397,12 +397,18 @@ class LogCollector:
 
     def __init__(self):
         self.messages = []
+        self.tee = None
+        """An open text file each message is also written to (and flushed), so a process
+        killed in a hung FMU call leaves its log behind (sweeps); None: memory only."""
 
     def __call__(self, env, instance_name, status, category, message):
         def txt(b):
             return b.decode(errors="replace") if isinstance(b, bytes) else str(b)
-        self.messages.append(f"{self._STATUS.get(status, status)} {txt(category)}: "
-                             f"{txt(message)}")
+        line = f"{self._STATUS.get(status, status)} {txt(category)}: {txt(message)}"
+        self.messages.append(line)
+        if self.tee is not None:
+            self.tee.write(line + "\n")
+            self.tee.flush()
 
 
 class LogRouter:

@@ -47,6 +47,8 @@ import numpy as np
 from .reference.trajectory import PickAndPlace, phase_masks
 
 __all__ = [
+    "failure_kind",
+    "GROWTH_FACTOR",
     "Phase",
     "MotorMetrics",
     "TrackingMetrics",
@@ -382,3 +384,70 @@ def tracking_metrics(t, signals, parameters, *, motors=(("qm1_ref", "qm1"),
             out[a] = motor_metrics(t, signals[r], signals[a], ref, disturbance_start=t_d,
                                    band=band, fraction=fraction)
     return TrackingMetrics(out, t_d)
+
+
+# ------------------------------------------------------------ failed runs
+
+GROWTH_FACTOR = 10.0
+"""A failed run diverged when a recorded signal's largest magnitude over the last quarter of
+its samples is this many times its largest magnitude over the first half (or became inf/NaN):
+an exponential e^(lambda t) that ran for T gives e^(lambda T / 2)."""
+
+
+def failure_kind(t, signals, *, factor=GROWTH_FACTOR):
+    """Whether a run that failed was diverging (its signals growing) or stopped in bounds.
+
+    Parameters
+    ----------
+    t : array_like
+        Times recorded until the failure.
+    signals : mapping of str to array_like
+        The signals recorded until then.
+    factor : float
+        Growth that counts as diverging.
+
+    Returns
+    -------
+    kind : {"diverged", "solver", "unknown"}
+        ``diverged``: a signal that still changes at the end grew ``factor`` times or
+        became inf/NaN (an unstable closed loop; a signal constant over the last quarter
+        or zero over the first half, such as a step input, is not judged); ``solver``: every signal stayed within ``factor`` times
+        its earlier range (the solver or the model gave up on a bounded run);
+        ``unknown``: fewer than 8 samples.
+    detail : str
+        The signal that grew most, how far, and over what time.
+    """
+    t = np.asarray(t, dtype=float)
+    n = len(t)
+    if n < 8:
+        return "unknown", f"only {n} samples recorded before the failure: cannot tell " \
+                          f"whether the states were growing"
+    w = max(2, n // 4)
+    worst, worst_growth = None, 0.0
+    for name, y in signals.items():
+        y = np.asarray(y, dtype=float)
+        if len(y) != n:
+            continue
+        last, before = y[-w:], y[:n // 2]
+        if not np.all(np.isfinite(last)):
+            return "diverged", (f"{name} became {'NaN' if np.any(np.isnan(last)) else 'inf'} "
+                                f"by t = {t[-1]:.6g} s")
+        peak_last = float(np.max(np.abs(last)))
+        if float(np.ptp(last)) <= 1e-9 * max(1.0, peak_last):
+            continue  # constant at the end: an input switched on, a held value
+        peak_before = float(np.max(np.abs(before[np.isfinite(before)]), initial=0.0))
+        if peak_before == 0.0:
+            continue  # zero until then: an input switched on later, not a state
+        growth = peak_last / peak_before
+        if worst is None or growth > worst_growth:
+            worst, worst_growth = (name, peak_before, peak_last), growth
+    if worst is None:
+        return "unknown", "no recorded signal to judge the states by"
+    name, before, last = worst
+    span = f"{t[-w]:.6g} to {t[-1]:.6g} s"
+    first = f"until {t[n // 2 - 1]:.6g} s"
+    if worst_growth >= factor:
+        return "diverged", (f"|{name}| grew from at most {before:.3g} {first} to {last:.3g} "
+                            f"from {span} ({worst_growth:.3g} times)")
+    return "solver", (f"no recorded signal was growing (largest: |{name}| {last:.3g} from "
+                      f"{span} against {before:.3g} {first})")

@@ -288,10 +288,27 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     else:
         log = LogCollector()
     reached = [scenario.start_time]
+    recorders = []
 
     def step_finished(t, recorder):
         reached[0] = t
+        if not recorders:
+            recorders.append(recorder)
         return True
+
+    def failure(cause):
+        # what was recorded until the failure says whether the states were growing
+        from .metrics import failure_kind
+        kind, detail = "unknown", "nothing recorded before the failure"
+        if recorders:
+            try:
+                rec = recorders[0].result()
+                kind, detail = failure_kind(rec["time"], {n: rec[n] for n in rec.dtype.names
+                                                          if n != "time"})
+            except Exception as exc:  # a recorder the failure left unreadable
+                detail = f"the recorded samples could not be read ({exc})"
+        return SimulationError(scenario.name, reached[0], scenario.stop_time, cause,
+                               log.messages, kind, detail)
 
     t0 = _time.perf_counter()
     try:
@@ -305,13 +322,12 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
             input=_input_array(scenario.inputs), logger=log,
             step_finished=step_finished, model_description=md, fmu_instance=fmu_instance)
     except Exception as exc:  # fmpy raises plain Exception subclasses from the solver
-        raise SimulationError(scenario.name, reached[0], scenario.stop_time,
-                              f"{type(exc).__name__}: {exc}", log.messages) from exc
+        raise failure(f"{type(exc).__name__}: {exc}") from exc
     wall = _time.perf_counter() - t0
     if len(res) == 0 or res["time"][-1] < scenario.stop_time - 1e-9 * max(1.0, scenario.stop_time):
-        last = float(res["time"][-1]) if len(res) else reached[0]
-        raise SimulationError(scenario.name, last, scenario.stop_time,
-                              "the simulation stopped early", log.messages)
+        if len(res):
+            reached[0] = float(res["time"][-1])
+        raise failure("the simulation stopped early")
 
     t = np.array(res["time"], dtype=float)
     signals = {s: np.array(res[s], dtype=float) for s in scenario.signals}

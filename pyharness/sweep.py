@@ -61,8 +61,15 @@ Result table
 ------------
 CSV, one row per run, columns ``run_id, status, error, wall_time, scenario,
 sample``, then the parameters, then the metrics. ``status`` is ``ok`` or
-``failed``; ``error`` says why a run failed (refused by the runner's checks,
-solver failure with the time reached, ...). Rows are appended and flushed as
+``failed``; ``error`` says why a run failed: refused by the runner's checks;
+``simulation failed (diverged)`` (a recorded signal grew tenfold, or became
+inf/NaN, before the failure: :func:`pyharness.metrics.failure_kind`) or
+``simulation failed (solver gave up)`` (every signal bounded) with the time
+reached; a timeout or a lost worker. Every failed run that touched its FMU
+carries the tail of the FMU log, and the whole log stays in
+``NAME.logs/runID.log`` beside the table: the worker writes each message
+there as it comes, on every backend, so a worker killed in a hung call leaves
+its log for the parent to quote. Rows are appended and flushed as
 runs finish; rerunning the same sweep skips every ``run_id`` already in the
 table with the same scenario and parameter values, so an interrupted sweep
 resumes where it stopped. A table holding rows of another design (changed
@@ -73,6 +80,7 @@ new one.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import math
 import os
@@ -296,6 +304,11 @@ def _progress(total, show, desc):
 
 
 def _failed_row(task, error, wall):
+    from .sweep_worker import with_log
+    if task.get("log_path") and Path(task["log_path"]).is_file():
+        error = with_log(error, task["log_path"])
+    elif task.get("log_path"):
+        error += "; FMU log: (none written before the worker was lost)"
     row = {"run_id": task["run_id"], "status": "failed", "error": _one_line(error),
            "wall_time": wall, "scenario": task["scenario"], "sample": task["sample"]}
     row.update({p: task["values"][p] for p in task["params"]})
@@ -577,6 +590,11 @@ def run_sweep(scenario, space, *, n=None, method="lhs", seed=0, backend="process
     pending = [t for t in plan.tasks if t["run_id"] not in done]
     if max_runs is not None:
         pending = pending[:max(0, int(max_runs))]
+    log_dir = path.parent / f"{path.stem}.logs"
+    for t in pending:
+        # the FMU log of a failed run stays here (every backend; read back by the
+        # parent when a timeout or a crash took the worker with it)
+        t["log_path"] = str(log_dir / f"run{t['run_id']}.log")
     workers_seen = {}
     executed = 0
     bar = _progress(len(pending), progress, f"sweep {path.stem}")
@@ -615,6 +633,8 @@ def run_sweep(scenario, space, *, n=None, method="lhs", seed=0, backend="process
                     source.close()
     finally:
         bar.close()
+        with contextlib.suppress(OSError):
+            log_dir.rmdir()  # only when empty: no run failed
 
     rows = sorted((_typed(r, plan) for r in done.values()), key=lambda r: r["run_id"])
     if executed and len(done) == len(plan.tasks):

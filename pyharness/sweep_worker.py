@@ -157,11 +157,19 @@ def worker_run(task):
     row.update({m: None for m in task["metrics"]})
     serial = None
     inst = None
+    tee = None
+    cause = ""
+    log_path = task.get("log_path")
     try:
         scen, sets, info = _prepared(task)
         inst = _instance_for(scen, info)
         inst.ready()
         serial = inst.serial
+        if log_path:
+            # every FMU message also goes to a file as it comes: a worker killed in a
+            # hung call (timeout) leaves its log for the parent to report
+            Path(log_path).parent.mkdir(parents=True, exist_ok=True)
+            tee = inst.inst.log.tee = open(log_path, "w", encoding="utf-8")
         try:
             res = run_scenario(scen, overrides=task["values"],
                                extra_sets=tuple(task["extra_sets"]), write=False,
@@ -176,13 +184,58 @@ def worker_run(task):
     except SimulationError as exc:
         if inst is not None:
             inst.dirty = True
-        row["status"], row["error"] = "failed", _one_line(f"simulation failed: {exc}")
+        what = {"diverged": "diverged", "solver": "solver gave up"}.get(exc.kind, exc.kind)
+        row["status"] = "failed"
+        row["error"] = (f"simulation failed ({what}) at t = {exc.time_reached:.6g} s of "
+                        f"'{exc.scenario}': {exc.detail}")
+        cause = exc.cause
+        if not log_path:  # no log file: the log travels in the message
+            cause += "; FMU log: " + (" | ".join(exc.log[-3:]) or "(no messages)")
     except Exception as exc:  # any other failure of one run must not end the sweep
         if inst is not None:
             inst.dirty = True
         row["status"], row["error"] = "failed", _one_line(f"{type(exc).__name__}: {exc}")
+    finally:
+        if tee is not None:
+            inst.inst.log.tee = None
+            tee.close()
+    if log_path and Path(log_path).is_file():
+        if row["status"] == "ok":
+            Path(log_path).unlink()
+        else:
+            row["error"] = with_log(row["error"], log_path)
+    if cause:
+        row["error"] += f"; {cause}"
+    row["error"] = _one_line(row["error"])
     row["wall_time"] = _time.perf_counter() - t0
     return row, {"pid": os.getpid(), "instance": serial}
+
+
+def with_log(error, log_path, tail=3):
+    """A failed run's error followed by the tail of its FMU log and where the whole log is.
+
+    Parameters
+    ----------
+    error : str
+        What failed (one line, without the solver's own message).
+    log_path : path-like
+        The file the FMU's messages were written to while the run went on.
+    tail : int
+        Last messages quoted.
+
+    Returns
+    -------
+    str
+    """
+    p = Path(log_path)
+    try:
+        lines = [x for x in p.read_text(encoding="utf-8", errors="replace").splitlines() if x]
+    except OSError:
+        lines = []
+    if not lines:
+        p.unlink(missing_ok=True)
+        return f"{error}; FMU log: (no messages)"
+    return f"{error}; FMU log ({p}): {' | '.join(lines[-tail:])}"
 
 
 def peak_memory_kb():

@@ -187,3 +187,37 @@ def test_repository_motor_step_scenario_runs_on_the_fixture(fixture_fmu_dir, tmp
     t = r.time
     assert r.signals["w_m"][np.argmin(abs(t - 0.45))] == pytest.approx(W_NO_LOAD, rel=5e-3)
     assert (tmp_path / "motor_step.csv").is_file()
+
+
+def test_a_run_whose_states_grow_is_reported_as_diverged(motor, fixture_fmu_dir, tmp_path):
+    """Negative viscous friction Bm below -K^2/R = -6.3e-4 N.m.s makes the motor unstable:
+    [[-R/L, -K/L], [K/Jm, -Bm/Jm]] with Bm = -1e-3 has the eigenvalue
+    (tr + sqrt(tr^2 - 4 det)) / 2 = 119 1/s (tr = -2389, det = -3.0e5), so current and speed
+    grow as e^(119 t) until the 100 A fuse stops the run at about 50 ms."""
+    with pytest.raises(SimulationError) as info:
+        run(motor, fixture_fmu_dir, tmp_path, overrides={"plant_Bm": -1e-3})
+    exc = info.value
+    assert exc.kind == "diverged", str(exc)
+    assert "the controller diverged (states growing)" in str(exc)
+    assert "grew from at most" in exc.detail
+    assert any("exceeds i_max" in m for m in exc.log)
+    assert "FMU log:" in str(exc)
+
+
+def test_a_bounded_run_the_model_stops_is_reported_as_the_solver_giving_up(
+        motor, fixture_fmu_dir, tmp_path):
+    # the load reverses a current that never exceeded ~0.3 A: nothing grows tenfold
+    with pytest.raises(SimulationError) as info:
+        run(motor, fixture_fmu_dir, tmp_path, overrides={"i_max": 0.3, "load_tau": 2.0})
+    assert info.value.kind == "solver", str(info.value)
+    assert "the solver gave up (states bounded)" in str(info.value)
+
+
+def test_failure_kind_closed_forms():
+    from pyharness.metrics import failure_kind
+    t = np.linspace(0, 1, 101)
+    assert failure_kind(t, {"x": np.exp(30 * t)})[0] == "diverged"       # e^30 growth
+    assert failure_kind(t, {"x": np.sin(20 * t)})[0] == "solver"
+    kind, detail = failure_kind(t, {"x": np.where(t > 0.95, np.nan, 1.0)})
+    assert kind == "diverged" and "NaN" in detail
+    assert failure_kind(t[:5], {"x": t[:5]})[0] == "unknown"
