@@ -401,7 +401,7 @@ class SimulateAllCommand:
         if args.plots:
             from .plots import plot_all
             ok = [r[0] for r in rows if r[1] == "ok"]
-            paths = plot_all(ok, args.out)
+            paths = plot_all(ok, args.out, gif=GIF_SCENARIO)
             print(f"{len(paths)} plots in {Path(args.out) / 'plots'}/")
         return failures
 
