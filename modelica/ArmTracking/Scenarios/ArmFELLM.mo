@@ -1,6 +1,6 @@
 within ArmTracking.Scenarios;
 model ArmFELLM
-  "Studies arm_fel_lm and arm_fel_lm_online (issue 11): ArmFEL with its network trained by Levenberg-Marquardt instead of steepest descent (chapter 5's future work), thesis mode by default, online mode with nn_online = true"
+  "Studies arm_fel_lm*: ArmFEL with its network trained by Levenberg-Marquardt"
   extends PartialArmFEL;
   parameter Boolean nn_online = false "false: thesis mode (reset + nn_N trials at every evaluation); true: online mode (weights persist, one trial every nn_Ts)";
   parameter Integer nn_N = 40 "Thesis mode: Levenberg-Marquardt trials per evaluation (as Appendix D's steepest-descent iterations) [1]";
@@ -16,5 +16,6 @@ equation
   nn.e = {pd1.u, pd2.u};
   nn_y1 = nn.y[1];
   nn_y2 = nn.y[2];
-  annotation(experiment(StopTime=10, Interval=1e-3, Tolerance=1e-6));
+  annotation(experiment(StopTime=10, Interval=1e-3, Tolerance=1e-6),
+    Documentation(info="<html><p>Studies arm_fel_lm and arm_fel_lm_online (issue 11): ArmFEL with its network trained by Levenberg-Marquardt instead of steepest descent (chapter 5's future work), thesis mode by default, online mode with nn_online = true</p></html>"));
 end ArmFELLM;

@@ -1,6 +1,6 @@
 within ArmTracking.Scenarios;
 model ArmPDDisturbed
-  "Scenario arm_pd_learning's model: ArmPD with the disturbance torques of section 4.4.1 added to both joints' loads (the PD baseline of the learning curves, issue 11)"
+  "Scenario arm_pd_learning's model: ArmPD with the disturbance torques of section 4.4.1"
   extends ArmPD;
   parameter Units.Torque dist_tau1 = 2 "Disturbance torque added to joint 1's load from dist_startTime (section 4.4.1: 2; 0 = no disturbance)";
   parameter Units.Torque dist_tau2 = 2 "Disturbance torque added to joint 2's load from dist_startTime (section 4.4.1: 2; 0 = no disturbance)";
@@ -18,5 +18,6 @@ equation
   connect(dist2.flange, arm.flange_2);
   tau_d1 = dist1.tau_d;
   tau_d2 = dist2.tau_d;
-  annotation(experiment(StopTime=100, Interval=1e-3, Tolerance=1e-6));
+  annotation(experiment(StopTime=100, Interval=1e-3, Tolerance=1e-6),
+    Documentation(info="<html><p>Scenario arm_pd_learning's model: ArmPD with the disturbance torques of section 4.4.1 added to both joints' loads (the PD baseline of the learning curves, issue 11)</p></html>"));
 end ArmPDDisturbed;

@@ -1,6 +1,6 @@
 within ArmTracking.Scenarios;
 model MotorPDStep
-  "Scenario motor_pd_step (figure 3.3): PD-controlled motor, no load, 1 rad reference step at t = 0 (expected: 2 % settling about 20 ms, no overshoot)"
+  "Scenario motor_pd_step (figure 3.3): PD-controlled motor, 1 rad reference step"
   parameter Units.Resistance plant_R = 3.5 "Plant: armature resistance (Table 3.1 inaccurate 3.5, accurate 4)";
   parameter Units.Inductance plant_L = 1.3e-3 "Plant: armature inductance (Table 3.1: 1.3e-3 / 2.4e-3)";
   parameter Units.TorqueConstant plant_K = 0.047 "Plant: motor constant Kb = Km = K (Table 3.1: 0.047 / 0.053)";
@@ -33,5 +33,6 @@ equation
   tau_m = motor.tau_m;
   v = motor.v;
   theta_ref = ref.y;
-  annotation(experiment(StopTime=0.1, Interval=1e-4, Tolerance=1e-8));
+  annotation(experiment(StopTime=0.1, Interval=1e-4, Tolerance=1e-8),
+    Documentation(info="<html><p>Scenario motor_pd_step (figure 3.3): PD-controlled motor, no load, 1 rad reference step at t = 0 (expected: 2 % settling about 20 ms, no overshoot)</p></html>"));
 end MotorPDStep;

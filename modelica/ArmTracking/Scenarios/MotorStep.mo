@@ -1,6 +1,6 @@
 within ArmTracking.Scenarios;
 model MotorStep
-  "Scenario motor_step (figures 2.9-2.12): 1 V step at t = 0, 0.5 N.m load torque on the load side of a 50:1 gear from t = 0.5 s (the thesis does not state the ratio; 50:1 reproduces 4.7 rad/s and 0.22 A)"
+  "Scenario motor_step (figures 2.9-2.12): 1 V step, then a load torque from t = 0.5 s"
   parameter Units.Resistance plant_R = 3.5 "Plant: armature resistance (Table 3.1 inaccurate 3.5, accurate 4)";
   parameter Units.Inductance plant_L = 1.3e-3 "Plant: armature inductance (Table 3.1: 1.3e-3 / 2.4e-3)";
   parameter Units.TorqueConstant plant_K = 0.047 "Plant: motor constant Kb = Km = K (Table 3.1: 0.047 / 0.053)";
@@ -33,5 +33,6 @@ equation
   tau_m = motor.tau_m;
   v = motor.v;
   tau_L = load.tau_d;
-  annotation(experiment(StopTime=1, Interval=1e-4, Tolerance=1e-8));
+  annotation(experiment(StopTime=1, Interval=1e-4, Tolerance=1e-8),
+    Documentation(info="<html><p>Scenario motor_step (figures 2.9-2.12): 1 V step at t = 0, 0.5 N.m load torque on the load side of a 50:1 gear from t = 0.5 s (the thesis does not state the ratio; 50:1 reproduces 4.7 rad/s and 0.22 A)</p></html>"));
 end MotorStep;

@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type Acceleration = Real(unit="m/s2") "Linear acceleration [m/s2]";
+type Acceleration = Real(final quantity="Acceleration", final unit="m/s2", displayUnit="m/s2") "Linear acceleration [m/s2]";

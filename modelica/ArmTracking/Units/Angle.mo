@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type Angle = Real(unit="rad") "Angle [rad]";
+type Angle = Real(final quantity="Angle", final unit="rad", displayUnit="deg") "Angle [rad]";

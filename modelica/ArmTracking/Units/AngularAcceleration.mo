@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type AngularAcceleration = Real(unit="rad/s2") "Angular acceleration [rad/s2]";
+type AngularAcceleration = Real(final quantity="AngularAcceleration", final unit="rad/s2", displayUnit="rad/s2") "Angular acceleration [rad/s2]";

@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type AngularVelocity = Real(unit="rad/s") "Angular velocity [rad/s]";
+type AngularVelocity = Real(final quantity="AngularVelocity", final unit="rad/s", displayUnit="rad/s") "Angular velocity [rad/s]";

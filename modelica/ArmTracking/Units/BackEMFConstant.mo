@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type BackEMFConstant = Real(unit="V.s/rad") "Motor back-EMF constant Kb [V.s/rad]";
+type BackEMFConstant = Real(final quantity="ElectricalTorqueConstant", final unit="V.s/rad", displayUnit="V.s/rad") "Motor back-EMF constant Kb [V.s/rad]";

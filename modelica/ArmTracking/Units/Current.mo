@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type Current = Real(unit="A") "Electrical current [A]";
+type Current = Real(final quantity="ElectricCurrent", final unit="A", displayUnit="A") "Electrical current [A]";

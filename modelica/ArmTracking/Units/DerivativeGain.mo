@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type DerivativeGain = Real(unit="V.s/rad") "Derivative gain of a position controller with voltage output [V.s/rad]";
+type DerivativeGain = Real(final quantity="DerivativeGain", final unit="V.s/rad", displayUnit="V.s/rad") "Derivative gain of a position controller with voltage output [V.s/rad]";

@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type Inductance = Real(unit="H") "Inductance [H]";
+type Inductance = Real(final quantity="Inductance", final unit="H", displayUnit="mH") "Inductance [H]";

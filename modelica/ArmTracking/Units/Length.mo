@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type Length = Real(unit="m") "Length [m]";
+type Length = Real(final quantity="Length", final unit="m", displayUnit="m") "Length [m]";

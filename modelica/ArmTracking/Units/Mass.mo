@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type Mass = Real(unit="kg") "Mass [kg]";
+type Mass = Real(final quantity="Mass", final unit="kg", displayUnit="kg") "Mass [kg]";

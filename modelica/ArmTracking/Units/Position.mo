@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type Position = Real(unit="m") "Cartesian position [m]";
+type Position = Real(final quantity="Length", final unit="m", displayUnit="m") "Cartesian position [m]";

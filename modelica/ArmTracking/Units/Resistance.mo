@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type Resistance = Real(unit="Ohm") "Electrical resistance [Ohm]";
+type Resistance = Real(final quantity="Resistance", final unit="Ohm", displayUnit="Ohm") "Electrical resistance [Ohm]";

@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type Time = Real(unit="s") "Time [s]";
+type Time = Real(final quantity="Time", final unit="s", displayUnit="s") "Time [s]";

@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type Torque = Real(unit="N.m") "Torque [N.m]";
+type Torque = Real(final quantity="Torque", final unit="N.m", displayUnit="N.m") "Torque [N.m]";

@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type TorqueConstant = Real(unit="N.m/A") "Motor torque constant Km [N.m/A]";
+type TorqueConstant = Real(final quantity="ElectricalTorqueConstant", final unit="N.m/A", displayUnit="N.m/A") "Motor torque constant Km [N.m/A]";

@@ -1,2 +1,2 @@
 within ArmTracking.Units;
-type Voltage = Real(unit="V") "Electrical voltage [V]";
+type Voltage = Real(final quantity="ElectricPotential", final unit="V", displayUnit="V") "Electrical voltage [V]";
