@@ -191,7 +191,8 @@ def simulate_cs(fmu, model_description, *, start_time, stop_time, output_interva
     ------
     fmpy.fmi1.FMICallException
         A call returned error or fatal, or discard without the model
-        having terminated.
+        having terminated; a failed ``fmi2DoStep`` carries the rows recorded
+        before it as ``exc.recorded``.
     """
     from fmpy.fmi1 import FMICallException
     md = model_description
@@ -279,18 +280,23 @@ def simulate_cs(fmu, model_description, *, start_time, stop_time, output_interva
             last += 1
             record(last)
         else:
-            raise FMICallException("fmi2DoStep", st)
+            exc = FMICallException("fmi2DoStep", st)
+            exc.recorded = _rows(cols, buffers, times, last + 1)   # what came before
+            raise exc
     elif progress is not None:
         progress[0] = times[-1]
     if terminate:
         fmu.terminate()
+    return _rows(cols, buffers, reached, last + 1)
 
-    m = last + 1
+
+def _rows(cols, buffers, times, m):
+    """The first ``m`` recorded rows as fmpy's structured result array."""
     dtype = [("time", np.float64)]
     for t, npt, _ct, _f in _DTYPES:
         dtype += [(name, np.bool_ if t == "Boolean" else npt) for name in cols[t][0]]
     res = np.empty(m, dtype=dtype)
-    res["time"] = reached[:m]
+    res["time"] = times[:m]
     for t, *_ in _DTYPES:
         if t in buffers:
             for j, name in enumerate(cols[t][0]):

@@ -27,7 +27,7 @@ from . import scenarios as _sc
 from .errors import CheckError, FMUNotFoundError, SimulationError
 from .fmu import (POSITIVE_UNITS, FMUInfo, FMUInstance, LogCollector, check_model, check_run, coerce_value,
                   default_value, file_sha256, read_fmu, tunable_parameters, variable_unit)
-from .results import MAX_RESULT_VALUES, Result, fmu_metadata, timestamp, versions, write_results
+from .results import MAX_RESULT_VALUES, Result, check_formats, fmu_metadata, timestamp, versions, write_results
 from .scenarios import Scenario
 
 __all__ = [
@@ -45,6 +45,9 @@ __all__ = [
     "file_sha256",
     "POSITIVE_UNITS",
     "MAX_RESULT_VALUES",
+    "MAX_RUN_SECONDS",
+    "SECONDS_PER_SAMPLE",
+    "estimate_run",
 ]
 
 
@@ -68,21 +71,87 @@ def outputs_of(scenario, info):
     return list(scenario.signals) + [c for c in calculated if c not in scenario.signals]
 
 
-def _check_size(scenario, interval, n_columns, max_values):
+SECONDS_PER_SAMPLE = 20e-6
+"""Wall time of one output sample of the cheapest run measured (motor_step: 24 us per sample
+at 1 ms, 6 columns; the arm scenarios take 50-230 us): the floor of a run's time estimate."""
+
+MAX_RUN_SECONDS = 3600.0
+"""A run estimated to take longer is refused before it starts (``max_seconds`` /
+``run --max-time`` allow it)."""
+
+
+def _measured_cost(previous):
+    """Seconds per output sample measured by an earlier result JSON (None if unknown)."""
+    import json
+    try:
+        meta = json.loads(Path(previous).read_text(encoding="utf-8"))
+        wall, n = float(meta["wall_time_s"]), int(meta["n_samples"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+    return wall / n if n > 0 and wall > 0 else None
+
+
+def estimate_run(scenario, interval, n_columns, previous=None):
+    """Size and duration of a run, estimated from its output grid before it starts.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    interval : float or None
+        Output interval [s] (None: fmpy's 500 steps).
+    n_columns : int
+        Recorded columns besides ``time``.
+    previous : path-like, optional
+        An earlier result JSON of the same run: its measured seconds per sample
+        replace :data:`SECONDS_PER_SAMPLE` when larger.
+
+    Returns
+    -------
+    dict
+        ``samples``, ``values`` (samples times columns), ``seconds`` (estimated wall
+        time), ``per_sample`` [s] and ``source`` (where the per-sample cost comes from).
+    """
+    span = scenario.stop_time - scenario.start_time
+    n = span / interval + 1 if interval else 501  # fmpy's default grid: 500 steps
+    per, source = SECONDS_PER_SAMPLE, "the cheapest run measured"
+    measured = _measured_cost(previous) if previous is not None else None
+    if measured is not None and measured > per:
+        per, source = measured, f"measured by {previous}"
+    return {"samples": n, "values": n * (n_columns + 1), "seconds": n * per,
+            "per_sample": per, "source": source}
+
+
+def _duration_text(seconds):
+    if seconds >= 3600:
+        return f"{seconds / 3600:.3g} h"
+    return f"{seconds / 60:.3g} min" if seconds >= 60 else f"{seconds:.3g} s"
+
+
+def _check_size(scenario, interval, n_columns, max_values, max_seconds=None, previous=None):
     span = scenario.stop_time - scenario.start_time
     where = str(scenario.path) if scenario.path else f"scenario '{scenario.name}'"
     if interval is not None and interval > span:
         raise CheckError([f"output interval {interval:g} s is longer than the run "
                           f"({span:g} s)"], source=where)
-    # fmpy's default grid without an interval: 500 steps
-    n = span / interval + 1 if interval else 501
-    values = n * (n_columns + 1)
+    est = estimate_run(scenario, interval, n_columns, previous)
+    n, values = est["samples"], est["values"]
+    problems = []
+    if max_seconds is not None and est["seconds"] > max_seconds:
+        problems.append(f"the run would take about {_duration_text(est['seconds'])} "
+                        f"({n:.3g} output samples to t = {scenario.stop_time:g} s at "
+                        f"{est['per_sample'] * 1e6:.3g} us each, {est['source']}), more "
+                        f"than the {_duration_text(max_seconds)} allowed: raise "
+                        f"output_interval or lower the stop time, or allow it with "
+                        f"--max-time SECONDS (max_seconds= in Python)")
     if max_values is not None and values > max_values:
-        raise CheckError([f"the run would record {n:.3g} samples of {n_columns + 1} columns "
-                          f"({values * 8 / 1e9:.3g} GB in memory, about "
-                          f"{values * 20 / 1e9:.3g} GB of CSV), more than the "
-                          f"{max_values:.3g} values allowed: raise output_interval or "
-                          f"record fewer signals"], source=where)
+        problems.append(f"the run would record {n:.3g} samples of {n_columns + 1} columns "
+                        f"({values * 8 / 1e9:.3g} GB in memory, about "
+                        f"{values * 20 / 1e9:.3g} GB of CSV), more than the "
+                        f"{max_values:.3g} values allowed: raise output_interval or "
+                        f"record fewer signals")
+    if problems:
+        raise CheckError(problems, source=where)
+    return est
 
 
 def _with_changes(scenario, signals, stop_time):
@@ -108,7 +177,8 @@ def _with_changes(scenario, signals, stop_time):
 def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_dir=None,
                  scenario_dir=None, write=True, parameter_sets=None, fmu_info=None,
                  instance=None, name=None, fmu_instance=None, unzipdir=None, fmu_log=None,
-                 max_values=MAX_RESULT_VALUES, signals=None, stop_time=None):
+                 max_values=MAX_RESULT_VALUES, signals=None, stop_time=None,
+                 formats=("csv",), max_seconds=MAX_RUN_SECONDS):
     """Run one scenario and (by default) write its CSV and JSON.
 
     Parameters
@@ -155,6 +225,12 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
         --signals`` lists them).
     stop_time : float, optional
         End time [s] instead of the scenario's.
+    formats : sequence of {"csv", "parquet"}
+        Table files written beside the JSON (checked before the run starts).
+    max_seconds : float or None
+        Refuse a run whose estimated wall time (:func:`estimate_run`: output
+        samples times the cost per sample, measured by an earlier result of the
+        same name in ``out_dir`` when there is one) is longer; None: no limit.
 
     Returns
     -------
@@ -174,6 +250,8 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     """
     import fmpy
 
+    if write:
+        formats = check_formats(formats)
     sdir = Path(scenario_dir or _sc.DEFAULT_SCENARIO_DIR)
     fdir = Path(fmu_dir or _sc.DEFAULT_FMU_DIR)
     sets = parameter_sets if parameter_sets is not None else _sc.load_parameter_sets(sdir)
@@ -200,7 +278,9 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     interval = scenario.output_interval or (de.stepSize if de and de.stepSize else None)
     rtol = float(rtol) if rtol is not None else None
     interval = float(interval) if interval is not None else None
-    _check_size(scenario, interval, len(outputs_of(scenario, info)), max_values)
+    previous = Path(out_dir or _sc.REPO_ROOT / "results") / f"{name or scenario.name}.json"
+    _check_size(scenario, interval, len(outputs_of(scenario, info)), max_values, max_seconds,
+                previous if previous.is_file() else None)
     start_values = {k: coerce_value(info.variables[k], v) for k, v in values.items()}
     outputs = outputs_of(scenario, info)
     calculated = [n for n, v in info.variables.items()
@@ -221,8 +301,7 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     wall = _time.perf_counter() - t0
     if len(res) == 0 or res["time"][-1] < scenario.stop_time - 1e-9 * max(1.0, scenario.stop_time):
         last = float(res["time"][-1]) if len(res) else scenario.start_time
-        raise SimulationError(scenario.name, last, scenario.stop_time,
-                              "the simulation stopped early", log.messages)
+        raise _failure(scenario, last, "the simulation stopped early", log, res)
 
     t = np.array(res["time"], dtype=float)
     signals = {s: np.array(res[s], dtype=float) for s in scenario.signals}
@@ -267,7 +346,7 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
         band = scenario.metrics.get("band")
         meta["metrics"] = tracking_metrics(t, signals, all_params, band=band).as_dict()
     if write:
-        write_results(result, out_dir or _sc.REPO_ROOT / "results")
+        write_results(result, out_dir or _sc.REPO_ROOT / "results", formats)
     return result
 
 
@@ -291,8 +370,8 @@ def _run_own_loop(scenario, info, fmu_instance, log, rtol, interval, start_value
         if own is not None:
             log.messages.extend(own.log.messages)
             own.log.messages.clear()
-        raise SimulationError(scenario.name, reached[0], scenario.stop_time,
-                              f"{type(exc).__name__}: {exc}", log.messages) from exc
+        raise _failure(scenario, reached[0], f"{type(exc).__name__}: {exc}", log,
+                       getattr(exc, "recorded", None)) from exc
     finally:
         if own is not None:
             log.messages.extend(own.log.messages)
@@ -303,9 +382,12 @@ def _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval,
               outputs, md):
     """fmpy.simulate_fmu: Model Exchange runs and runs with inputs."""
     reached = [scenario.start_time]
+    recorders = []
 
     def step_finished(t, recorder):
         reached[0] = t
+        if not recorders:
+            recorders.append(recorder)
         return True
 
     try:
@@ -319,5 +401,26 @@ def _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval,
             input=_input_array(scenario.inputs), logger=log,
             step_finished=step_finished, model_description=md, fmu_instance=fmu_instance)
     except Exception as exc:  # fmpy raises plain Exception subclasses from the solver
-        raise SimulationError(scenario.name, reached[0], scenario.stop_time,
-                              f"{type(exc).__name__}: {exc}", log.messages) from exc
+        recorded = None
+        if recorders:
+            try:
+                recorded = recorders[0].result()
+            except Exception:   # a recorder the failure left unreadable
+                recorded = None
+        raise _failure(scenario, reached[0], f"{type(exc).__name__}: {exc}", log,
+                       recorded) from exc
+
+
+def _failure(scenario, reached, cause, log, recorded):
+    """The SimulationError of a failed run; what was recorded until the failure says
+    whether the states were growing (the controller diverged) or the solver gave up."""
+    from .metrics import failure_kind
+    kind, detail = "unknown", "nothing recorded before the failure"
+    if recorded is not None and len(recorded):
+        try:
+            kind, detail = failure_kind(recorded["time"], {n: recorded[n] for n in
+                                                           recorded.dtype.names if n != "time"})
+        except Exception as exc:  # noqa: BLE001 - the diagnosis must not hide the failure
+            detail = f"the recorded samples could not be read ({exc})"
+    return SimulationError(scenario.name, reached, scenario.stop_time, cause, log.messages,
+                           kind, detail)
