@@ -22,8 +22,6 @@ model ArmNNLewis
   Neural.NNLewis nn(nx=7, nh=nn_nh, Kv={nn_Kv1, nn_Kv2}, F=nn_F, G=nn_G, kappa=nn_kappa, Kz=nn_Kz,
     Zb=nn_Zb, V_scale=nn_V_scale)
     "Lewis network: x = scaled errors, error rates, desired angle, velocity, acceleration";
-  output Real u_pd1(unit="V") "Voltage of the shoulder's Kv r term (the PD-like part)";
-  output Real u_pd2(unit="V") "Voltage of the elbow's Kv r term";
   output Real r1(unit="rad/s") "Shoulder filtered error";
   output Real r2(unit="rad/s") "Elbow filtered error";
   output Real nn_y1(unit="N.m") "Network torque of the shoulder motor";
@@ -35,6 +33,7 @@ model ArmNNLewis
   // F 1, G 10 (the defaults): 1.0e-4 / 1.1e-4, peak voltage 11.5 V. Kv r alone (W = 0) is a PD of
   // stiffness Kv Lambda = 2 and 0.5 N.m/rad on the motor side, closed-loop poles of the rotor
   // plus reflected link inertia (7.4e-5 and 6.8e-6 kg.m2) well below the electrical pole R/L.
+  // u_pd1, u_pd2 (PartialArmPlant) are the voltages of the Kv r terms (the PD-like part)
 equation
   r1 = de1 + nn_Lambda*e1;
   r2 = de2 + nn_Lambda*e2;

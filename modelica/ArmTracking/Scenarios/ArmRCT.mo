@@ -15,12 +15,11 @@ model ArmRCT
   Controllers.PD pd2(Kp=pd_Kp, Kd=pd_Kd) "Elbow motor PD on the compensated reference";
   Neural.RCT nn(nx=3, nh=nn_nh, eta=nn_eta, Ts=nn_Ts, Kp=pd_Kp, Kd=pd_Kd, V_scale=nn_V_scale)
     "Reference-compensation network: x = scaled desired angle, velocity, acceleration";
-  output Real u_pd1(unit="V") "Training signal of the shoulder network output: Kp e1 + Kd de1";
-  output Real u_pd2(unit="V") "Training signal of the elbow network output: Kp e2 + Kd de2";
   output Real nn_phi_p1(unit="rad") "Compensation of the shoulder position reference";
   output Real nn_phi_p2(unit="rad") "Compensation of the elbow position reference";
   output Real nn_phi_v1(unit="rad/s") "Compensation of the shoulder velocity reference";
   output Real nn_phi_v2(unit="rad/s") "Compensation of the elbow velocity reference";
+  // u_pd1, u_pd2 (PartialArmPlant) are the training signals of the network outputs: Kp e + Kd de
 equation
   nn.x = {ref.y/nn_xScale, ref.dy/nn_dxScale, ref.d2y/nn_d2xScale};
   nn.v = {u_pd1, u_pd2};

@@ -1,26 +1,9 @@
 within ArmTracking.Scenarios;
 partial model PartialArmLearning
-  "Plant, switched pick-and-place reference, disturbance and outputs of the learning controllers that act on the references or on the torques (ArmRCT, ArmNNLewis); the controller sets the motor voltages v1, v2"
-  parameter Units.Resistance plant_R = 4 "Plant: armature resistance (default Table 3.1 accurate 4; inaccurate 3.5)";
-  parameter Units.Inductance plant_L = 2.4e-3 "Plant: armature inductance (default Table 3.1 accurate 2.4e-3; inaccurate 1.3e-3)";
-  parameter Units.TorqueConstant plant_K = 0.053 "Plant: motor constant Kb = Km = K (default Table 3.1 accurate 0.053; inaccurate 0.047)";
-  parameter Units.Inertia plant_Jm = 4.2e-6 "Plant: rotor inertia (default Table 3.1 accurate 4.2e-6; inaccurate 3.3e-6)";
-  parameter Units.RotationalDampingConstant plant_Bm = 1e-3 "Plant: rotor damping (default Table 3.1 accurate 1e-3; inaccurate 1e-4)";
-  parameter Units.GearRatio plant_r1 = 90 "Plant: shoulder gear ratio";
-  parameter Units.GearRatio plant_r2 = 220 "Plant: elbow gear ratio";
-  parameter Units.Length plant_a1 = 0.35 "Plant: link 1 length (default Table 3.1 accurate 0.35; inaccurate 0.25)";
-  parameter Units.Length plant_a2 = 0.30 "Plant: link 2 length (default Table 3.1 accurate 0.30; inaccurate 0.15)";
-  parameter Units.Mass plant_m1 = 2.3 "Plant: link 1 mass (default Table 3.1 accurate 2.3; inaccurate 1.95)";
-  parameter Units.Mass plant_m2 = 1.2 "Plant: link 2 mass (default Table 3.1 accurate 1.2; inaccurate 0.93)";
-  parameter Units.Inertia plant_I1 = 0.098 "Plant: link 1 inertia I33 (Table 2.1)";
-  parameter Units.Inertia plant_I2 = 0.098 "Plant: link 2 inertia I33 (Table 2.1 prints 0.980, a slip for 0.0980)";
-  parameter Units.Acceleration plant_g = 9.81 "Plant: gravity acceleration (along -y)";
-  parameter Units.RotationalDampingConstant plant_b1 = 0 "Plant: viscous friction of joint 1 (unmodelled, default 0)";
-  parameter Units.RotationalDampingConstant plant_b2 = 0 "Plant: viscous friction of joint 2 (unmodelled, default 0)";
-  parameter Units.Torque plant_tauC1 = 0 "Plant: Coulomb friction of joint 1 (smooth tanh, unmodelled, default 0)";
-  parameter Units.Torque plant_tauC2 = 0 "Plant: Coulomb friction of joint 2 (smooth tanh, unmodelled, default 0)";
-  parameter Units.Mass plant_mL = 0 "Plant: end-effector payload mass (unmodelled, default 0)";
-  parameter Units.Time plant_t_payload = 0 "Plant: time from which the payload is carried";
+  "Switched pick-and-place reference, disturbance and tracking errors of the learning controllers on the references or torques (ArmRCT, ArmNNLewis)"
+  // the plant defaults to Table 3.1's 'accurate' values (structured uncertainty), as ArmFEL/ArmOTC
+  extends PartialArmPlant(plant_R=4, plant_L=2.4e-3, plant_K=0.053, plant_Jm=4.2e-6, plant_Bm=1e-3,
+    plant_a1=0.35, plant_a2=0.30, plant_m1=2.3, plant_m2=1.2);
   parameter Units.Angle ref_offset = 0 "Pick-and-place reference: lower motor-angle level";
   parameter Units.Angle ref_amplitude = 10 "Pick-and-place reference: upper minus lower level (motor angle)";
   parameter Units.Time ref_startTime = 0 "Pick-and-place reference: start of the pattern";
@@ -35,13 +18,6 @@ partial model PartialArmLearning
   parameter Units.Torque dist_tau1 = 2 "Disturbance torque added to joint 1's load from dist_startTime (section 4.4.1: 2; 0 = no disturbance)";
   parameter Units.Torque dist_tau2 = 2 "Disturbance torque added to joint 2's load from dist_startTime (section 4.4.1: 2; 0 = no disturbance)";
   parameter Units.Time dist_startTime = 5 "Time at which the disturbance torques are switched on";
-  Components.DCMotor motor1(R=plant_R, L=plant_L, Kb=plant_K, Km=plant_K, Jm=plant_Jm, Bm=plant_Bm) "Shoulder motor";
-  Components.DCMotor motor2(R=plant_R, L=plant_L, Kb=plant_K, Km=plant_K, Jm=plant_Jm, Bm=plant_Bm) "Elbow motor";
-  Components.IdealGear gear1(r=plant_r1) "Shoulder gear";
-  Components.IdealGear gear2(r=plant_r2) "Elbow gear";
-  Components.Arm2DOF arm(a1=plant_a1, a2=plant_a2, m1=plant_m1, m2=plant_m2, I1=plant_I1, I2=plant_I2, g=plant_g,
-    b1=plant_b1, b2=plant_b2, tauC1=plant_tauC1, tauC2=plant_tauC2, mL=plant_mL, t_payload=plant_t_payload)
-    "Arm (initial q = 0, at rest: both links horizontal)";
   Sources.DisturbanceStep distStep1(tau_d=dist_tau1, startTime=dist_startTime) "Joint 1 disturbance torque";
   Sources.DisturbanceStep distStep2(tau_d=dist_tau2, startTime=dist_startTime) "Joint 2 disturbance torque";
   Components.Disturbance dist1 "Adds the disturbance to joint 1's load";
@@ -50,16 +26,6 @@ partial model PartialArmLearning
     holdTime=ref_holdTime, moveTime=ref_moveTime, blendTime=ref_blendTime, switchTime=ref_switchTime,
     amplitude2=ref_amplitude2, holdTime2=ref_holdTime2, moveTime2=ref_moveTime2, blendTime2=ref_blendTime2)
     "Pick-and-place reference, fed to both motors as in the thesis; a second pattern from ref_switchTime";
-  output Real q1(unit="rad") "Shoulder joint angle";
-  output Real q2(unit="rad") "Elbow joint angle";
-  output Real qm1(unit="rad") "Shoulder motor angle";
-  output Real qm2(unit="rad") "Elbow motor angle";
-  output Real qm1_ref(unit="rad") "Shoulder motor reference angle";
-  output Real qm2_ref(unit="rad") "Elbow motor reference angle";
-  output Real v1(unit="V") "Shoulder motor voltage";
-  output Real v2(unit="V") "Elbow motor voltage";
-  output Real tau1(unit="N.m") "Shoulder joint torque of the arm (M qdd + h + friction, row 1)";
-  output Real tau2(unit="N.m") "Elbow joint torque of the arm (row 2)";
   output Real tau_d1(unit="N.m") "Disturbance torque on joint 1";
   output Real tau_d2(unit="N.m") "Disturbance torque on joint 2";
   Real e1(unit="rad") "Shoulder motor tracking error qm1_ref - qm1";
@@ -71,24 +37,12 @@ equation
   connect(distStep2.tau, dist2.tau_d);
   connect(dist1.flange, arm.flange_1);
   connect(dist2.flange, arm.flange_2);
-  connect(motor1.flange, gear1.flange_a);
-  connect(gear1.flange_b, arm.flange_1);
-  connect(motor2.flange, gear2.flange_a);
-  connect(gear2.flange_b, arm.flange_2);
   qm1_ref = ref.y;
   qm2_ref = ref.y;
-  q1 = arm.q1;
-  q2 = arm.q2;
-  qm1 = motor1.theta_m;
-  qm2 = motor2.theta_m;
   e1 = ref.y - motor1.theta_m;
   e2 = ref.y - motor2.theta_m;
   de1 = ref.dy - motor1.w_m;
   de2 = ref.dy - motor2.w_m;
-  v1 = motor1.v;
-  v2 = motor2.v;
-  tau1 = arm.tau1;
-  tau2 = arm.tau2;
   tau_d1 = dist1.tau_d;
   tau_d2 = dist2.tau_d;
 end PartialArmLearning;
