@@ -244,9 +244,11 @@ def _reference_manipulator(scenario, p, t):
     if control == "PD":
         Kp, Kd = vec("pd_Kp"), vec("pd_Kd")
     else:
+        # structured case: the plant's masses and lengths scaled, the controller nominal
         Kp, Kd = [p["ctc_wn"] ** 2] * n, [2 * p["ctc_zeta"] * p["ctc_wn"]] * n
-        controller = rm.scaled_masses(rm.ROBOTS[robot_name.lower()]().nofriction(
-            coulomb=True, viscous=False), p["ctrl_mass_ratio"])
+        controller = robot
+        robot = rm.scaled_body(rm.ROBOTS[robot_name.lower()]().nofriction(
+            coulomb=True, viscous=False), p["plant_mass_ratio"], p["plant_length_ratio"])
     o = rm.simulate_joint_space(robot, t, offset=vec("ref_offset"), amplitude=vec("ref_amplitude"),
                                 holdTime=p["ref_holdTime"], moveTime=p["ref_moveTime"],
                                 blendTime=p["ref_blendTime"], control=control.lower(), Kp=Kp, Kd=Kd,

@@ -15,7 +15,8 @@ from scipy.integrate import solve_ivp
 
 from .trajectory import PickAndPlace
 
-__all__ = ["puma560", "scara", "planar2r", "ROBOTS", "scaled_masses", "simulate_joint_space"]
+__all__ = ["puma560", "scara", "planar2r", "ROBOTS", "scaled_masses", "scaled_body",
+           "simulate_joint_space"]
 
 
 def puma560():
@@ -67,6 +68,23 @@ def scaled_masses(robot, ratio):
     for link in robot.links:
         link.m = link.m * ratio
         link.I = link.I * ratio
+    return robot
+
+
+def scaled_body(robot, mass_ratio, length_ratio):
+    """``robot`` with every link mass times ``mass_ratio`` and every length (DH d and a, the
+    offset of a prismatic joint, the centres of mass) times ``length_ratio``; the inertia
+    tensors scale as a body scaled geometrically, by mass_ratio length_ratio^2 (a fresh,
+    never evaluated toolbox model, as for :func:`scaled_masses`)."""
+    for link in robot.links:
+        link.m = link.m * mass_ratio
+        link.I = link.I * (mass_ratio * length_ratio ** 2)
+        link.r = link.r * length_ratio
+        link.a = link.a * length_ratio
+        if link.isrevolute:
+            link.d = link.d * length_ratio
+        else:
+            link.offset = link.offset * length_ratio
     return robot
 
 

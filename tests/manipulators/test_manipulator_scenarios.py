@@ -12,19 +12,22 @@ from pyharness.reference import manipulators as rm
 
 from manipulators_helpers import simulate
 
-CASES = {  # scenario: (FMU stem, robot, control, controller's mass ratio)
+MR, LR = 1.2 / 0.93, 0.30 / 0.15    # Table 3.1, link 2: accurate over inaccurate mass and length
+CASES = {  # scenario: (FMU stem, robot, control, plant's (mass ratio, length ratio) or None)
     "puma560_pd": ("ArmTracking_Manipulators_Scenarios_Puma560PD", "puma560", "pd", None),
-    "puma560_ctc": ("ArmTracking_Manipulators_Scenarios_Puma560CTC", "puma560", "ctc", 1.0),
+    "puma560_ctc": ("ArmTracking_Manipulators_Scenarios_Puma560CTC", "puma560", "ctc", None),
     "scara_pd": ("ArmTracking_Manipulators_Scenarios_ScaraPD", "scara", "pd", None),
-    "scara_ctc": ("ArmTracking_Manipulators_Scenarios_ScaraCTC", "scara", "ctc", 1.0),
-    # structured case: the computed torque's copy has 0.93/1.2 of the link masses and inertias
+    "scara_ctc": ("ArmTracking_Manipulators_Scenarios_ScaraCTC", "scara", "ctc", None),
+    # structured case: the plant's masses and lengths scaled by Table 3.1's ratios, the
+    # computed torque keeps the nominal model
     "puma560_ctc_structured": ("ArmTracking_Manipulators_Scenarios_Puma560CTC", "puma560", "ctc",
-                               0.775),
-    "scara_ctc_structured": ("ArmTracking_Manipulators_Scenarios_ScaraCTC", "scara", "ctc", 0.775),
+                               (MR, LR)),
+    "scara_ctc_structured": ("ArmTracking_Manipulators_Scenarios_ScaraCTC", "scara", "ctc",
+                             (MR, LR)),
     # unstructured case: exact copy, a disturbance step on every joint at t = 3 s
     "puma560_ctc_unstructured": ("ArmTracking_Manipulators_Scenarios_Puma560CTC", "puma560", "ctc",
-                                 1.0),
-    "scara_ctc_unstructured": ("ArmTracking_Manipulators_Scenarios_ScaraCTC", "scara", "ctc", 1.0),
+                                 None),
+    "scara_ctc_unstructured": ("ArmTracking_Manipulators_Scenarios_ScaraCTC", "scara", "ctc", None),
 }
 DISTURBANCE = {"puma560_ctc_unstructured": [2.5, 2.5, 2.5, 0.25, 0.25, 0.25],
                "scara_ctc_unstructured": [2.5, 2.0, 2.0, 0.25]}
@@ -48,8 +51,11 @@ def _reference(name):
         robot = rm.ROBOTS[robot_name]().nofriction(coulomb=True, viscous=False)
         Kp, Kd = _design_gains(robot_name) if control == "pd" else \
             ([WN ** 2] * robot.n, [2 * ZETA * WN] * robot.n)
-        controller = None if ratio is None else rm.scaled_masses(
-            rm.ROBOTS[robot_name]().nofriction(coulomb=True, viscous=False), ratio)
+        controller = None
+        if ratio is not None:
+            controller = robot
+            robot = rm.scaled_body(rm.ROBOTS[robot_name]().nofriction(coulomb=True, viscous=False),
+                                   *ratio)
         t = np.linspace(0.0, 5.0, 501)
         _REF[name] = t, rm.simulate_joint_space(robot, t, offset=LEVELS[robot_name][0],
                                                 amplitude=LEVELS[robot_name][1], holdTime=1.0,
@@ -82,10 +88,13 @@ def test_scenario_matches_toolbox_closed_loop(name, fmi_type, tol):
     stem, robot_name, control, ratio = CASES[name]
     n = len(LEVELS[robot_name][0])
     s = sc.load_scenario(name)
-    assert s.fmu == stem and dict(s.parameters).get("ctrl_mass_ratio", 1.0) == (ratio or 1.0)
+    mr, lr = ratio or (1.0, 1.0)
+    assert s.fmu == stem
+    assert dict(s.parameters).get("plant_mass_ratio", 1.0) == pytest.approx(mr, rel=1e-15)
+    assert dict(s.parameters).get("plant_length_ratio", 1.0) == pytest.approx(lr, rel=1e-15)
     t, ref = _reference(name)
     outputs = [f"q[{i}]" for i in range(1, n + 1)] + [f"p_ee[{k}]" for k in (1, 2, 3)]
-    start = {} if ratio is None else {"ctrl_mass_ratio": ratio}
+    start = {} if ratio is None else {"plant_mass_ratio": mr, "plant_length_ratio": lr}
     for i, v in enumerate(DISTURBANCE.get(name, []), start=1):
         start[f"dist_tau[{i}]"] = v
         assert s.parameters[f"dist_tau[{i}]"] == v
@@ -128,9 +137,12 @@ def test_structured_uncertainty_costs_computed_torque_its_accuracy():
     before = np.max(np.abs(dist["e"][t < DIST_START]))
     after = np.max(np.abs(dist["e"][t > DIST_START + 0.2, 0]))
     assert before < 1e-7 and after > 1e-4
-    # with 0.775 of the masses in its model, the computed torque under-compensates gravity and
-    # inertia: the PUMA's shoulder (joint 2) error grows from 1e-9 to millirad, still below PD's
-    _, ref = _reference("puma560_ctc_structured")
-    _, pd = _reference("puma560_pd")
+    # with the nominal model of a heavier, longer plant, the computed torque under-compensates
+    # gravity and inertia: the PUMA's shoulder (joint 2) error grows from 1e-9 to tens of
+    # millirad (39 mrad measured), the loop staying stable (bounded well below 0.1 rad)
+    t, ref = _reference("puma560_ctc_structured")
+    _, exact = _reference("puma560_ctc")
     e2 = np.max(np.abs(ref["e"][:, 1]))
-    assert 1e-3 < e2 < np.max(np.abs(pd["e"][:, 1]))
+    assert np.max(np.abs(exact["e"])) < 1e-7 and 1e-2 < e2 < 0.1
+    # and it is the plant that changed: the end effector of the longer arm reaches further
+    assert np.linalg.norm(ref["p_ee"][0]) > 1.5 * np.linalg.norm(exact["p_ee"][0])

@@ -15,6 +15,8 @@ model SerialManipulator
   parameter Real gravity[3](each unit="m/s2") = {0, 0, -9.81} "Gravity acceleration in the base frame";
   parameter Real q_start[n] = zeros(n) "Initial joint coordinates (rad or m)";
   parameter Real qd_start[n] = zeros(n) "Initial joint velocities";
+  parameter Real massScale(min=0) = 1 "Factor on every link mass (1: the parameters as given; the structured case of Table 3.1 sets 1.2/0.93)";
+  parameter Real lengthScale(min=0) = 1 "Factor on every length: DH d and a, centres of mass; inertias scale with massScale lengthScale^2 (the structured case of Table 3.1 sets 0.30/0.15)";
   ArmTracking.Interfaces.RealInput tau[n] "Joint torques (forces), link side of the gears";
   ArmTracking.Interfaces.RealOutput q[n](start=q_start, each fixed=true) "Joint coordinates";
   ArmTracking.Interfaces.RealOutput qd[n](start=qd_start, each fixed=true) "Joint velocities";
@@ -23,12 +25,16 @@ model SerialManipulator
   Real M[n, n] "Inertia matrix, armature inertias included";
   Real h[n] "Coriolis, centrifugal, gravity and friction torques rne(q, qd, 0)";
   Real T_ee[4, 4] "End-effector pose in the base frame";
+  final parameter Real dh_s[n, 4] = dh*diagonal({1, lengthScale, lengthScale, 1}) "DH table of the simulated body (lengths times lengthScale)";
+  final parameter Real m_s[n](each unit="kg") = massScale*m "Link masses of the simulated body";
+  final parameter Real r_s[n, 3](each unit="m") = lengthScale*r "Centres of mass of the simulated body";
+  final parameter Real I_s[n, 6](each unit="kg.m2") = massScale*lengthScale^2*I "Link inertias of the simulated body";
 equation
   der(q) = qd;
   der(qd) = qdd;
-  M = Functions.inertiaMatrix(dh, sigma, m, r, I, Jm, G, q);
-  h = Functions.rne(dh, sigma, m, r, I, Jm, G, B, if coulomb then Tc else zeros(n, 2), gravity, q, qd, zeros(n));
+  M = Functions.inertiaMatrix(dh_s, sigma, m_s, r_s, I_s, Jm, G, q);
+  h = Functions.rne(dh_s, sigma, m_s, r_s, I_s, Jm, G, B, if coulomb then Tc else zeros(n, 2), gravity, q, qd, zeros(n));
   M*qdd + h = tau;
-  T_ee = Functions.forwardKinematics(dh, sigma, q);
+  T_ee = Functions.forwardKinematics(dh_s, sigma, q);
   p_ee = T_ee[1:3, 4];
 end SerialManipulator;

@@ -30,8 +30,13 @@ model Scara
 <code>roboticstoolbox.models.DH.Cobra600</code> (P. Corke): d1 = 0.387 m, a1 = 0.325 m, a2 = 0.275 m,
 alpha2 = pi (the quill axis z2 points down, so the prismatic joint 3 moves the tool down), joint 4
 rotates the tool about the quill.</p>
-<p>Dynamics: <b>assumed values, not a published identification</b> (the toolbox's Cobra600 has no
-dynamic parameters, and no published parameter set could be verified here). Links 1 and 2 are solid
+<p>Dynamics: <b>assumed values, not a published identification</b>. The toolbox's Cobra600 has no
+dynamic parameters, and no published SCARA parameter set with link masses, inertia tensors, centres of
+mass and motor/gear data could be found in full and checked: M. T. Das and L. C. Dulger,
+&quot;Mathematical modelling, simulation and experimental verification of a SCARA robot&quot;,
+Simulation Modelling Practice and Theory 13 (2005) 257-271, models the Serpent 1 SCARA with its
+actuators, but its parameter table was not available to copy from, and the other sources seen (the
+Cobra600 kinematics, SCARA examples of textbooks and course material) give lengths and at most masses. Links 1 and 2 are solid
 cylinders along x (masses 8 and 5 kg, radii 0.04 m, centres of mass at mid-link); the quill (link 3)
 is a rod of 1 kg, 0.2 m long and 0.02 m in radius, whose centre of mass lies 0.1 m above the frame at
 its lower end; the tool flange (link 4) is a disc of 0.5 kg and radius 0.04 m at the frame origin.

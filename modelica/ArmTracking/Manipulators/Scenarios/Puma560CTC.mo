@@ -11,13 +11,15 @@ model Puma560CTC
   parameter Units.Time dist_startTime = 3 "Time of the disturbance step";
   parameter Units.AngularVelocity ctc_wn = 20 "Outer-loop natural frequency";
   parameter Real ctc_zeta = 1 "Outer-loop damping ratio";
-  parameter Real ctrl_mass_ratio = 1 "Controller's link masses and inertias over the plant's (1: exact copy; the structured case of Table 3.1 sets 0.93/1.2)";
-  Robots.Puma560 robot(Tc=zeros(n, 2), q_start=ref_offset) "Plant, Coulomb friction off, at rest on the first hold level";
+  parameter Real plant_mass_ratio = 1 "Plant's link masses over the nominal ones the controller keeps (1: exact copy; the structured case of Table 3.1 sets 1.2/0.93)";
+  parameter Real plant_length_ratio = 1 "Plant's lengths (DH d and a, centres of mass) over the nominal ones the controller keeps (the structured case of Table 3.1 sets 0.30/0.15)";
+  Robots.Puma560 robot(Tc=zeros(n, 2), q_start=ref_offset, massScale=plant_mass_ratio, lengthScale=plant_length_ratio)
+    "Plant, Coulomb friction off, at rest on the first hold level, masses and lengths times plant_mass_ratio and plant_length_ratio";
   Sources.JointPickAndPlace ref(n=n, offset=ref_offset, amplitude=ref_amplitude, holdTime=ref_holdTime,
     moveTime=ref_moveTime, blendTime=ref_blendTime) "Reference of every joint";
   Controllers.ComputedTorque ctc(n=n, Kp=fill(ctc_wn^2, n), Kd=fill(2*ctc_zeta*ctc_wn, n), dh=robot.dh,
-    sigma=robot.sigma, m=ctrl_mass_ratio*robot.m, r=robot.r, I=ctrl_mass_ratio*robot.I, Jm=robot.Jm, G=robot.G, B=robot.B,
-    Tc=robot.Tc, gravity=robot.gravity) "Computed torque with a copy of the plant's parameters (masses and inertias times ctrl_mass_ratio)";
+    sigma=robot.sigma, m=robot.m, r=robot.r, I=robot.I, Jm=robot.Jm, G=robot.G, B=robot.B,
+    Tc=robot.Tc, gravity=robot.gravity) "Computed torque with the nominal parameters (the plant's unless plant_mass_ratio or plant_length_ratio differ from 1)";
   output Real q[n] "Joint coordinates";
   output Real q_ref[n] "Reference joint coordinates";
   output Real e[n] "Tracking errors q_ref - q";

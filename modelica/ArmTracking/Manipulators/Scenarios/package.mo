@@ -8,9 +8,11 @@ plant is switched off (Tc = 0: a discontinuity at qd = 0 that the integrators ar
 resolve); viscous friction and armature inertia stay in. PD gains: one design per joint,
 Kp_j = J_j wn^2, Kd_j = 2 zeta wn J_j with J_j = M_jj(ref_offset), wn = 20 rad/s, zeta = 1
 (Controllers.JointPD). Computed torque: Kp = wn^2, Kd = 2 zeta wn on every joint, the
-controller's parameter copy equal to the plant's, except its link masses and inertias, which are
-ctrl_mass_ratio times the plant's (1 by default; the structured case of Table 3.1 sets 0.93/1.2 =
-0.775, scenarios puma560_ctc_structured and scara_ctc_structured). Unstructured case: a step
+controller's parameter copy the nominal robot. Structured case (scenarios puma560_ctc_structured and
+scara_ctc_structured): the plant is the robot with its link masses times plant_mass_ratio and its
+lengths (DH d and a, centres of mass) times plant_length_ratio, the inertias times
+plant_mass_ratio plant_length_ratio^2 (a body scaled geometrically), the ratios of Table 3.1's link 2
+(accurate over inaccurate: 1.2/0.93 and 0.30/0.15); the controller keeps the nominal copy. Unstructured case: a step
 dist_tau on every joint at dist_startTime (zero by default; puma560_ctc_unstructured sets 2.5 N.m on
 joints 1-3 and 0.25 N.m on the wrist at 3 s, scara_ctc_unstructured 2.5, 2, 2 N, 0.25 N.m); the output
 tau is the controller's torque, tau_d the disturbance.</p>
