@@ -33,7 +33,8 @@ _PARAM_RE = re.compile(
 
 
 _ARRAY_PARAM_RE = re.compile(
-    r"^\s*parameter\s+[\w.]+\s+(\w+)\[[^\]]*\]\s*=\s*\{([-+0-9.eE,\s]+)\}\s*(?:\"|;)", re.M)
+    r"^\s*parameter\s+[\w.]+\s+(\w+)\[[^\]]*\]\s*(?:\([^)]*\))?\s*=\s*\{([-+0-9.eE,\s]+)\}\s*(?:\"|;)",
+    re.M)
 
 
 def _model_class(scenario) -> str:
@@ -222,12 +223,12 @@ _MANIPULATOR_SCENARIOS = "ArmTracking.Manipulators.Scenarios."
 
 
 def _reference_manipulator(scenario, p, t):
-    """Joint-space pick-and-place of Manipulators.Scenarios.<Robot><PD|CTC>: the closed loop
+    """Joint-space pick-and-place of Manipulators.Scenarios.<Robot><PD|CTC|CTCFFC>: the closed loop
     of :func:`pyharness.reference.manipulators.simulate_joint_space` on the Robotics
     Toolbox's dynamics (Coulomb friction off, as in the models)."""
     from .reference import manipulators as rm
     cls = _model_class(scenario).rsplit(".", 1)[-1]
-    match = re.fullmatch(r"(Puma560|Scara)(PD|CTC)", cls)
+    match = re.fullmatch(r"(Puma560|Scara)(PD|CTCFFC|CTC)", cls)
     if match is None:
         raise ReferenceRouteError(f"the scipy route has no equations for {cls}")
     robot_name, control = match.groups()
@@ -240,6 +241,8 @@ def _reference_manipulator(scenario, p, t):
         except KeyError as exc:
             raise ReferenceRouteError(f"no value for {exc.args[0]} of {cls}") from None
 
+    if control == "CTCFFC":
+        return _reference_ctc_ffc(robot_name.lower(), p, t, vec)
     controller = None
     if control == "PD":
         Kp, Kd = vec("pd_Kp"), vec("pd_Kd")
@@ -260,6 +263,39 @@ def _reference_manipulator(scenario, p, t):
             out[f"{key}[{i + 1}]"] = o[key][:, i]
     d = vec("dist_tau")
     for i in range(n):
+        out[f"tau_d[{i + 1}]"] = np.where(t >= p["dist_startTime"], d[i], 0.0)
+    return out
+
+
+def _reference_ctc_ffc(robot_name, p, t, vec):
+    """Manipulators.Scenarios.<Robot>CTCFFC: :func:`pyharness.reference.manipulators.simulate_ctc_ffc`
+    on the toolbox's dynamics, the plant's masses, lengths and motors scaled by the plant_*
+    ratios, the controllers nominal."""
+    from .reference import manipulators as rm
+
+    def fresh():
+        return rm.ROBOTS[robot_name]().nofriction(coulomb=True, viscous=False)
+    nominal = fresh()
+    Jm = [link.Jm for link in nominal.links]
+    B = [link.B for link in nominal.links]
+    plant = rm.scaled_body(fresh(), p["plant_mass_ratio"], p["plant_length_ratio"])
+    for link in plant.links:
+        link.Jm = link.Jm * p["plant_Jm_ratio"]
+        link.B = link.B * p["plant_B_ratio"]
+    R, L, K = vec("mot_R"), vec("mot_L"), vec("mot_K")
+    o = rm.simulate_ctc_ffc(
+        plant, t, offset=vec("ref_offset"), amplitude=vec("ref_amplitude"),
+        holdTime=p["ref_holdTime"], moveTime=p["ref_moveTime"], blendTime=p["ref_blendTime"],
+        R=np.multiply(R, p["plant_R_ratio"]), L=np.multiply(L, p["plant_L_ratio"]),
+        K=np.multiply(K, p["plant_K_ratio"]), Kp_m=vec("pd_Kp"), Kd_m=vec("pd_Kd"),
+        links=rm.links_only(fresh()), ffc={"R": R, "L": L, "K": K, "Jm": Jm, "B": B},
+        dist_tau=vec("dist_tau"), dist_startTime=p["dist_startTime"])
+    out = {}
+    for key in ("q", "q_ref", "e", "tau", "tau_ctc", "v", "i_a", "p_ee"):
+        for i in range(o[key].shape[1]):
+            out[f"{key}[{i + 1}]"] = o[key][:, i]
+    d = vec("dist_tau")
+    for i in range(nominal.n):
         out[f"tau_d[{i + 1}]"] = np.where(t >= p["dist_startTime"], d[i], 0.0)
     return out
 

@@ -16,7 +16,7 @@ from scipy.integrate import solve_ivp
 from .trajectory import PickAndPlace
 
 __all__ = ["puma560", "scara", "planar2r", "ROBOTS", "scaled_masses", "scaled_body",
-           "simulate_joint_space"]
+           "links_only", "simulate_joint_space", "simulate_ctc_ffc"]
 
 
 def puma560():
@@ -123,20 +123,14 @@ def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, ble
         (len(t) x 3).
     """
     n = robot.n
-    refs = [PickAndPlace(offset=float(o), amplitude=float(a), startTime=0.0, holdTime=holdTime,
-                         moveTime=moveTime, blendTime=blendTime)
-            for o, a in zip(offset, amplitude)]
+    reference = _references(offset, amplitude, holdTime, moveTime, blendTime)
     Kp, Kd = np.asarray(Kp, float), np.asarray(Kd, float)
     model = robot if controller is None else controller
     if control not in ("pd", "ctc"):
         raise ValueError(f"control must be 'pd' or 'ctc', got {control!r}")
 
-    def reference(tt):
-        y = np.array([r.evaluate(tt)[:3] for r in refs], dtype=float)  # n x 3
-        return y[:, 0], y[:, 1], y[:, 2]
-
     def torque(tt, q, qd):
-        qr, qdr, qddr = reference(tt)
+        qr, qdr, qddr, _ = reference(tt)
         if control == "pd":
             return Kp * (qr - q) + Kd * (qdr - qd)
         return model.rne(q, qd, qddr + Kd * (qdr - qd) + Kp * (qr - q))
@@ -147,8 +141,96 @@ def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, ble
         q, qd = x[:n], x[n:]
         return np.r_[qd, robot.accel(q, qd, torque(tt, q, qd) + (dist if disturbed else 0.0))]
 
-    # the reference's phases switch at known times: integrate phase by phase so that the
-    # solver never steps across a switch of the (C3) profile's formula
+    x0 = np.r_[np.asarray(offset, float), np.zeros(n)]
+    X = _integrate(rhs, x0, t, holdTime, moveTime, blendTime,
+                   None if dist_tau is None else dist_startTime, rtol, atol)
+    Q, QD = X[:, :n], X[:, n:]
+    q_ref = np.array([reference(tt)[0] for tt in t])
+    tau = np.array([torque(tt, q, qd) for tt, q, qd in zip(t, Q, QD)])
+    p_ee = np.array([robot.fkine(q).t for q in Q])
+    return {"q": Q, "q_ref": q_ref, "e": q_ref - Q, "tau": tau, "p_ee": p_ee}
+
+
+def links_only(robot):
+    """``robot`` without its rotors: motor inertias and all friction zero (the computed torque
+    of the links alone; a fresh, never evaluated toolbox model)."""
+    robot = robot.nofriction(coulomb=True, viscous=True)
+    for link in robot.links:
+        link.Jm = 0.0
+    return robot
+
+
+def simulate_ctc_ffc(robot, t, *, offset, amplitude, holdTime, moveTime, blendTime, R, L, K,
+                     Kp_m, Kd_m, links, ffc, dist_tau=None, dist_startTime=0.0,
+                     rtol=1e-10, atol=1e-12):
+    """Joint-space pick-and-place of ``robot`` driven by DC motors under PD on the motor
+    angles, the computed torque of the links and the motors' feed-forward (eq 3.10 per
+    motor), from rest on ``offset`` with zero armature currents.
+
+    The plant is ``robot`` (its rotors' Jm and B in the toolbox's rne) with the armature
+    circuits L_j di_j/dt + R_j i_j = v_j - K_j G_j qd_j and joint torques G_j K_j i_j; the
+    gear ratios G_j are the robot's. The drives' torque is G K i + rne_links(q, qd, qdd_ref),
+    ``links`` being the controller's model of the links (:func:`links_only`); the voltage is
+    v = Kp_m (G q_ref - G q) + Kd_m (G qd_ref - G qd) + the feed-forward of the motor
+    angle G q_ref with ``ffc`` = dict(R, L, K, Jm, B) (the controller's motor copies):
+    (L Jm d3 + (L B + R Jm) d2 + (R B + K^2) d1)/K.
+
+    Returns
+    -------
+    dict
+        ``q``, ``q_ref``, ``e``, ``tau`` (drives: motors plus computed torque), ``tau_ctc``,
+        ``v``, ``i_a`` (each len(t) x n) and ``p_ee`` (len(t) x 3).
+    """
+    n = robot.n
+    reference = _references(offset, amplitude, holdTime, moveTime, blendTime)
+    G = np.array([link.G for link in robot.links], float)
+    R, L, K = (np.asarray(a, float) for a in (R, L, K))
+    Kp_m, Kd_m = np.asarray(Kp_m, float), np.asarray(Kd_m, float)
+    fR, fL, fK, fJ, fB = (np.asarray(ffc[k], float) for k in ("R", "L", "K", "Jm", "B"))
+    dist = np.zeros(n) if dist_tau is None else np.asarray(dist_tau, float)
+
+    def drives(tt, q, qd, i):
+        qr, qdr, qddr, qdddr = reference(tt)
+        v = (Kp_m * G * (qr - q) + Kd_m * G * (qdr - qd)
+             + G * ((fL * fJ / fK) * qdddr + ((fL * fB + fR * fJ) / fK) * qddr
+                    + ((fR * fB + fK * fK) / fK) * qdr))
+        tau_ctc = links.rne(q, qd, qddr)
+        return v, tau_ctc, G * K * i + tau_ctc
+
+    def rhs(tt, x, disturbed):
+        q, qd, i = x[:n], x[n:2 * n], x[2 * n:]
+        v, _, tau = drives(tt, q, qd, i)
+        qdd = robot.accel(q, qd, tau + (dist if disturbed else 0.0))
+        return np.r_[qd, qdd, (v - R * i - K * G * qd) / L]
+
+    x0 = np.r_[np.asarray(offset, float), np.zeros(2 * n)]
+    X = _integrate(rhs, x0, t, holdTime, moveTime, blendTime,
+                   None if dist_tau is None else dist_startTime, rtol, atol)
+    Q, QD, I = X[:, :n], X[:, n:2 * n], X[:, 2 * n:]
+    q_ref = np.array([reference(tt)[0] for tt in t])
+    parts = [drives(tt, q, qd, i) for tt, q, qd, i in zip(t, Q, QD, I)]
+    return {"q": Q, "q_ref": q_ref, "e": q_ref - Q, "tau": np.array([p[2] for p in parts]),
+            "tau_ctc": np.array([p[1] for p in parts]), "v": np.array([p[0] for p in parts]),
+            "i_a": I, "p_ee": np.array([robot.fkine(q).t for q in Q])}
+
+
+def _references(offset, amplitude, holdTime, moveTime, blendTime):
+    """tt -> (q_ref, qd_ref, qdd_ref, qddd_ref) of the per-joint pick-and-place patterns."""
+    refs = [PickAndPlace(offset=float(o), amplitude=float(a), startTime=0.0, holdTime=holdTime,
+                         moveTime=moveTime, blendTime=blendTime)
+            for o, a in zip(offset, amplitude)]
+
+    def reference(tt):
+        y = np.array([r.evaluate(tt) for r in refs], dtype=float)  # n x 4
+        return y[:, 0], y[:, 1], y[:, 2], y[:, 3]
+    return reference
+
+
+def _integrate(rhs, x0, t, holdTime, moveTime, blendTime, dist_startTime, rtol, atol,
+               method="DOP853"):
+    """solve_ivp of rhs(t, x, disturbed) on the grid t, phase by phase: the reference's phases
+    switch at known times, and the solver never steps across a switch of the (C3) profile's
+    formula nor across the disturbance step at dist_startTime (None: no disturbance)."""
     period = 2 * (holdTime + moveTime)
     marks = [0.0]
     k = 0
@@ -160,24 +242,19 @@ def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, ble
             if min(base + d, t[-1]) > marks[-1]:
                 marks.append(min(base + d, t[-1]))
         k += 1
-    if dist_tau is not None and 0.0 < dist_startTime < t[-1]:
+    if dist_startTime is not None and 0.0 < dist_startTime < t[-1]:
         marks = sorted(set(marks) | {float(dist_startTime)})
-    x = np.r_[np.asarray(offset, float), np.zeros(n)]
-    Q = np.empty((len(t), n))
-    QD = np.empty((len(t), n))
+    x = np.asarray(x0, float)
+    X = np.empty((len(t), len(x)))
     for a, b in zip(marks[:-1], marks[1:]):
         sel = (t >= a) & (t <= b)
         grid = np.union1d(t[sel], [b])          # always end on b: the next segment starts there
-        disturbed = dist_tau is not None and 0.5 * (a + b) >= dist_startTime
-        sol = solve_ivp(rhs, (a, b), x, t_eval=grid, method="DOP853", rtol=rtol, atol=atol,
+        disturbed = dist_startTime is not None and 0.5 * (a + b) >= dist_startTime
+        sol = solve_ivp(rhs, (a, b), x, t_eval=grid, method=method, rtol=rtol, atol=atol,
                         args=(disturbed,))
         if not sol.success:
             raise RuntimeError(f"reference integration failed on [{a}, {b}]: {sol.message}")
         keep = np.isin(grid, t[sel])
-        Q[sel], QD[sel] = sol.y[:n, keep].T, sol.y[n:, keep].T
+        X[sel] = sol.y[:, keep].T
         x = sol.y[:, -1]
-    q_ref = np.array([reference(tt)[0] for tt in t])
-    tau = np.array([torque(tt, q, qd) for tt, q, qd in zip(t, Q, QD)])
-    p_ee = np.array([robot.fkine(q).t for q in Q])
-    return {"q": Q, "q_ref": q_ref, "e": q_ref - Q, "tau": tau, "p_ee": p_ee}
-
+    return X

@@ -16,6 +16,8 @@ model SerialManipulator
   parameter Real q_start[n] = zeros(n) "Initial joint coordinates (rad or m)";
   parameter Real qd_start[n] = zeros(n) "Initial joint velocities";
   parameter Real massScale(min=0) = 1 "Factor on every link mass (1: the parameters as given; the structured case of Table 3.1 sets 1.2/0.93)";
+  parameter Real motorInertiaScale(min=0) = 1 "Factor on every motor inertia Jm (the structured case of Table 3.1 sets 4.2e-6/3.3e-6)";
+  parameter Real motorDampingScale(min=0) = 1 "Factor on every motor viscous friction B (the structured case of Table 3.1 sets 1e-3/1e-4)";
   parameter Real lengthScale(min=0) = 1 "Factor on every length: DH d and a, centres of mass; inertias scale with massScale lengthScale^2 (the structured case of Table 3.1 sets 0.30/0.15)";
   ArmTracking.Interfaces.RealInput tau[n] "Joint torques (forces), link side of the gears";
   ArmTracking.Interfaces.RealOutput q[n](start=q_start, each fixed=true) "Joint coordinates";
@@ -29,11 +31,13 @@ model SerialManipulator
   final parameter Real m_s[n](each unit="kg") = massScale*m "Link masses of the simulated body";
   final parameter Real r_s[n, 3](each unit="m") = lengthScale*r "Centres of mass of the simulated body";
   final parameter Real I_s[n, 6](each unit="kg.m2") = massScale*lengthScale^2*I "Link inertias of the simulated body";
+  final parameter Real Jm_s[n](each unit="kg.m2") = motorInertiaScale*Jm "Motor inertias of the simulated body";
+  final parameter Real B_s[n](each unit="N.m.s/rad") = motorDampingScale*B "Motor viscous friction of the simulated body";
 equation
   der(q) = qd;
   der(qd) = qdd;
-  M = Functions.inertiaMatrix(dh_s, sigma, m_s, r_s, I_s, Jm, G, q);
-  h = Functions.rne(dh_s, sigma, m_s, r_s, I_s, Jm, G, B, if coulomb then Tc else zeros(n, 2), gravity, q, qd, zeros(n));
+  M = Functions.inertiaMatrix(dh_s, sigma, m_s, r_s, I_s, Jm_s, G, q);
+  h = Functions.rne(dh_s, sigma, m_s, r_s, I_s, Jm_s, G, B_s, if coulomb then Tc else zeros(n, 2), gravity, q, qd, zeros(n));
   M*qdd + h = tau;
   T_ee = Functions.forwardKinematics(dh_s, sigma, q);
   p_ee = T_ee[1:3, 4];

@@ -11,6 +11,7 @@ block JointPickAndPlace
   ArmTracking.Interfaces.RealOutput q[n] "Reference joint coordinates";
   ArmTracking.Interfaces.RealOutput qd[n] "First time derivatives";
   ArmTracking.Interfaces.RealOutput qdd[n] "Second time derivatives";
+  ArmTracking.Interfaces.RealOutput qddd[n] "Third time derivatives (for the motors' feed-forward)";
 protected
   Real p[n, 4] "{y, dy, d2y, d3y} per joint";
 equation
@@ -21,4 +22,5 @@ equation
   q = p[:, 1];
   qd = p[:, 2];
   qdd = p[:, 3];
+  qddd = p[:, 4];
 end JointPickAndPlace;
