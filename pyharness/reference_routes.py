@@ -228,7 +228,7 @@ def _reference_manipulator(scenario, p, t):
     Toolbox's dynamics (Coulomb friction off, as in the models)."""
     from .reference import manipulators as rm
     cls = _model_class(scenario).rsplit(".", 1)[-1]
-    match = re.fullmatch(r"(Puma560|Scara)(PD|CTCFFC|CTC)", cls)
+    match = re.fullmatch(r"(Puma560|Scara)(PD|CTCFFC|CTC|Line)", cls)
     if match is None:
         raise ReferenceRouteError(f"the scipy route has no equations for {cls}")
     robot_name, control = match.groups()
@@ -243,6 +243,8 @@ def _reference_manipulator(scenario, p, t):
 
     if control == "CTCFFC":
         return _reference_ctc_ffc(robot_name.lower(), p, t, vec)
+    if control == "Line":
+        return _reference_line(robot_name.lower(), robot, p, t, vec)
     controller = None
     if control == "PD":
         Kp, Kd = vec("pd_Kp"), vec("pd_Kd")
@@ -297,6 +299,34 @@ def _reference_ctc_ffc(robot_name, p, t, vec):
     d = vec("dist_tau")
     for i in range(nominal.n):
         out[f"tau_d[{i + 1}]"] = np.where(t >= p["dist_startTime"], d[i], 0.0)
+    return out
+
+
+# task rows of the line scenarios' inverse kinematics (Sources.CartesianLine's mask in the
+# models): the PUMA 560 its full pose, the SCARA its position and the rotation about z
+_LINE_MASK = {"puma560": [1, 1, 1, 1, 1, 1], "scara": [1, 1, 1, 0, 0, 1]}
+
+
+def _reference_line(robot_name, robot, p, t, vec):
+    """Manipulators.Scenarios.<Robot>Line: computed torque with an exact copy on the joint
+    reference of :func:`pyharness.reference.manipulators.line_reference` (the toolbox's
+    kinematics)."""
+    from .reference import manipulators as rm
+    n = robot.n
+    q_start, delta = vec("line_q_start"), [p[f"line_delta[{k}]"] for k in (1, 2, 3)]
+    reference = rm.line_reference(robot, q_start, delta, _LINE_MASK[robot_name],
+                                  p["ref_holdTime"], p["ref_moveTime"], p["ref_blendTime"])
+    o = rm.simulate_joint_space(robot, t, offset=q_start, amplitude=None,
+                                holdTime=p["ref_holdTime"], moveTime=p["ref_moveTime"],
+                                blendTime=p["ref_blendTime"], control="ctc",
+                                Kp=[p["ctc_wn"] ** 2] * n, Kd=[2 * p["ctc_zeta"] * p["ctc_wn"]] * n,
+                                reference=reference)
+    p_ref = np.array([reference(tt)[3] for tt in t])
+    out = {}
+    for key, value in (("q", o["q"]), ("q_ref", o["q_ref"]), ("e", o["e"]), ("tau", o["tau"]),
+                       ("p_ee", o["p_ee"]), ("p_ref", p_ref), ("e_p", p_ref - o["p_ee"])):
+        for i in range(value.shape[1]):
+            out[f"{key}[{i + 1}]"] = value[:, i]
     return out
 
 

@@ -16,7 +16,7 @@ from scipy.integrate import solve_ivp
 from .trajectory import PickAndPlace
 
 __all__ = ["puma560", "scara", "planar2r", "ROBOTS", "scaled_masses", "scaled_body",
-           "links_only", "simulate_joint_space", "simulate_ctc_ffc"]
+           "links_only", "line_reference", "simulate_joint_space", "simulate_ctc_ffc"]
 
 
 def puma560():
@@ -88,9 +88,50 @@ def scaled_body(robot, mass_ratio, length_ratio):
     return robot
 
 
+def line_reference(robot, q_start, delta, mask, holdTime, moveTime, blendTime):
+    """Joint reference of a straight end-effector line: from the pose of ``q_start`` the
+    position moves by ``delta`` and back with the pick-and-place profile of the path
+    parameter, the orientation kept. The toolbox's ``fkine``, ``jacob0`` and ``jacob0_dot``
+    give q by Newton iterations on the task rows of ``mask`` (from the previous solution),
+    qd = J^-1 v and qdd = J^-1 (a - dJ/dt qd).
+
+    Returns
+    -------
+    callable
+        tt -> (q, qd, qdd, p): joint coordinates, velocities, accelerations and the reference
+        end-effector position.
+    """
+    path = PickAndPlace(offset=0.0, amplitude=1.0, startTime=0.0, holdTime=holdTime,
+                        moveTime=moveTime, blendTime=blendTime)
+    rows = np.asarray(mask, bool)
+    T0 = robot.fkine(np.asarray(q_start, float)).A
+    delta = np.asarray(delta, float)
+    last = {"q": np.asarray(q_start, float)}
+
+    def reference(tt):
+        s, ds, d2s, _ = (float(v) for v in path.evaluate(float(tt)))
+        p = T0[:3, 3] + s * delta
+        q = last["q"].copy()
+        for _ in range(50):
+            T = robot.fkine(q).A
+            e = np.r_[p - T[:3, 3], 0.5 * sum(np.cross(T[:3, k], T0[:3, k]) for k in range(3))]
+            if np.max(np.abs(e[rows])) < 1e-13:
+                break
+            q = q + np.linalg.solve(robot.jacob0(q)[rows], e[rows])
+        else:
+            raise RuntimeError(f"line reference: no inverse kinematics at t = {tt}")
+        last["q"] = q
+        J = robot.jacob0(q)[rows]
+        qd = np.linalg.solve(J, np.r_[ds * delta, np.zeros(3)][rows])
+        bias = robot.jacob0_dot(q, qd) @ qd
+        qdd = np.linalg.solve(J, (np.r_[d2s * delta, np.zeros(3)] - bias)[rows])
+        return q, qd, qdd, p
+    return reference
+
+
 def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, blendTime,
                          control, Kp, Kd, controller=None, dist_tau=None, dist_startTime=0.0,
-                         rtol=1e-10, atol=1e-12):
+                         rtol=1e-10, atol=1e-12, reference=None):
     """Joint-space pick-and-place of ``robot`` from rest on ``offset``.
 
     Parameters
@@ -115,6 +156,10 @@ def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, ble
     dist_tau : array_like, optional
         Disturbance torque (force) step per joint, added to the controller's from
         ``dist_startTime`` on (default none).
+    reference : callable, optional
+        tt -> (q_ref, qd_ref, qdd_ref, ...) in place of the pick-and-place of ``offset`` and
+        ``amplitude`` (``offset`` is still the start; ``amplitude`` is then unused), e.g.
+        :func:`line_reference`.
 
     Returns
     -------
@@ -123,14 +168,15 @@ def simulate_joint_space(robot, t, *, offset, amplitude, holdTime, moveTime, ble
         (len(t) x 3).
     """
     n = robot.n
-    reference = _references(offset, amplitude, holdTime, moveTime, blendTime)
+    if reference is None:
+        reference = _references(offset, amplitude, holdTime, moveTime, blendTime)
     Kp, Kd = np.asarray(Kp, float), np.asarray(Kd, float)
     model = robot if controller is None else controller
     if control not in ("pd", "ctc"):
         raise ValueError(f"control must be 'pd' or 'ctc', got {control!r}")
 
     def torque(tt, q, qd):
-        qr, qdr, qddr, _ = reference(tt)
+        qr, qdr, qddr = reference(tt)[:3]
         if control == "pd":
             return Kp * (qr - q) + Kd * (qdr - qd)
         return model.rne(q, qd, qddr + Kd * (qdr - qd) + Kp * (qr - q))
