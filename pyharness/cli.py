@@ -815,9 +815,52 @@ class NNStudyCommand:
                     scenarios=args.scenarios, reuse=args.reuse)
 
 
+class RobotTableCommand:
+    """``pyharness robot-table ROBOT``: :func:`pyharness.robot_table.main`."""
+
+    name = "robot-table"
+    help = ("Table 4.1-style errors of the PUMA 560 or the SCARA: hold and move error per "
+            "joint for every controller and uncertainty case")
+
+    @staticmethod
+    def setup(p):
+        p.add_argument("robot", choices=("puma560", "scara"))
+        p.add_argument("--fmu-dir", default="fmus", help="folder of the FMUs (default fmus/)")
+        p.add_argument("--write", metavar="PATH", help="also write the table (markdown) to PATH")
+
+    @staticmethod
+    def run(args):
+        from .robot_table import main
+        return main(args.robot, fmu_dir=args.fmu_dir, write=args.write)
+
+
+class RobotPlotsCommand:
+    """``pyharness robot-plots ROBOT``: :func:`pyharness.robot_plots.main`."""
+
+    name = "robot-plots"
+    help = ("figures of the PUMA 560 or the SCARA (joint angles, errors, 3D end-effector "
+            "path per scenario) and a 3D animation of the robot (GIF)")
+
+    @staticmethod
+    def setup(p):
+        p.add_argument("robot", choices=("puma560", "scara"))
+        p.add_argument("--scenarios", nargs="*", help="cases to draw (default pd, "
+                       "ctc_structured, ctc_ffc_unstructured, line)")
+        p.add_argument("--out", default="docs/figures/robots", help="output folder")
+        p.add_argument("--fmu-dir", default="fmus", help="folder of the FMUs (default fmus/)")
+        p.add_argument("--animation", default="ctc", help="case to animate ('' for none)")
+
+    @staticmethod
+    def run(args):
+        from .robot_plots import main
+        return main(args.robot, scenarios=args.scenarios, out=args.out, fmu_dir=args.fmu_dir,
+                    animation=args.animation)
+
+
 COMMANDS = (BuildCommand, FmusCommand, RunCommand, ListCommand, SimulateAllCommand,
             CosimCommand, MakeReferencesCommand, CompareCommand, PlotCommand,
-            Table41Command, ThesisTableCommand, SweepCommand, NNStudyCommand)
+            Table41Command, ThesisTableCommand, SweepCommand, NNStudyCommand,
+            RobotTableCommand, RobotPlotsCommand)
 """Every subcommand, in the order ``--help`` lists them."""
 
 
