@@ -1,3 +1,3 @@
 within ArmTracking.Manipulators;
-package Sources "Joint-space references for n joints"
+package Sources "References for n joints: a pick-and-place on every joint, and a straight Cartesian line through inverse kinematics"
 end Sources;
