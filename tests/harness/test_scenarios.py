@@ -13,7 +13,11 @@ SCENARIO_NAMES = ["motor_step", "motor_pd_step", "arm_open_loop", "arm_pd", "arm
                   # issue 12: joint-space pick-and-place of the n-joint manipulators
                   "puma560_pd", "puma560_ctc", "scara_pd", "scara_ctc",
                   "puma560_ctc_structured", "scara_ctc_structured",
-                  "puma560_ctc_unstructured", "scara_ctc_unstructured"]
+                  "puma560_ctc_unstructured", "scara_ctc_unstructured",
+                  # the thesis's CTC + FFC driving DC motors, and the Cartesian lines
+                  "puma560_ctc_ffc", "puma560_ctc_ffc_structured", "puma560_ctc_ffc_unstructured",
+                  "scara_ctc_ffc", "scara_ctc_ffc_structured", "scara_ctc_ffc_unstructured",
+                  "puma560_line", "scara_line"]
 
 
 def test_every_thesis_scenario_has_a_valid_file():
