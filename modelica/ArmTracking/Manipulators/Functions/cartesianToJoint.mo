@@ -13,68 +13,49 @@ function cartesianToJoint
   output Real y[size(dh, 1), 3] "{q, qd, qdd} per joint";
 protected
   Integer n = size(dh, 1) "Number of joints";
+  Integer idx[size(dh, 1)] "Task rows solved for";
+  Integer r "Task rows counted";
   Real q[size(dh, 1)];
-  Real T[4, 4];
-  Real e[6] "Task error: position, orientation 0.5 (n x nd + s x sd + a x ad) (Siciliano et al. eq 3.85)";
-  Real J[6, size(dh, 1)];
-  Real A[size(dh, 1), size(dh, 1)];
+  Real e[6] "Task error (Functions.poseError)";
+  Real A[size(dh, 1), size(dh, 1)] "Jacobian rows solved for";
   Real b[size(dh, 1)];
-  Real c[size(dh, 1)];
-  Real h[6];
   Real qd[size(dh, 1)];
-  Integer r;
-  Integer it;
+  Real h[6] "dJ/dt qd";
   Real err;
 algorithm
-  q := q0;
-  err := 1;
-  it := 0;
-  while err > tol and it < maxIter loop
-    T := forwardKinematics(dh, sigma, q);
-    e[1:3] := Td[1:3, 4] - T[1:3, 4];
-    e[4:6] := 0.5*(cross(T[1:3, 1], Td[1:3, 1]) + cross(T[1:3, 2], Td[1:3, 2]) + cross(T[1:3, 3], Td[1:3, 3]));
-    J := jacobian(dh, sigma, q);
+  assert(sum(mask) == n, "cartesianToJoint: mask must select as many task rows as there are joints");
+  // idx[i]: the i-th task row with mask 1
+  idx := fill(1, size(dh, 1));
+  for i in 1:n loop
     r := 0;
-    err := 0;
     for k in 1:6 loop
-      if mask[k] == 1 then
-        r := r + 1;
-        assert(r <= n, "cartesianToJoint: mask selects more task rows than there are joints");
-        b[r] := e[k];
-        err := max(err, abs(e[k]));
-        for j in 1:n loop
-          A[r, j] := J[k, j];
-        end for;
+      r := r + mask[k];
+      if mask[k] == 1 and r == i then
+        idx[i] := k;
       end if;
     end for;
-    assert(r == n, "cartesianToJoint: mask must select as many task rows as there are joints");
+  end for;
+  // Newton iterations while the error exceeds tol (the remaining passes do nothing; the pass
+  // that finds the error below tol still takes its step, of the error's size)
+  q := q0;
+  err := 1;
+  for it in 1:maxIter loop
     if err > tol then
+      e := poseError(Td, forwardKinematics(dh, sigma, q));
+      b := selectEntries(e, idx);
+      err := max(abs(b));
+      A := selectRows(geometricJacobian(dh, sigma, q), idx);
       q := q + solveLinear(A, b);
     end if;
-    it := it + 1;
-  end while;
+  end for;
   assert(err <= tol, "cartesianToJoint: the inverse kinematics did not converge (pose out of reach or too far from q0)");
-  J := jacobian(dh, sigma, q);
-  r := 0;
-  for k in 1:6 loop
-    if mask[k] == 1 then
-      r := r + 1;
-      b[r] := vd[k];
-      for j in 1:n loop
-        A[r, j] := J[k, j];
-      end for;
-    end if;
-  end for;
-  qd := solveLinear(A, b);
+  A := selectRows(geometricJacobian(dh, sigma, q), idx);
+  qd := solveLinear(A, selectEntries(vd, idx));
   h := jacobianDotQd(dh, sigma, q, qd);
-  r := 0;
-  for k in 1:6 loop
-    if mask[k] == 1 then
-      r := r + 1;
-      c[r] := ad[k] - h[k];
-    end if;
+  b := solveLinear(A, selectEntries(ad - h, idx));
+  for j in 1:n loop
+    y[j, 1] := q[j];
+    y[j, 2] := qd[j];
+    y[j, 3] := b[j];
   end for;
-  y[:, 1] := q;
-  y[:, 2] := qd;
-  y[:, 3] := solveLinear(A, c);
 end cartesianToJoint;

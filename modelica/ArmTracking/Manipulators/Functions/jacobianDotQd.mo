@@ -1,6 +1,6 @@
 within ArmTracking.Manipulators.Functions;
 function jacobianDotQd
-  "Bias acceleration dJ/dt(q, qd) qd of the end-effector in the base frame, rows {linear, angular} (its acceleration when qdd = 0): the time derivatives of the columns of Functions.jacobian, with dz_(j-1)/dt = w_(j-1) x z_(j-1) and the frame origins' velocities from the base outwards"
+  "Bias acceleration dJ/dt(q, qd) qd of the end-effector in the base frame, rows {linear, angular} (its acceleration when qdd = 0): the time derivatives of the columns of Functions.geometricJacobian, with dz_(j-1)/dt = w_(j-1) x z_(j-1) and the frame origins' velocities from the base outwards"
   input Real dh[:, 4] "Denavit-Hartenberg table, rows {theta (rad), d (m), a (m), alpha (rad)}";
   input Integer sigma[size(dh, 1)] "Joint types: 0 revolute, 1 prismatic";
   input Real q[size(dh, 1)] "Joint coordinates (rad or m)";

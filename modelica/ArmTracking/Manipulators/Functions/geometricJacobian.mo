@@ -1,5 +1,5 @@
 within ArmTracking.Manipulators.Functions;
-function jacobian
+function geometricJacobian
   "Geometric Jacobian of the end-effector in the base frame, rows {linear velocity, angular velocity}: column j is {z_(j-1) x (p_n - p_(j-1)), z_(j-1)} for a revolute joint and {z_(j-1), 0} for a prismatic one (standard DH; Siciliano et al., Robotics, 2009, eq 3.30)"
   input Real dh[:, 4] "Denavit-Hartenberg table, rows {theta (rad), d (m), a (m), alpha (rad)}";
   input Integer sigma[size(dh, 1)] "Joint types: 0 revolute, 1 prismatic";
@@ -49,4 +49,4 @@ algorithm
       J[k + 3, j] := w[k];
     end for;
   end for;
-end jacobian;
+end geometricJacobian;
