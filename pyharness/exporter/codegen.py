@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from .cprint import ModelPrinter
+from .cprint import ModelPrinter, StatementPrinter
 from .flatmodel import TIME, FlatModel
 from .structure import Analysis
 
@@ -87,7 +87,9 @@ class CodeGen:
             params = [f"const double *L_{n}" for n, _ in fd.inputs] + \
                      [f"double *L_{n}" for n, _ in fd.outputs]
             self.w(f"static int {fd.c_name}({', '.join(params)}) {{")
-            self.out.extend(fd.code)
+            for name, dims in fd.locals:
+                self.w(f"    double L_{name}[{int(np.prod(dims)) if dims else 1}] = {{0}};")
+            self.out.extend(StatementPrinter(fm, in_function=True).lines(fd.body, 1))
             self.w("    return 0;")
             self.w("}")
             self.w("")
@@ -189,7 +191,7 @@ class CodeGen:
                 b = st.block
                 if b.kind == "algorithm":
                     lines.append("    {")
-                    lines.extend("    " + l for l in b.code)
+                    lines.extend(StatementPrinter(self.fm).lines(b.body, 2))
                     lines.append("    }")
                 elif b.kind == "when":
                     lines.extend(self.when_block(b))
@@ -308,7 +310,7 @@ class CodeGen:
                 own = sp.Or(*[fm.trigger_fires(t) for t in br.triggers])
                 kw = "if" if k == 0 else "} else if"
                 lines.append(f"        {kw} ({self.c(own)}) {{")
-                lines.extend("    " + l for l in br.code)
+                lines.extend(StatementPrinter(fm).lines(br.body, 3))
             lines.append("        }")
         lines.append("    }")
         return lines

@@ -1,10 +1,10 @@
-"""Turning Modelica expressions, equations and statements into sympy and C.
+"""Turning Modelica expressions, equations and statements into sympy and statement IR.
 
 Arrays are numpy object arrays of sympy scalars, so matrix algebra is numpy's.
 In equation sections every element is a symbol that later stages can solve
-for; in algorithm sections and functions the statements become C directly
-(loops stay loops), with array elements addressed by runtime offsets where a
-subscript depends on a loop variable.
+for; in algorithm sections and functions the statements become statement IR
+(:mod:`statements`; loops stay loops), with array elements addressed by runtime
+offsets where a subscript depends on a loop variable. No C is printed here.
 """
 
 from __future__ import annotations
@@ -20,8 +20,8 @@ from . import ast as A
 from .errors import ModelError, UnsupportedConstruct
 from .flatmodel import (INITIAL, PRE_BASE, R_BASE, TIME, Assertion, Block, Equation, FlatVar,
                         FunctionDef, Trigger, WhenBranch, WhenClause)
+from . import statements as S
 from .instance import Ctx, Instance, StringVar
-from .cprint import ModelPrinter
 
 __all__ = ["Evaluator"]
 
@@ -121,14 +121,12 @@ class Evaluator:
         self.mode = "eq"            # eq | alg | func | when
         self.no_event = False
         self.static_locals = {}     # function locals whose value is known at export
-        self.code = None            # C lines being written (alg/func/when modes)
-        self.indent = 1
+        self.body = None            # statements being written (alg/func/when modes)
         self.reads = None
         self.writes = None
         self.tmp_counter = 0
         self.quiet = quiet          # evaluating sizes/bindings: no side effects
         self.file = ""
-        self.printer = ModelPrinter(self.fm)
         self.cur_func = None
         self.guard = None           # when_eq mode: the firing condition of the branch
         self.guards = []            # conditions of the if-branches being evaluated
@@ -992,18 +990,14 @@ class Evaluator:
         GNU C statement expression that fails the function or the model evaluation with
         file:line when the value is outside 1..n (10.5; reading past the array would
         silently give another variable's value)."""
-        if self.mode not in ("func", "alg", "when") or self.code is None:
+        if self.mode not in ("func", "alg", "when") or self.body is None:
             return val
         where = f"{ctx.cls.file if ctx and ctx.cls else self.fm.file}:{getattr(node, 'line', 0)}"
         where = where.replace("\\", "/").replace('"', "'")
         msg = f"subscript of {what} out of range 1..{n} ({where})"
-        fail = (f'{{ fn_error = "{msg}"; return 1; }}' if self.mode == "func"
-                else f'return rt_fail(m, "{msg}");')
         self.tmp_counter += 1
         sym = sp.Symbol(f"_sub{self.tmp_counter}", integer=True)
-        k = f"_k{self.tmp_counter}"
-        self.printer.extra[sym] = (f"({{ int {k} = (int)({self.printer.c(val)}); "
-                                   f"if ({k} < 1 || {k} > {n}) {fail} {k}; }})")
+        self.fm.runtime_values[sym] = S.CheckedIndex(val, n, msg, self.tmp_counter)
         return sym
 
     def _structural_index(self, val, node, ctx):
@@ -1427,15 +1421,12 @@ class Evaluator:
             self.loop_depth = saved_depth
 
     def _compile_function(self, fd, fcls, ins, outs, locs, env):
-        saved = (self.mode, self.code, self.indent, self.reads, self.writes, self.no_event,
+        saved = (self.mode, self.body, self.reads, self.writes, self.no_event,
                  self.static_locals)
-        self.mode, self.code, self.indent, self.reads, self.writes = "func", [], 1, None, None
+        self.mode, self.body, self.reads, self.writes = "func", [], None, None
         self.static_locals = {}
         ctx = Ctx(None, fcls, dict(env))
         try:
-            for name, dims in fd.locals:
-                n = int(np.prod(dims)) if dims else 1
-                self.code.append(f"    double L_{name}[{n}] = {{0}};")
             # 12.4.4: bindings of outputs and locals run first, each after the bindings of
             # the variables it uses
             bound = {name: comp for name, _, comp in outs + locs
@@ -1461,8 +1452,8 @@ class Evaluator:
                             env[name].elements.ndim == 0:
                         self.static_locals[env[name].elements.item()] = sp.sympify(val)
             if fcls.external_call is not None:      # external "C" (12.9)
-                self.code += self.fl.external_code(fcls, ins, outs)
-                fd.code = self.code
+                self.body.append(self.fl.external_call(fcls, ins, outs))
+                fd.body = self.body
                 return
             if len(fcls.algorithms) > 1:
                 raise self.unsupported("function with several algorithm sections", fcls, ctx)
@@ -1477,9 +1468,9 @@ class Evaluator:
                                        ctx)
             for st in (fcls.algorithms[0] if fcls.algorithms else []):
                 self.statement(st, ctx)
-            fd.code = self.code
+            fd.body = self.body
         finally:
-            (self.mode, self.code, self.indent, self.reads, self.writes,
+            (self.mode, self.body, self.reads, self.writes,
              self.no_event, self.static_locals) = saved
 
     def call_function(self, fcls, e, ctx, first_only=False):
@@ -1590,8 +1581,6 @@ class Evaluator:
             self.fm.blocks.append(Block("call", reads, writes, call=(fd, args, outs),
                                         file=ctx.cls.file, line=e.line, guard=guard))
             return outs
-        fail = "return 1;" if self.mode == "func" else \
-            f'return rt_fail_call(m, "function {fd.name} failed");'
         recursive = self.mode == "func" and any(
             sfd is fd for _, sfd in self.__dict__.get("_fstack", ()))
         guard = getattr(self, "current_guard", lambda: None)()
@@ -1599,25 +1588,18 @@ class Evaluator:
                          and not fd.outputs[0][1] and guard is None):
             # evaluated where it is used: right in if-expression branches and in
             # while-conditions, which a call hoisted before the statement is not
-            return self.lazy_call(fd, args, fail, first_only)
-        # algorithm / function / when: emit the call into temporaries
-        pad = "    " * self.indent
-        names_in, names_out = [], []
+            return self.lazy_call(fd, args, first_only)
+        # algorithm / function / when: the call into temporaries, before the statement
+        ins, outs_ir = [], []
         for (name, dims), a in zip(fd.inputs, args):
             self.tmp_counter += 1
-            t = f"_t{self.tmp_counter}"
-            vals = a.reshape(-1) if is_arr(a) else [a]
-            self.code.append(f"{pad}double {t}[{max(len(vals), 1)}];")
-            for k, x in enumerate(vals):
-                self.code.append(f"{pad}{t}[{k}] = {self.printer.c(x)};")
-            names_in.append(t)
+            ins.append((f"_t{self.tmp_counter}", list(a.reshape(-1)) if is_arr(a) else [a]))
         outs = []
         for name, dims in fd.outputs:
             self.tmp_counter += 1
             t = f"_t{self.tmp_counter}"
             n = int(np.prod(dims)) if dims else 1
-            self.code.append(f"{pad}double {t}[{n}];")
-            names_out.append(t)
+            outs_ir.append((t, n))
             base = sp.IndexedBase(t)
             if dims:
                 arr = np.empty(dims, dtype=object)
@@ -1627,58 +1609,36 @@ class Evaluator:
                 outs.append(arr)
             else:
                 outs.append(sp.Indexed(base, 0))
-        fail = "return 1;" if self.mode == "func" else f'return rt_fail_call(m, "function {fd.name} failed");'
         guard = self.current_guard() if self.mode != "when_eq" else None
-        call = f"{fd.c_name}({', '.join(names_in + names_out)})"
         if guard is not None:
             self.track_read(guard)
-            call = f"({self.printer.c(guard)}) && {call}"
-        self.code.append(f"{pad}if ({call}) {fail}")
+        self.body.append(S.Call(fd, ins, outs_ir, guard))
         return outs
 
-    def lazy_call(self, fd, args, fail="return 1;", first_only=False):
-        """A call evaluated where its value is used (a GNU C statement expression): a call in
-        an untaken branch of an if-expression is not made (which recursion needs), and a call
-        in a while-condition is made at every test. For a scalar value (a scalar first output
-        used in an expression) the expression is self-contained; otherwise the call runs at
-        most once per evaluation of the statement, its outputs shared through temporaries
-        declared before it."""
-        pad = "    " * self.indent
+    def lazy_call(self, fd, args, first_only=False):
+        """A call evaluated where its value is used (:class:`statements.LazyCall`): a call
+        in an untaken branch of an if-expression is not made (which recursion needs), and a
+        call in a while-condition is made at every test."""
         self.tmp_counter += 1
         tag = self.tmp_counter
         single = (len(fd.outputs) == 1 or first_only) and not fd.outputs[0][1]
-        done = f"_done{tag}"
+        ins = [(f"_in{tag}_{k}", list(a.reshape(-1)) if is_arr(a) else [a])
+               for k, a in enumerate(args[:len(fd.inputs)])]
+        outs_ir = [(f"_out{tag}_{k}", int(np.prod(dims)) if dims else 1)
+                   for k, (name, dims) in enumerate(fd.outputs)]
+        call = S.LazyCall(fd, ins, outs_ir, single, f"_done{tag}")
         if not single:
-            self.code.append(f"{pad}int {done} = 0;")
-        names_in, setup = [], []
-        for (name, dims), a in zip(fd.inputs, args):
-            vals = a.reshape(-1) if is_arr(a) else [a]
-            t = f"_in{tag}_{len(names_in)}"
-            setup.append(f"double {t}[{max(len(vals), 1)}];")
-            setup.extend(f"{t}[{k}] = {self.printer.c(x)};" for k, x in enumerate(vals))
-            names_in.append(t)
-        names_out = []
-        for name, dims in fd.outputs:
-            t = f"_out{tag}_{len(names_out)}"
-            n = int(np.prod(dims)) if dims else 1
-            if single:      # self-contained: also right in a while-condition
-                setup.append(f"double {t}[{n}];")
-            else:
-                self.code.append(f"{pad}double {t}[{n}];")
-            names_out.append(t)
-        call = f"if ({fd.c_name}({', '.join(names_in + names_out)})) {fail}"
-        call = f"{' '.join(setup)} {call}" if single else \
-            f"if (!{done}) {{ {' '.join(setup)} {call} {done} = 1; }}"
+            self.body.append(S.LazyDeclare(call))
         outs = []
-        for (name, dims), t in zip(fd.outputs, names_out):
+        for j, (name, dims) in enumerate(fd.outputs):
             if single and outs:
                 break           # an expression uses the first output only
-            n = int(np.prod(dims)) if dims else 1
+            n = outs_ir[j][1]
             elems = []
             for k in range(n):
                 self.tmp_counter += 1
                 sym = sp.Symbol(f"_lazy{self.tmp_counter}", real=True)
-                self.printer.extra[sym] = f"({{ {call} {t}[{k}]; }})"
+                self.fm.runtime_values[sym] = S.LazyValue(call, j, k)
                 elems.append(sym)
             if dims:
                 arr = np.empty(n, dtype=object)
@@ -2100,58 +2060,59 @@ class Evaluator:
             self.fm.whens.extend(clauses)
             self.fm.event_blocks.append(blk)
             return
-        saved = (self.mode, self.code, self.indent, self.reads, self.writes)
-        self.mode, self.code, self.indent, self.reads, self.writes = "alg", [], 1, set(), set()
+        saved = (self.mode, self.body, self.reads, self.writes)
+        self.mode, self.body, self.reads, self.writes = "alg", [], set(), set()
         try:
             for st in stmts:
                 self.statement(st, ctx)
             reads = {s for s in self.reads if not isinstance(s, tuple)} - self.writes
             blk = Block("algorithm", reads, sorted(self.writes, key=self.fm.vr_of),
-                        code=self.code, file=ctx.cls.file, line=stmts[0].line if stmts else 0)
+                        body=self.body, file=ctx.cls.file, line=stmts[0].line if stmts else 0)
             self.fm.blocks.append(blk)
         finally:
-            self.mode, self.code, self.indent, self.reads, self.writes = saved
+            self.mode, self.body, self.reads, self.writes = saved
 
     def when_statement(self, w, ctx):
-        """A when-statement with its elsewhen branches: C code per branch, run in order."""
+        """A when-statement with its elsewhen branches: statements per branch, run in
+        order."""
         wc = WhenClause("statement", [], file=ctx.cls.file, line=w.line)
-        saved = (self.mode, self.code, self.indent, self.reads, self.writes)
+        saved = (self.mode, self.body, self.reads, self.writes)
         try:
             writes, reads = set(), set()
             for cond, body in w.branches:
                 # conditions are event-generating: evaluate them outside 'when' mode
-                self.mode, self.code, self.indent, self.reads, self.writes = saved
+                self.mode, self.body, self.reads, self.writes = saved
                 br = WhenBranch(self.when_triggers(cond, ctx, w), line=w.line)
-                self.mode, self.code, self.indent, self.reads, self.writes = \
-                    "when", [], 2, set(), set()
+                self.mode, self.body, self.reads, self.writes = "when", [], set(), set()
                 for st in body:
                     self.statement(st, ctx)
-                br.code = self.code
+                br.body = self.body
                 writes |= self.writes
                 reads |= {x for x in self.reads if not isinstance(x, tuple)}
                 wc.branches.append(br)
             wc.writes, wc.reads = writes, reads
         finally:
-            self.mode, self.code, self.indent, self.reads, self.writes = saved
+            self.mode, self.body, self.reads, self.writes = saved
         return wc
 
-    def emit(self, line):
-        self.code.append("    " * self.indent + line)
+    def emit(self, st):
+        self.body.append(st)
+
+    def nested(self, fn, *args):
+        """The statements that ``fn(*args)`` emits, as a body of their own."""
+        saved, self.body = self.body, []
+        try:
+            fn(*args)
+            return self.body
+        finally:
+            self.body = saved
 
     def assert_statement(self, st, ctx):
         """assert in an algorithm or a function: an error stops the evaluation with the
         message, a warning is logged (section 8.3.7)."""
         a = self.assertion(st.call, ctx, st)
         self.track_read(a.cond)
-        text = f"assert failed: {a.message} ({a.file.rsplit('/', 1)[-1]}:{a.line})"
-        lit = '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
-        cond = self.printer.c(a.cond)
-        if a.level == "warning":
-            self.emit(f"if (!({cond})) rt_log_warning(rt_current, {lit});")
-        elif self.mode == "func":
-            self.emit(f"if (!({cond})) {{ fn_error = {lit}; return 1; }}")
-        else:
-            self.emit(f"if (!({cond})) return rt_fail(m, {lit});")
+        self.emit(S.Assert(a.cond, a.message, a.level, a.file, a.line))
 
     def lvalue(self, target, ctx):
         if not isinstance(target, A.Ref):
@@ -2195,17 +2156,11 @@ class Evaluator:
             if not (t in self.fm.sym_info or isinstance(t, sp.Indexed)):
                 raise self.err("cannot assign to an expression", node, ctx)
         if len(ts) == 1:
-            self.emit(f"{self.printer.c(ts[0])} = {self.printer.c(vs[0])};")
+            self.emit(S.Assign([ts[0]], [vs[0]]))
             return
         # through temporaries: the right side may read the target (x := A*x)
         self.tmp_counter += 1
-        t = f"_a{self.tmp_counter}"
-        self.emit(f"{{ double {t}[{len(ts)}];")
-        for k, v in enumerate(vs):
-            self.emit(f"  {t}[{k}] = {self.printer.c(v)};")
-        for k, x in enumerate(ts):
-            self.emit(f"  {self.printer.c(x)} = {t}[{k}];")
-        self.emit("}")
+        self.emit(S.Assign(list(ts), list(vs), f"_a{self.tmp_counter}"))
 
     def statement(self, st, ctx):
         if isinstance(st, A.Assign):
@@ -2230,61 +2185,78 @@ class Evaluator:
         elif isinstance(st, A.ForStmt):
             self.for_statement(st, ctx, 0)
         elif isinstance(st, A.IfStmt):
-            for k, (c, body) in enumerate(st.branches):
-                cond = self.condition(c, ctx)
-                self.track_read(cond)
-                kw = "if" if k == 0 else "} else if"
-                self.emit(f"{kw} ({self.printer.c(cond)}) {{")
-                self.indent += 1
-                for s in body:
-                    self.statement(s, ctx)
-                self.indent -= 1
-            if st.else_:
-                self.emit("} else {")
-                self.indent += 1
-                for s in st.else_:
-                    self.statement(s, ctx)
-                self.indent -= 1
-            self.emit("}")
+            self.if_statement(st.branches, st.else_, ctx)
         elif isinstance(st, A.WhileStmt):
             cond = self.condition(st.cond, ctx)
             self.track_read(cond)
-            self.emit(f"while ({self.printer.c(cond)}) {{")
-            self.indent += 1
             self.loop_depth += 1
             try:
-                for s in st.body:
-                    self.statement(s, ctx)
+                body = self.nested(self.statements, st.body, ctx)
             finally:
                 self.loop_depth -= 1
-            self.indent -= 1
-            self.emit("}")
+            self.emit(S.While(cond, body))
         elif isinstance(st, A.Break):
             if not self.loop_depth:
                 raise self.err("break outside a for- or while-loop (section 11.2.4)", st, ctx)
-            self.emit("break;")
+            self.emit(S.Break())
         elif isinstance(st, A.Return):
             if self.mode != "func":
                 raise self.unsupported("return outside a function", st, ctx)
-            self.emit("return 0;")
+            self.emit(S.Return())
         elif isinstance(st, A.CallStmt):
             name = st.call.func.dotted
             if name == "assert":
                 self.assert_statement(st, ctx)
                 return
             if name == "terminate" and self.mode == "when":
-                self.emit("*terminate = 1;")
+                self.emit(S.Terminate())
                 return
             if name == "reinit" and self.mode == "when":
                 x = self.value(st.call.args[0], ctx)
                 v = self.value(st.call.args[1], ctx)
-                self.emit(f"{self.printer.c(x)} = {self.printer.c(v)};")
+                self.emit(S.Reinit(x, v))
                 return
             raise self.unsupported(f"call statement {name}()", st, ctx)
         elif isinstance(st, A.WhenStmt):
             raise self.unsupported("nested when-statement", st, ctx)
         else:
             raise self.unsupported(type(st).__name__, st, ctx)
+
+    def statements(self, stmts, ctx):
+        for s in stmts:
+            self.statement(s, ctx)
+
+    def if_statement(self, branches, else_, ctx):
+        """``if ... elseif ... else``: an elseif whose condition needs statements before it
+        (a call into temporaries) becomes an if-statement in the else-branch, so that those
+        statements run only when the earlier conditions are false."""
+        out = []
+        for k, (c, body) in enumerate(branches):
+            saved, self.body = self.body, []
+            try:
+                cond = self.condition(c, ctx)
+                pre = self.body
+            finally:
+                self.body = saved
+            if pre and out:
+                self.emit(S.If(out, pre + self.nested(self._if_rest, cond, branches[k:],
+                                                      else_, ctx)))
+                return
+            self.body.extend(pre)
+            self.track_read(cond)
+            out.append((cond, self.nested(self.statements, body, ctx)))
+        self.emit(S.If(out, self.nested(self.statements, else_, ctx) if else_ else None))
+
+    def _if_rest(self, cond, branches, else_, ctx):
+        """The branches from an elseif on, its condition ``cond`` already evaluated."""
+        self.track_read(cond)
+        first = (cond, self.nested(self.statements, branches[0][1], ctx))
+        if len(branches) > 1:
+            rest = self.nested(self.if_statement, branches[1:], else_, ctx)
+            self.emit(S.If([first], rest))
+        else:
+            self.emit(S.If([first], self.nested(self.statements, else_, ctx) if else_
+                           else None))
 
     def for_statement(self, st, ctx, k):
         self.loop_depth += 1
@@ -2294,7 +2266,7 @@ class Evaluator:
             self.loop_depth -= 1
 
     def _for_statement(self, st, ctx, k):
-        """A C loop (section 11.2.2). The range is evaluated once, before the loop: j:d:k
+        """A loop (section 11.2.2). The range is evaluated once, before the loop: j:d:k
         of Integer j, d, k loops over ints; a Real range over the Real values j + i*d,
         i = 0..floor((k-j)/d); a vector whose elements are known at export over a table
         of them. The step must be known at export."""
@@ -2312,8 +2284,7 @@ class Evaluator:
                     isinstance(x, A.Break) for x in _walk(st.body)):
                 # over Boolean values (false:true, Boolean): the body once per value
                 for x in vals:
-                    self.emit("{")
-                    self._for_body(st, ctx, k, name, x)
+                    self.emit(S.Scope(self._for_body(st, ctx, k, name, x)))
                 return
             if any(x in (sp.true, sp.false) or not x.is_number for x in vals):
                 raise self.unsupported("for-loop over a vector whose elements change at run "
@@ -2321,12 +2292,7 @@ class Evaluator:
             integer = all(x.is_Integer for x in vals)
             iv = sp.Symbol(f"i_{name}_{n}", integer=True) if integer else \
                 sp.Symbol(f"i_{name}_{n}", real=True)
-            ctype = "int" if integer else "double"
-            table = ", ".join(self.printer.c(x) for x in vals) or "0"
-            self.emit(f"for (int _k{n} = 0; _k{n} < {len(vals)}; _k{n}++) {{")
-            self.emit(f"    static const {ctype} _v{n}[] = {{{table}}};")
-            self.emit(f"    const {ctype} {iv.name} = _v{n}[_k{n}];")
-            self._for_body(st, ctx, k, name, iv)
+            self.emit(S.ForValues(iv, vals, integer, n, self._for_body(st, ctx, k, name, iv)))
             return
         start = self.scalar(rng.start, ctx)
         step = self.scalar(rng.step, ctx) if rng.step is not None else sp.Integer(1)
@@ -2340,33 +2306,21 @@ class Evaluator:
             raise self.err("for-loop range step is zero", st, ctx)
         if integer:
             iv = sp.Symbol(f"i_{name}_{n}", integer=True)
-            cmp = "<=" if stepv > 0 else ">="
-            self.emit(f"{{ const int _lo{n} = (int)({self.printer.c(start)}), "
-                      f"_hi{n} = (int)({self.printer.c(stop)});")
-            self.emit(f"for (int {iv.name} = _lo{n}; {iv.name} {cmp} _hi{n}; "
-                      f"{iv.name} += {int(stepv)}) {{")
-            self._for_body(st, ctx, k, name, iv)
-            self.emit("}")
+            self.emit(S.ForInt(iv, start, stop, int(stepv), n,
+                               self._for_body(st, ctx, k, name, iv)))
             return
         iv = sp.Symbol(f"i_{name}_{n}", real=True)
+        count = None
         if sp.sympify(start).is_number and sp.sympify(stop).is_number:
-            count = str(_range_count(float(start), stepv, float(stop)))
-        else:       # the same count as _range_count, at run time
-            count = (f"(int)floor((({self.printer.c(stop)}) - _lo{n}) / {float(stepv)!r} "
-                     "+ 1e-9)")
-        self.emit(f"{{ const double _lo{n} = {self.printer.c(start)};")
-        self.emit(f"for (int _k{n} = 0; _k{n} <= {count}; _k{n}++) {{")
-        self.emit(f"    const double {iv.name} = _lo{n} + _k{n} * {float(stepv)!r};")
-        self._for_body(st, ctx, k, name, iv)
-        self.emit("}")
+            count = _range_count(float(start), stepv, float(stop))
+        # else the same count as _range_count, at run time
+        self.emit(S.ForReal(iv, start, stop, float(stepv), count, n,
+                            self._for_body(st, ctx, k, name, iv)))
 
     def _for_body(self, st, ctx, k, name, iv):
-        self.indent += 1
+        """The statements of the loop body with the loop variable ``name`` bound to
+        ``iv`` (the next iterator's loop, for several iterators)."""
         c2 = ctx.with_env(**{name: iv})
         if k + 1 < len(st.iterators):
-            self.for_statement(st, c2, k + 1)
-        else:
-            for s in st.body:
-                self.statement(s, c2)
-        self.indent -= 1
-        self.emit("}")
+            return self.nested(self.for_statement, st, c2, k + 1)
+        return self.nested(self.statements, st.body, c2)

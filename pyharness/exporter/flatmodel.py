@@ -4,7 +4,8 @@ Flattening (:mod:`flatten`, :mod:`evaluator`) fills a :class:`FlatModel`: every
 scalar variable with its attributes, continuous equations as sympy expressions
 over one symbol per scalar element, causal blocks (algorithm sections and
 function calls), when-clauses, relations (event indicators), sample clocks and
-functions. Analysis (:mod:`structure`) reads it and decides states, blocks and
+functions. Statements (algorithm sections, when-statements, function bodies) are
+statement IR (:mod:`statements`); the flat model holds no C. Analysis (:mod:`structure`) reads it and decides states, blocks and
 the event system; code generation (:mod:`codegen`) prints C from both. Nothing
 here imports those stages.
 """
@@ -95,7 +96,7 @@ class Block:
     kind: str                     # 'algorithm', 'call' or 'when' (an algorithm of when-statements)
     reads: set
     writes: list                  # symbols written (unknowns it solves for)
-    code: list = field(default_factory=list)   # C lines (algorithm)
+    body: list = field(default_factory=list)   # statements (algorithm): statement IR
     call: Any = None              # (function, [arg arrays], [out arrays]) for 'call'
     file: str = ""
     line: int = 0
@@ -120,7 +121,7 @@ class WhenBranch:
     assigns: list = field(default_factory=list)     # [(symbol, expr)] (equations)
     reinits: list = field(default_factory=list)     # [(symbol, expr)]
     asserts: list = field(default_factory=list)     # [Assertion]
-    code: list = field(default_factory=list)        # C lines (statements)
+    body: list = field(default_factory=list)        # statements (when-statement): IR
     terminate: bool = False
     line: int = 0
 
@@ -174,9 +175,9 @@ class FunctionDef:
     c_name: str
     inputs: list                  # [(name, dims)]
     outputs: list
-    locals: list
-    code: list = field(default_factory=list)
-    inline_expr: Any = None
+    locals: list                  # [(name, dims)]: zero when the function starts
+    body: list = field(default_factory=list)    # statement IR: bindings, then the algorithm
+    inline_expr: Any = None       # a one-assignment function: the expression, inlined
 
 
 class FlatModel:
@@ -198,6 +199,7 @@ class FlatModel:
         self.samples: list = []             # [(start expr, interval expr)]
         self.functions: dict[str, FunctionDef] = {}
         self.external_includes: list = []   # C code of external functions' Include (12.9)
+        self.runtime_values: dict = {}      # symbol -> statements.LazyValue / CheckedIndex
         self.der_syms: dict = {}            # symbol -> der symbol
         self.der_of: dict = {}              # der symbol -> symbol
         self.pre_syms: dict = {}            # symbol -> pre symbol

@@ -17,6 +17,7 @@ import sympy as sp
 
 from . import ast as A
 from . import semantics
+from . import statements as S
 from .errors import ModelError, UnsupportedConstruct
 from .evaluator import Evaluator
 from .flatmodel import (INITIAL, PRE_BASE, R_BASE, TIME, Block, Equation, FlatModel,  # noqa: F401
@@ -1008,10 +1009,9 @@ class Flattener:
             raise UnsupportedConstruct(f"external function {f.name} using ModelicaUtilities.h",
                                        f.file, line)
 
-    def external_code(self, f, ins, outs):
-        """The C body of an external "C" function: the call of the C function of its Include
-        annotation with the argument types of 12.9.1.1 (Real as double, Integer and Boolean
-        as int), scalars only."""
+    def external_call(self, f, ins, outs):
+        """The body of an external "C" function: the call of the C function of its Include
+        annotation (statements.ExternalCall), scalars only."""
         lang, out, fname, args, ann, line = f.external_call
         inc = next(a for a in ann.args if a.name[0] == "Include").mod.value.value
         incs = self.fm.external_includes
@@ -1032,26 +1032,15 @@ class Flattener:
             elif outs:
                 raise UnsupportedConstruct(f"external function {f.name} with several outputs "
                                            "and no explicit call", f.file, line)
-        code, cargs, after = [], [], []
-        ctype = {"Real": "double", "Integer": "int", "Boolean": "int"}
+        cargs = []
         for a in args:
             if not (isinstance(a, A.Ref) and a.simple and len(a.parts) == 1 and
                     a.parts[0][0] in kinds):
                 raise UnsupportedConstruct(f"argument of the external function {f.name} that "
                                            "is not one of its inputs or outputs", f.file, line)
             n = a.parts[0][0]
-            if n in out_names:
-                code.append(f"    {ctype[kinds[n]]} X_{n} = 0;")
-                cargs.append(f"&X_{n}")
-                after.append(f"    L_{n}[0] = (double)X_{n};")
-            else:
-                cargs.append(f"L_{n}[0]" if kinds[n] == "Real" else f"({ctype[kinds[n]]})L_{n}[0]")
-        call = f"{fname}({', '.join(cargs)})"
-        if out is not None:
-            code.append(f"    L_{out.parts[0][0]}[0] = (double){call};")
-        else:
-            code.append(f"    {call};")
-        return code + after
+            cargs.append((n, kinds[n], n in out_names))
+        return S.ExternalCall(fname, cargs, out.parts[0][0] if out is not None else None)
 
     # ------------------------------------------------------ inner/outer (5.4)
     def inner_outer(self, inst, cls, comp, cmods, is_top, type_scope):
