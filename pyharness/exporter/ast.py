@@ -11,7 +11,7 @@ from typing import Any, Optional
 
 __all__ = [
     "Node", "Num", "Str", "Bool", "Name", "Ref", "BinOp", "UnOp", "Call", "IfExpr",
-    "ArrayCons", "MatrixCons", "Range", "End", "Colon", "Tuple", "ArrayComp",
+    "ArrayCons", "MatrixCons", "Range", "End", "Colon", "Tuple", "ArrayComp", "Subscripted",
     "Modification", "ElementMod", "ClassDef", "Component", "Extends",
     "EqSimple", "EqConnect", "EqFor", "EqIf", "EqWhen", "EqCall",
     "Assign", "CallStmt", "ForStmt", "IfStmt", "WhileStmt", "WhenStmt",
@@ -123,6 +123,13 @@ class Colon(Node):
 class Tuple(Node):
     """Output list ``(a, b)`` on the left of a multi-output call."""
     elements: list
+
+
+@dataclass
+class Subscripted(Node):
+    """``(expr)[subscripts]``: a subscript on a parenthesised expression."""
+    expr: Any
+    subs: list
 
 
 # ----------------------------------------------------------- modifications

@@ -352,6 +352,12 @@ class Evaluator:
         except ValueError:
             raise self.err("matrix constructor: rows differ in width", e, ctx)
 
+    def _v_Subscripted(self, e, ctx):
+        """``(expr)[subs]`` (section 10.5): the subscripts select from the expression's
+        value; they must be known at export (the value has no storage to index at run
+        time)."""
+        return self.subscript(self.value(e.expr, ctx), e.subs, ctx, None)
+
     def _v_Tuple(self, e, ctx):
         raise self.unsupported("parenthesised list outside a multi-output assignment", e, ctx)
 
@@ -432,13 +438,18 @@ class Evaluator:
                 return elementwise(lambda x, y: sp.And(x, y), a, b)
             if op == "or":
                 return elementwise(lambda x, y: sp.Or(x, y), a, b)
-            if op in ("+", ".+"):
-                if op == "+" and shape(a) != shape(b) and is_arr(a) and is_arr(b):
+            if op in ("+", "-") and shape(a) != shape(b):
+                if is_arr(a) and is_arr(b):
                     raise ValueError(f"sizes {shape(a)} and {shape(b)} differ")
+                # 10.6.2: '+' and '-' need size(a) = size(b); only '.+' and '.-' take a
+                # scalar and an array
+                raise ValueError(f"'{op}' of an array and a scalar (size "
+                                 f"{shape(a) or 'scalar'} {op} size {shape(b) or 'scalar'}): "
+                                 f"'{op}' needs equal sizes (section 10.6.2), use '.{op}' "
+                                 "elementwise")
+            if op in ("+", ".+"):
                 return elementwise(lambda x, y: x + y, a, b)
             if op in ("-", ".-"):
-                if op == "-" and shape(a) != shape(b) and is_arr(a) and is_arr(b):
-                    raise ValueError(f"sizes {shape(a)} and {shape(b)} differ")
                 return elementwise(lambda x, y: x - y, a, b)
             if op == ".*":
                 return elementwise(lambda x, y: x * y, a, b)

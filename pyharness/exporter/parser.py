@@ -890,9 +890,18 @@ class Parser:
             if len(elems) == 1 and elems[0] is None:
                 self.error("unexpected ')' in expression")
             self.expect(")")
-            if len(elems) == 1:
-                return elems[0]
-            return A.Tuple(elems, line=line)
+            inner = elems[0] if len(elems) == 1 else A.Tuple(elems, line=line)
+            # "(" output-expression-list ")" [ array-subscripts | "." IDENT ]: the draft
+            # after Modelica 3.6 indexes a general expression so (section 10.5; 3.6 and
+            # earlier have no subscripts there); valid only when the list is one expression
+            if self.at("["):
+                if len(elems) != 1:
+                    self.error("a subscript on a parenthesised list: only a single "
+                               "expression in parentheses can be indexed")
+                return A.Subscripted(inner, self.array_subscripts(), line=line)
+            if self.at(".") and self.peek().kind == "ident":
+                self.unsupported("member access on a parenthesised expression, (e).name")
+            return inner
         if self.at("["):
             self.advance()
             rows = [[self.expression()]]

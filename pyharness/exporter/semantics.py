@@ -1105,6 +1105,13 @@ class Checker:
             var, cont = max(var, t.var), cont or t.cont
         return T(typ, var, cont)
 
+    def _i_Subscripted(self, e, ctx, env, ne, func):
+        t = self.infer(e.expr, ctx, env, ne, func)
+        for s in e.subs:
+            if not isinstance(s, A.Colon):
+                t = T(t.type, max(t.var, self.infer(s, ctx, env, ne, func).var), t.cont)
+        return t
+
     def _i_ArrayCons(self, e, ctx, env, ne, func):
         return self._elements(e.elements, ctx, env, ne, func, e.line)
 

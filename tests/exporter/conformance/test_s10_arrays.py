@@ -241,19 +241,27 @@ def test_indexed_assignment_evaluates_right_side_first(cfmu, fmi_type):
         np.testing.assert_allclose(vals(r, t, "x", 2), [2 * t, t], atol=1e-12)
 
 
-@pytest.mark.xfail(strict=True, reason="parser: a subscript on a parenthesised expression, "
-                   "(A*A)[:, 2], is a syntax error instead of being translated or refused as "
-                   "an unsupported construct")
 def test_subscript_of_a_parenthesised_expression(tmp_path):
+    # "(" output-expression-list ")" [ array-subscripts ] (the specification after 3.6,
+    # section 10.5: "It is possible to index a general expression by enclosing it in
+    # parenthesis"); the reference is numpy's product of the same matrices
     from conformance_helpers import build_fmu
-    try:
-        path = build_fmu(MODELS / "ExpressionSubscript.mo", "ExpressionSubscript", tmp_path)
-    except UnsupportedConstruct:
-        return
-    r = simulate(str(path), ["c[1]", "c[2]"], stop=1.0, dt=0.25)
+    path = build_fmu(MODELS / "ExpressionSubscript.mo", "ExpressionSubscript", tmp_path)
+    r = simulate(str(path), ["c[1]", "c[2]", "d"], stop=1.0, dt=0.25)
     for t in T:
         A = np.array([[1, 2], [3, 4]]) * t
         np.testing.assert_allclose(vals(r, t, "c", 2), (A @ A)[:, 1], atol=1e-12)
+        assert at(r, t, "d") == pytest.approx((A @ A)[1, 0] + 2 * t, abs=1e-12)
+
+
+def test_subscript_of_a_parenthesised_list_is_a_syntax_error(tmp_path):
+    from pyharness.exporter.errors import ModelicaSyntaxError
+    mo = tmp_path / "TupleSubscript.mo"
+    mo.write_text("model TupleSubscript\n  Real a = 1;\n  Real b = 2;\n"
+                  "  Real c = (a, b)[1];\nend TupleSubscript;\n")
+    with pytest.raises(ModelicaSyntaxError) as exc:
+        export(mo, "TupleSubscript", tmp_path)
+    assert f"{mo}:4:" in str(exc.value) and "parenthesised list" in str(exc.value)
 
 
 # ------------------------------------------------- 10.3 built-in array functions
@@ -391,11 +399,11 @@ def test_built_in_functions_vectorised(cfmu, fmi_type):
             np.testing.assert_allclose(vals(r, t, n, 3), f(x), rtol=1e-12, err_msg=n)
 
 
-@pytest.mark.xfail(strict=True, reason="_v_BinOp accepts 'array + scalar' (applies it "
-                   "elementwise) although 10.6.2 requires size(a) = size(b) for '+' (only "
-                   "'.+' takes a scalar); the model should be refused with file:line")
 def test_scalar_plus_array_is_an_error(tmp_path):
+    # 10.6.2: a + b needs size(a) = size(b); only a .+ b takes a scalar and an array
     refused(tmp_path, "ScalarPlusArray", "a + 1; // scalar + array", ModelError, "size")
+    refused(tmp_path, "ScalarMinusArray", "- a; // scalar - array", ModelError,
+            "equal sizes")
 
 
 def test_size_mismatch_is_an_error(tmp_path):

@@ -275,6 +275,11 @@ package Arrays "Conformance models for chapter 10 (arrays)"
     Real b[3] = a + 1; // scalar + array
   end ScalarPlusArray;
 
+  model ScalarMinusArray "10.6.2: a - b needs size(a) = size(b)"
+    Real a[3] = {1, 2, 3}*time;
+    Real b[3] = 1 - a; // scalar - array
+  end ScalarMinusArray;
+
   model SizeMismatch
     Real a[3] = {1, 2, 3}*time;
     Real b[2] = {1, 2};
