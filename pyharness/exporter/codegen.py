@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import uuid
+
 import numpy as np
 import sympy as sp
 
@@ -423,5 +425,20 @@ def _where(st):
     return ""
 
 
-def generate_c(fm, an, identifier, guid, values, computed):
-    return CodeGen(fm, an, identifier, guid, values).generate(computed)
+def generate_c(fm, an, identifier):
+    """The model.c of ``fm`` analysed as ``an``: returns (GUID, C text). The GUID is a hash
+    of the C text (which names it), so an FMU changes GUID exactly when its code does."""
+    values = an.values
+    guid_src = f"{fm.name}|{fm.n_slots}|{len(an.states)}|{[v.name for v in fm.vars]}"
+    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, guid_src + str(values.values))) + "}"
+    c_text = CodeGen(fm, an, identifier, guid, values.values).generate(values.computed)
+    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, c_text)) + "}"
+    c_text = c_text.replace(_guid_line(c_text), f'const char *model_guid = "{guid}";')
+    return guid, c_text
+
+
+def _guid_line(c_text):
+    for line in c_text.splitlines():
+        if line.startswith("const char *model_guid"):
+            return line
+    raise AssertionError("generated code lacks a GUID line")

@@ -1,4 +1,5 @@
-"""From a flat, analysed model to a validated FMI 2.0 FMU (ME + CS in one)."""
+"""Packaging: from a translated model (:mod:`translate`) to a validated FMI 2.0 FMU (ME +
+CS in one): modelDescription.xml, gcc with the runtime, zip, fmpy's validator."""
 
 from __future__ import annotations
 
@@ -6,22 +7,14 @@ import os
 import re
 import shutil
 import subprocess
-import uuid
 import zipfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-import numpy as np
-import sympy as sp
-
 from . import ast as A
-from .codegen import generate_c
 from .errors import CompilerFailure, ValidationFailure
-from .evaluator import Evaluator
-from .flatten import Flattener
 from .library import Library
-from .structure import analyse
-from .values import classify_values
+from .translate import translate
 
 __all__ = ["build_fmu", "sanitize_identifier", "RUNTIME_DIR", "fmi_headers_dir", "TOOL_NAME"]
 
@@ -58,40 +51,15 @@ def _attr_text(v, name):
 
 
 def build_model(lib: Library, model: str, identifier=None):
-    """Flatten and analyse one model; return it with its C code and modelDescription.xml."""
-    fl_obj = Flattener(lib, model)
-    fm = fl_obj.run()
-    start_ev = Evaluator(fl_obj)
-
-    def start_of(sym):
-        v, k = fm.sym_info[sym]
-        val = start_ev.value(*v.attrs["start"])
-        arr = val.reshape(-1) if isinstance(val, np.ndarray) else [val] * v.size
-        return sp.sympify(arr[k])
-
-    an = analyse(fm, start_of)
+    """Translate one model (:func:`translate.translate`) and describe it: returns the flat
+    model, its analysis, the identifier, the GUID, the C code and modelDescription.xml."""
     identifier = identifier or sanitize_identifier(model)
-    ev = Evaluator(fl_obj)
-    table = classify_values(fl_obj, fm, an, ev)
-    values, pinfo = table.values, table.info
-    state_set = set(an.states)
+    tr = translate(lib, model, identifier)
+    fm, an, table = tr.fm, tr.an, tr.an.values
     deriv_index = {d: s for s, d in zip(an.states, an.derivatives)}
-    freed = set(an.freed)
-    guid_src = f"{model}|{fm.n_slots}|{len(an.states)}|{[v.name for v in fm.vars]}"
-    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, guid_src + str(values))) + "}"
-    c_text = generate_c(fm, an, identifier, guid, values, table.computed)
-    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, c_text)) + "}"
-    c_text = c_text.replace(_guid_line_marker(c_text), f'const char *model_guid = "{guid}";')
-    xml = model_description(fm, an, identifier, guid, values, pinfo, deriv_index, state_set,
-                            freed, table.calc_start)
-    return fm, an, identifier, guid, c_text, xml
-
-
-def _guid_line_marker(c_text):
-    for line in c_text.splitlines():
-        if line.startswith("const char *model_guid"):
-            return line
-    raise AssertionError("generated code lacks a GUID line")
+    xml = model_description(fm, an, identifier, tr.guid, table.values, table.info,
+                            deriv_index, set(an.states), set(an.freed), table.calc_start)
+    return fm, an, identifier, tr.guid, tr.c_text, xml
 
 
 def _der_unit(base):

@@ -13,6 +13,7 @@ from __future__ import annotations
 import random
 import sys
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -52,6 +53,7 @@ class Analysis:
     dummies: list = field(default_factory=list)
     freed: list = field(default_factory=list)   # states/parameters set by initial equations
     event: System = None      # solved at event instants (when-clauses active)
+    values: Any = None        # values.ValueTable: start values and parameter kinds
 
 
 def _fixed_attr(v):
