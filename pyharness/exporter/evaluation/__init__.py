@@ -1,0 +1,1 @@
+"""The parts of :class:`..evaluator.Evaluator`, one module per concern."""
