@@ -550,9 +550,13 @@ class Expressions:
         direct = fn(a, b)
         if direct in (sp.true, sp.false) or self.quiet:
             return direct
-        # loop variables and run-time subscripts exist only inside the algorithm's C code
-        iter_syms = {s for s in direct.free_symbols if s.name.startswith(("i_", "_sub"))}
-        iter_syms |= {i for i in direct.atoms(sp.Indexed) if not i.indices[0].is_number}
+        # loop variables, run-time subscripts, the outputs of calls made inside the
+        # statements (temporaries, lazy values) exist only where the statements run: not
+        # in the event indicators
+        iter_syms = {s for s in direct.free_symbols
+                     if s.name.startswith(("i_", "_sub")) or s in self.fm.runtime_values}
+        iter_syms |= {i for i in direct.atoms(sp.Indexed)
+                      if not i.indices[0].is_number or str(i.base.label) not in ("r", "pre")}
         if self.no_event or self.mode in ("func", "when", "when_eq") or iter_syms:
             return direct
         # parameters only: no event needed

@@ -102,3 +102,13 @@ def test_real_range_value_as_subscript_is_an_error(tmp_path):
     msg = str(exc.value)
     assert f"{MO}:{line_of('// Real subscript')}:" in msg, msg
     assert "subscript" in msg and "integer" in msg.lower(), msg
+
+
+@BOTH
+def test_elseif_condition_with_a_call_is_evaluated_only_when_reached(cfmu, fmi_type):
+    """11.2.6: the branches are tested in order; the elseif condition calls a function with an
+    array result that fails for u < 0.3, so it must not run while the first branch is taken."""
+    r = run(cfmu, "ElseifCall", ["y"], fmi_type)
+    for t in T:
+        want = 1 if t < 0.3 else 2 if 5 * t > 4.5 else 3
+        assert at(r, t, "y") == want, t

@@ -107,4 +107,25 @@ package Statements "Conformance models for chapter 11 (statements: for-loops) an
       x[r] = r; // Real subscript
     end for;
   end RealRangeSubscript;
+
+  function twoScaled "two statements: compiled, not inlined; fails for x < 0.3"
+    input Real x;
+    output Real y[2];
+  algorithm
+    assert(x >= 0.3, "twoScaled called with x < 0.3");
+    y := {2*x, 3*x};
+  end twoScaled;
+
+  model ElseifCall "11.2.6: an elseif condition is evaluated only when the conditions before it are false"
+    Real u = time;
+    Real y;
+  algorithm
+    if u < 0.3 then
+      y := 1;
+    elseif sum(twoScaled(u)) > 4.5 then
+      y := 2;
+    else
+      y := 3;
+    end if;
+  end ElseifCall;
 end Statements;
