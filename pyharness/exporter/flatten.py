@@ -19,6 +19,7 @@ from . import ast as A
 from . import semantics
 from . import statements as S
 from .errors import ModelError, UnsupportedConstruct
+from .evaluation.common import _refs
 from .evaluator import Evaluator
 from .flatmodel import (INITIAL, PRE_BASE, R_BASE, TIME, Block, Equation, FlatModel,  # noqa: F401
                         FlatVar, FunctionDef, Relation, WhenClause)
@@ -389,7 +390,6 @@ class Flattener:
     def check_lexical_names(self, inst, cls):
         """Names in the bindings and equations of ``cls`` are looked up from ``cls`` (5.3,
         7.1): an element only the class extending ``cls`` declares is not visible there."""
-        from .evaluator import _refs
         known = self._declared_names(cls, 0)
         c = cls.parent
         while c is not None:
