@@ -171,13 +171,23 @@ class Algorithms:
         elif isinstance(st, A.IfStmt):
             self.if_statement(st.branches, st.else_, ctx)
         elif isinstance(st, A.WhileStmt):
-            cond = self.condition(st.cond, ctx)
+            saved, self.body = self.body, []
+            try:
+                cond = self.condition(st.cond, ctx)
+                pre = self.body
+            finally:
+                self.body = saved
             self.track_read(cond)
             self.loop_depth += 1
             try:
                 body = self.nested(self.statements, st.body, ctx)
             finally:
                 self.loop_depth -= 1
+            if pre:
+                # the condition needs statements (a call into temporaries): they run before
+                # every test of the condition (11.2.3), at the top of the loop
+                body = pre + [S.If([(sp.Not(cond), [S.Break()])])] + body
+                cond = sp.true
             self.emit(S.While(cond, body))
         elif isinstance(st, A.Break):
             if not self.loop_depth:

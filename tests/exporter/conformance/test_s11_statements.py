@@ -112,3 +112,15 @@ def test_elseif_condition_with_a_call_is_evaluated_only_when_reached(cfmu, fmi_t
     for t in T:
         want = 1 if t < 0.3 else 2 if 5 * t > 4.5 else 3
         assert at(r, t, "y") == want, t
+
+
+@BOTH
+def test_while_condition_with_a_call_is_evaluated_at_every_iteration(cfmu, fmi_type):
+    """11.2.3: the condition, which calls a function with an array result (sum(halves(x)) is
+    x), is tested before every iteration; the loop halves x = 8 (1 + t) until x <= 1."""
+    r = run(cfmu, "WhileCall", ["x", "k"], fmi_type)
+    for t in T:
+        x, k = 8 * (1 + t), 0
+        while k < 100 and x > 1:
+            x, k = x / 2, k + 1
+        assert at(r, t, "k") == k and at(r, t, "x") == pytest.approx(x, rel=1e-12), t

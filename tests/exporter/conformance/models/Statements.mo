@@ -128,4 +128,24 @@ package Statements "Conformance models for chapter 11 (statements: for-loops) an
       y := 3;
     end if;
   end ElseifCall;
+
+  function halves "two statements: compiled, not inlined"
+    input Real x;
+    output Real y[2];
+  algorithm
+    y[1] := x/2;
+    y[2] := x/2;
+  end halves;
+
+  model WhileCall "11.2.3: the condition of a while-loop is evaluated before every iteration"
+    Real x;
+    Real k;
+  algorithm
+    x := 8*(1 + time);
+    k := 0;
+    while noEvent(k < 100) and sum(halves(x)) > 1 loop
+      x := x/2;
+      k := k + 1;
+    end while;
+  end WhileCall;
 end Statements;
