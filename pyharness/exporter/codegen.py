@@ -7,7 +7,7 @@ import uuid
 import numpy as np
 import sympy as sp
 
-from .cprint import ModelPrinter, StatementPrinter
+from .cprint import ModelPrinter, StatementPrinter, c_literal
 from .flatmodel import TIME, FlatModel
 from .structure import Analysis
 
@@ -18,7 +18,7 @@ def _cstr(s: str, limit: int = 300) -> str:
     """A C string literal; long messages are shortened to fit the model's error buffer."""
     if len(s) > limit:
         s = s[: limit - 3] + "..."
-    return '"' + s.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
+    return c_literal(s)
 
 
 class CodeGen:
