@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import uuid
+
 import numpy as np
 import sympy as sp
 
-from .cprint import ModelPrinter
+from .cprint import ModelPrinter, StatementPrinter, c_literal
 from .flatmodel import TIME, FlatModel
 from .structure import Analysis
 
@@ -16,7 +18,7 @@ def _cstr(s: str, limit: int = 300) -> str:
     """A C string literal; long messages are shortened to fit the model's error buffer."""
     if len(s) > limit:
         s = s[: limit - 3] + "..."
-    return '"' + s.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
+    return c_literal(s)
 
 
 class CodeGen:
@@ -88,7 +90,9 @@ class CodeGen:
             params = [f"const double *L_{n}" for n, _ in fd.inputs] + \
                      [f"double *L_{n}" for n, _ in fd.outputs]
             self.w(f"static int {fd.c_name}({', '.join(params)}) {{")
-            self.out.extend(fd.code)
+            for name, dims in fd.locals:
+                self.w(f"    double L_{name}[{int(np.prod(dims)) if dims else 1}] = {{0}};")
+            self.out.extend(StatementPrinter(fm, in_function=True).lines(fd.body, 1))
             self.w("    return 0;")
             self.w("}")
             self.w("")
@@ -190,7 +194,7 @@ class CodeGen:
                 b = st.block
                 if b.kind == "algorithm":
                     lines.append("    {")
-                    lines.extend("    " + l for l in b.code)
+                    lines.extend(StatementPrinter(self.fm).lines(b.body, 2))
                     lines.append("    }")
                 elif b.kind == "when":
                     lines.extend(self.when_block(b))
@@ -354,7 +358,7 @@ class CodeGen:
                 own = sp.Or(*[fm.trigger_fires(t) for t in br.triggers])
                 kw = "if" if k == 0 else "} else if"
                 lines.append(f"        {kw} ({self.c(own)}) {{")
-                lines.extend("    " + l for l in br.code)
+                lines.extend(StatementPrinter(fm).lines(br.body, 3))
             lines.append("        }")
         lines.append("    }")
         return lines
@@ -467,5 +471,20 @@ def _where(st):
     return ""
 
 
-def generate_c(fm, an, identifier, guid, values, computed):
-    return CodeGen(fm, an, identifier, guid, values).generate(computed)
+def generate_c(fm, an, identifier):
+    """The model.c of ``fm`` analysed as ``an``: returns (GUID, C text). The GUID is a hash
+    of the C text (which names it), so an FMU changes GUID exactly when its code does."""
+    values = an.values
+    guid_src = f"{fm.name}|{fm.n_slots}|{len(an.states)}|{[v.name for v in fm.vars]}"
+    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, guid_src + str(values.values))) + "}"
+    c_text = CodeGen(fm, an, identifier, guid, values.values).generate(values.computed)
+    guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, c_text)) + "}"
+    c_text = c_text.replace(_guid_line(c_text), f'const char *model_guid = "{guid}";')
+    return guid, c_text
+
+
+def _guid_line(c_text):
+    for line in c_text.splitlines():
+        if line.startswith("const char *model_guid"):
+            return line
+    raise AssertionError("generated code lacks a GUID line")

@@ -107,4 +107,45 @@ package Statements "Conformance models for chapter 11 (statements: for-loops) an
       x[r] = r; // Real subscript
     end for;
   end RealRangeSubscript;
+
+  function twoScaled "two statements: compiled, not inlined; fails for x < 0.3"
+    input Real x;
+    output Real y[2];
+  algorithm
+    assert(x >= 0.3, "twoScaled called with x < 0.3");
+    y := {2*x, 3*x};
+  end twoScaled;
+
+  model ElseifCall "11.2.6: an elseif condition is evaluated only when the conditions before it are false"
+    Real u = time;
+    Real y;
+  algorithm
+    if u < 0.3 then
+      y := 1;
+    elseif sum(twoScaled(u)) > 4.5 then
+      y := 2;
+    else
+      y := 3;
+    end if;
+  end ElseifCall;
+
+  function halves "two statements: compiled, not inlined"
+    input Real x;
+    output Real y[2];
+  algorithm
+    y[1] := x/2;
+    y[2] := x/2;
+  end halves;
+
+  model WhileCall "11.2.3: the condition of a while-loop is evaluated before every iteration"
+    Real x;
+    Real k;
+  algorithm
+    x := 8*(1 + time);
+    k := 0;
+    while noEvent(k < 100) and sum(halves(x)) > 1 loop
+      x := x/2;
+      k := k + 1;
+    end while;
+  end WhileCall;
 end Statements;
