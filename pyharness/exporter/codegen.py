@@ -7,6 +7,7 @@ import uuid
 import numpy as np
 import sympy as sp
 
+from . import statements as S
 from .cprint import ModelPrinter, StatementPrinter, c_literal
 from .flatmodel import TIME, FlatModel
 from .structure import Analysis
@@ -230,10 +231,10 @@ class CodeGen:
         call = (f"{fd.c_name}({', '.join(names)})) return rt_fail_call(m, "
                 f"{_cstr('function ' + fd.name + ' failed')});")
         prefixes = getattr(fd.cls, "prefixes", None) or set()
-        body = "\n".join(map(str, fd.code or []))
         # only functions with loops: for a few arithmetic lines the comparison costs as
         # much as the call
-        looping = "for (" in body or "while (" in body
+        looping = any(isinstance(st, (S.While, S.ForInt, S.ForReal, S.ForValues))
+                      for st in S.walk(fd.body or []))
         if "impure" in prefixes or getattr(fd.cls, "external", False) or not looping:
             return [f"        if ({call}"]
         n_in = [len(a.reshape(-1)) if isinstance(a, np.ndarray) else 1 for a in args]
