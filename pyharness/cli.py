@@ -299,7 +299,7 @@ class ListCommand:
         from pathlib import Path
 
         from . import scenarios as sc
-        from .fmu import read_fmu, tunable_parameters
+        from .fmu import parameter_summary
         sets = sc.load_parameter_sets(args.scenario_dir)
         scen = sc.load_scenarios(args.scenario_dir,
                                  known_fmus=sc.known_fmu_stems(args.fmu_dir) or None)
@@ -322,10 +322,9 @@ class ListCommand:
             if not path.is_file():
                 print(f"  {stem}: not built (run `make fmus`)")
                 continue
-            info = read_fmu(path)
-            params = tunable_parameters(info)
+            tool, params = parameter_summary(path)
             top = [p for p in params if "." not in p["name"]]
-            print(f"  {stem}  (exporter: {info.generation_tool or '?'}; {len(top)} top-level "
+            print(f"  {stem}  (exporter: {tool or '?'}; {len(top)} top-level "
                   f"parameters, {len(params) - len(top)} component parameters not shown)")
             for p in top:
                 unit = f" [{p['unit']}]" if p["unit"] else ""

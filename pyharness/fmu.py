@@ -50,6 +50,7 @@ __all__ = [
     "read_fmu",
     "file_sha256",
     "tunable_parameters",
+    "parameter_summary",
     "recordable_variables",
     "check_run",
     "check_model",
@@ -281,6 +282,49 @@ def tunable_parameters(info: FMUInfo):
                         "description": v.description or "", "variability": v.variability,
                         "min": v.min, "max": v.max})
     return out
+
+
+def parameter_summary(path):
+    """The generation tool and the settable parameters of an FMU, read straight from its
+    ``modelDescription.xml`` with the standard library.
+
+    For listings of many FMUs (``pyharness list``): fmpy's full reader and its import
+    cost more than the listing. Everything that runs an FMU reads it with
+    :func:`read_fmu`.
+
+    Returns
+    -------
+    (str, list of dict)
+        ``generationTool`` ('' without one) and, per parameter in model-description
+        order, ``name``, ``start`` (the text of the start attribute, None without
+        one), ``unit`` (its own or its declared type's) and ``description``, as
+        :func:`tunable_parameters` gives them.
+
+    Raises
+    ------
+    FMUFileError
+        If the file is not a zip archive or its model description cannot be parsed.
+    """
+    import xml.etree.ElementTree as ET
+    p = Path(path)
+    try:
+        with zipfile.ZipFile(p) as z:
+            root = ET.fromstring(z.read("modelDescription.xml"))
+    except KeyError:
+        raise FMUFileError(f"{p}: not an FMU (no modelDescription.xml in the archive)") from None
+    except (zipfile.BadZipFile, OSError, EOFError, ET.ParseError) as exc:
+        raise FMUFileError(f"{p}: unreadable FMU ({type(exc).__name__}: {exc})") from None
+    type_units = {t.get("name"): (t[0].get("unit") or "") for t in root.iter("SimpleType")
+                  if len(t)}
+    params = []
+    for sv in root.iter("ScalarVariable"):
+        if sv.get("causality") != "parameter":
+            continue
+        el = sv[0] if len(sv) else None
+        unit = "" if el is None else (el.get("unit") or type_units.get(el.get("declaredType"), ""))
+        params.append({"name": sv.get("name"), "start": None if el is None else el.get("start"),
+                       "unit": unit, "description": sv.get("description") or ""})
+    return root.get("generationTool") or "", params
 
 
 def recordable_variables(info: FMUInfo):

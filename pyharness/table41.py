@@ -48,6 +48,8 @@ CONTROLLERS = (
     ("studies/arm_fel_lm", "FEL thesis mode, Levenberg-Marquardt"),
     ("studies/arm_otc_lm_online", "OTC online, Levenberg-Marquardt (mu >= 250)"),
     ("studies/arm_fel_lm_online", "FEL online, Levenberg-Marquardt (mu >= 10)"),
+    ("arm_rct", "Reference compensation (Jung and Hsia), structured + 2 N.m"),
+    ("arm_nnlewis", "Lewis neural controller, structured + 2 N.m"),
 )
 """The rows of the table: a scenario name (a bare name also works: the label is then the
 name) and its label."""

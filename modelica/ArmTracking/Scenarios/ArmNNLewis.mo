@@ -1,6 +1,6 @@
 within ArmTracking.Scenarios;
 model ArmNNLewis
-  "Scenario arm_nnlewis (issue 11 point 4): Lewis-Yesildirek-Liu neural controller on the motor angles, torque command turned into a voltage by the static inverse of the armature equation with the controller's Table 3.1 copies; no PD, no offline training; Table 3.1 plant and 2 N.m from 5 s"
+  "Scenario arm_nnlewis: Lewis-Yesildirek-Liu neural controller, Table 3.1 plant, 2 N.m from 5 s"
   extends PartialArmLearning;
   parameter Real nn_Lambda(unit="1/s") = 100 "Filtered error r = de/dt + Lambda e";
   parameter Real nn_Kv1(unit="N.m.s/rad") = 2e-2 "Gain on the shoulder motor's filtered error";
@@ -55,5 +55,6 @@ equation
   nn_y1 = nn.y[1];
   nn_y2 = nn.y[2];
   nn_normZ = nn.normZ;
-  annotation(experiment(StopTime=10, Interval=1e-3, Tolerance=1e-6));
+  annotation(Documentation(info="<html><p>Scenario arm_nnlewis (issue 11 point 4): Lewis-Yesildirek-Liu neural controller on the motor angles, torque command turned into a voltage by the static inverse of the armature equation with the controller's Table 3.1 copies; no PD, no offline training; Table 3.1 plant and 2 N.m from 5 s.</p></html>"),
+    experiment(StopTime=10, Interval=1e-3, Tolerance=1e-6));
 end ArmNNLewis;

@@ -1,6 +1,6 @@
 within ArmTracking.Scenarios;
 model ArmRCT
-  "Scenario arm_rct (issue 11 point 3): the PD loops of ArmPD with a reference-compensation network (Jung and Hsia) adding phi_p, phi_v to their position and velocity references, trained online on the PD output; Table 3.1 plant and 2 N.m from 5 s"
+  "Scenario arm_rct: PD with a reference-compensation network (Jung and Hsia), Table 3.1 plant, 2 N.m from 5 s"
   extends PartialArmLearning;
   parameter Units.ProportionalGain pd_Kp = 9.42 "PD proportional gain (Appendix B)";
   parameter Units.DerivativeGain pd_Kd = 0.0345 "PD derivative gain (Appendix B)";
@@ -39,5 +39,6 @@ equation
   nn_phi_p2 = nn.phi_p[2];
   nn_phi_v1 = nn.phi_v[1];
   nn_phi_v2 = nn.phi_v[2];
-  annotation(experiment(StopTime=10, Interval=1e-3, Tolerance=1e-6));
+  annotation(Documentation(info="<html><p>Scenario arm_rct (issue 11 point 3): the PD loops of ArmPD with a reference-compensation network (Jung and Hsia) adding phi_p, phi_v to their position and velocity references, trained online on the PD output; Table 3.1 plant and 2 N.m from 5 s.</p></html>"),
+    experiment(StopTime=10, Interval=1e-3, Tolerance=1e-6));
 end ArmRCT;
