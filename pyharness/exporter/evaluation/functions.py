@@ -197,11 +197,15 @@ class Functions:
         return LocalVar(name, dims, elems, Storage(base, 0, dims))
 
     def compile_function(self, fd, fcls, ins, outs, locs, env):
+        # a function body is compiled once for every caller: the loop depth and the
+        # if-branch guards of the place that first calls it are not part of it
         saved_depth, self.loop_depth = self.loop_depth, 0
+        saved_guards, self.guards = self.guards, []
         try:
             return self._compile_function(fd, fcls, ins, outs, locs, env)
         finally:
             self.loop_depth = saved_depth
+            self.guards = saved_guards
 
     def _compile_function(self, fd, fcls, ins, outs, locs, env):
         saved = (self.mode, self.body, self.reads, self.writes, self.no_event,

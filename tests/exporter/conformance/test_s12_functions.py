@@ -378,3 +378,16 @@ def test_run_time_subscript_out_of_range_fails_the_simulation(cfmu, fmi_type, ca
     text = capfd.readouterr().out
     assert "subscript of a out of range 1..3" in text, text
     assert f"{MO}:{line_of('t := a[k];')}" in text, text
+
+
+@BOTH
+def test_a_branch_calling_a_function_that_calls_another(cfmu, fmi_type):
+    """12.4 / 3.6.5: the if-expression's condition is the caller's; the body of the function
+    called in the branch (itself calling a function) is compiled once, without it (the
+    condition's variables leaked into that body: a C compilation error)."""
+    r = run(cfmu, "GuardedNestedCall", ["q[1]", "q[2]"], fmi_type)
+    for t in (0.0, 0.25, 0.75, 1.0):
+        q = np.array([t, 1.0])
+        want = 3 * q + 1 if abs(t) + 1 > 1.5 else q
+        assert at(r, t, "q[1]") == pytest.approx(want[0], abs=1e-12)
+        assert at(r, t, "q[2]") == pytest.approx(want[1], abs=1e-12)

@@ -619,4 +619,38 @@ package Functions "Conformance models for chapter 12 (functions)"
     Real y = pick({1, 2, 3}*time, k);
   end RunTimeSubscriptOutOfRange;
 
+  function doubled "2 x, in a loop (compiled as a function of its own)"
+    input Real x[2];
+    output Real y[2];
+  algorithm
+    for i in 1:2 loop
+      y[i] := 2*x[i];
+    end for;
+  end doubled;
+
+  function stepped "a function whose body calls another function"
+    input Real x[2];
+    output Real y[2];
+  algorithm
+    for i in 1:2 loop
+      y[i] := 2*x[i] + sum(doubled(x)) - 2*(x[1] + x[2]) + 1;
+    end for;
+  end stepped;
+
+  function guardedStep "an if-expression whose branch calls a function that calls another"
+    input Real q0[2];
+    input Real tol;
+    output Real q[2];
+  protected
+    Real err;
+  algorithm
+    q := q0;
+    err := abs(q[1]) + abs(q[2]);
+    q := if err > tol then q + stepped(q) else q;
+  end guardedStep;
+
+  model GuardedNestedCall "the branch's condition belongs to the caller, not to stepped's body"
+    Real q[2] = guardedStep({time, 1}, 1.5);
+  end GuardedNestedCall;
+
 end Functions;
