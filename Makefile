@@ -32,7 +32,7 @@ check-modelica: setup
 	$(PY) tools/check_modelica.py modelica
 
 test: fmus
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n auto --dist loadfile
 
 bench: fmus
 	$(PY) benchmarks/bench_speed.py

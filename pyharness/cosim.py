@@ -76,7 +76,7 @@ from typing import Mapping
 import numpy as np
 
 from . import scenarios as _sc
-from .fmu import (FMUInfo, FMUInstance, LogCollector, LogRouter, check_run, default_value,
+from .fmu import (FMUInfo, FMUInstance, LogCollector, check_run, default_value,
                   fmi_call_exception, read_fmu, variable_unit)
 from .results import MAX_RESULT_VALUES, Result, timestamp, versions, write_results
 from .errors import (CosimConfigError, CosimIterationError, CosimStepError,  # noqa: F401
@@ -121,9 +121,8 @@ class _Slave:
         self.rec_vrs = []      # recorded variables
         self.out_values = []   # last values read of out_vrs
 
-    def open(self, tolerance, start_time, stop_time, router):
-        self.instance = FMUInstance(self.info, "CoSimulation", instance_name=self.name,
-                                    router=router)
+    def open(self, tolerance, start_time, stop_time):
+        self.instance = FMUInstance(self.info, "CoSimulation", instance_name=self.name)
         self.log = self.instance.log
         self.fmu = self.instance.fmu
         self.fmu.setupExperiment(tolerance=tolerance, startTime=start_time,
@@ -594,13 +593,12 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
         hold(u)
         return passes
 
-    router = LogRouter()
     t0 = _time.perf_counter()
     init_sweeps = 0
     try:
         for sl in order:
             current[0] = sl
-            sl.open(cfg.relative_tolerance, cfg.start_time, t_stop, router)
+            sl.open(cfg.relative_tolerance, cfg.start_time, t_stop)
             sl.set_values(values[sl.name])
         for sl in order:
             current[0] = sl

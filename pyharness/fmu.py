@@ -14,7 +14,8 @@ The one place where the harness touches an FMU file or an FMU instance
   it (instantiate, reset, free, once each), as fmpy's ``_FMU2`` owns its C
   instance; a failing FMI call surfaces as fmpy's typed
   :data:`FMICallException`, never as a bare ``Exception``;
-* :class:`LogCollector` and :class:`LogRouter` keep the FMU's log messages.
+* :class:`LogCollector` keeps an instance's log messages; one process-wide logger files
+  them by instance, and :func:`restore_log_proxy` repairs fmpy's logging proxy.
 
 Range rule
 ----------
@@ -45,7 +46,7 @@ __all__ = [
     "FMUInfo",
     "FMUInstance",
     "LogCollector",
-    "LogRouter",
+    "restore_log_proxy",
     "POSITIVE_UNITS",
     "read_fmu",
     "file_sha256",
@@ -455,32 +456,96 @@ class LogCollector:
             self.tee.flush()
 
 
-class LogRouter:
-    """fmi2 logger shared by several instances; files messages by instance name.
+class _LogDispatch:
+    """The one fmi2 logger of the process: hands each message to the collector of the
+    instance it came from, found by the ``componentEnvironment`` the instance was
+    created with.
 
-    fmpy's variadic-formatting proxy keeps ONE Python logger for the whole
-    process (the last one registered), so instances that live at the same
-    time share one router, which hands each message to the collector of the
-    instance name it carries.
+    fmpy formats variadic messages in a native proxy that keeps ONE global pointer to the
+    Python logger registered last (``fmpy.logging.addLoggerProxy``), used by every FMU of
+    the process, including those on fmpy's default callbacks. A logger made per instance
+    is freed with its instance, and the next FMU that logs calls freed memory. This
+    logger lives as long as the process, so the proxy always points at a live function,
+    and messages reach their own instance's collector whatever was registered since.
+    Messages of instances it does not know (fmpy's default callbacks carry no
+    environment) are printed, as fmpy's default logger does.
     """
+
+    _STATUS = {0: "OK", 1: "WARNING", 2: "DISCARD", 3: "ERROR", 4: "FATAL", 5: "PENDING"}
 
     def __init__(self):
         self.collectors = {}
+        self._next = 1
         self._cfunc = None
 
     def __call__(self, env, instance_name, status, category, message):
-        name = instance_name.decode(errors="replace") if isinstance(instance_name, bytes) \
-            else str(instance_name)
-        targets = [self.collectors[name]] if name in self.collectors \
-            else list(self.collectors.values())
-        for c in targets:
-            c(env, instance_name, status, category, message)
+        collector = self.collectors.get(env) if env else None
+        if collector is not None:
+            collector(env, instance_name, status, category, message)
+        else:
+            text = message.decode(errors="replace") if isinstance(message, bytes) \
+                else str(message)
+            print(f"[{self._STATUS.get(status, status)}] {text}")
 
-    def c_function(self, ctype):
-        """The ctypes callback of this router (made once, kept alive here)."""
+    def register(self, collector):
+        """A new environment key for ``collector`` (an int, never 0)."""
+        key = self._next
+        self._next += 1
+        self.collectors[key] = collector
+        return key
+
+    def release(self, key):
+        self.collectors.pop(key, None)
+
+    def _logger(self):
+        from fmpy.fmi2 import fmi2CallbackLoggerTYPE
         if self._cfunc is None:
-            self._cfunc = ctype(self)
+            self._cfunc = fmi2CallbackLoggerTYPE(self)
         return self._cfunc
+
+    def callbacks(self, key):
+        """fmi2CallbackFunctions whose logger is this dispatcher and whose
+        componentEnvironment is ``key``; the native proxy is pointed at this dispatcher."""
+        from ctypes import c_void_p
+
+        from fmpy import calloc, free
+        from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                               fmi2CallbackFunctions)
+        cb = fmi2CallbackFunctions()
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        cb.componentEnvironment = c_void_p(key)
+        _point_proxy(cb, self._logger())
+        return cb
+
+
+_DISPATCH = _LogDispatch()
+
+
+def _point_proxy(cb, logger):
+    """Set ``cb.logger`` and let fmpy's native proxy format for ``logger`` (the proxy
+    then stands in ``cb.logger``)."""
+    cb.logger = logger
+    try:
+        from ctypes import byref
+
+        from fmpy.logging import addLoggerProxy
+    except (ImportError, OSError, AttributeError):
+        return  # no proxy: raw (unformatted) messages still arrive
+    addLoggerProxy(byref(cb))
+
+
+def restore_log_proxy():
+    """Point fmpy's native logging proxy back at the process's one live logger.
+
+    Call it once code that instantiated an FMU with a ``logger=`` callback of its own
+    (``fmpy.simulate_fmu(..., logger=f)``) has freed that instance: until then, every FMU
+    that logs through the proxy calls the freed callback. :class:`FMUInstance` does it
+    at every instantiation.
+    """
+    from fmpy.fmi2 import fmi2CallbackFunctions
+    spare = _DISPATCH.__dict__.setdefault("_spare", fmi2CallbackFunctions())
+    _point_proxy(spare, _DISPATCH._logger())
 
 
 # ---------------------------------------------------------------- instance
@@ -513,9 +578,6 @@ class FMUInstance:
     instance_name : str, optional
         Instance name passed to ``fmi2Instantiate`` (default: the model
         identifier).
-    router : LogRouter, optional
-        Shared logger of instances that live at the same time (a
-        co-simulation); default: the instance's own :attr:`log` as logger.
 
     Attributes
     ----------
@@ -524,13 +586,14 @@ class FMUInstance:
     unzipdir : str
         Folder the FMU was extracted into (removed by :meth:`close`).
     log : LogCollector
+        The instance's messages (every instance has its own, also when several
+        live at once: the process's one logger files them by instance).
     created : int
         Number of ``fmi2Instantiate`` calls made (one more after every
         reset the FMU refused).
     """
 
-    def __init__(self, info: FMUInfo, fmi_type="CoSimulation", *, instance_name=None,
-                 router=None):
+    def __init__(self, info: FMUInfo, fmi_type="CoSimulation", *, instance_name=None):
         import fmpy
         self.info = info
         self.fmi_type = fmi_type
@@ -538,7 +601,7 @@ class FMUInstance:
         self.log = LogCollector()
         self.created = 0
         self.fmu = None
-        self._router = router
+        self._key = None        # the log dispatcher's key of this instance
         self._callbacks = None
         self.unzipdir = fmpy.extract(str(info.path))
         try:
@@ -551,35 +614,16 @@ class FMUInstance:
     def _instantiate(self):
         md = self.info.model_description
         self.created += 1
-        if self._router is None:
-            from fmpy.simulation import instantiate_fmu
-            fmu = instantiate_fmu(self.unzipdir, md, fmi_type=self.fmi_type, logger=self.log)
-            return fmu
-        # several instances at once: one router for all (see LogRouter)
-        from ctypes import byref
-
-        from fmpy import calloc, free
-        from fmpy.fmi2 import (FMU2Model, FMU2Slave, fmi2CallbackAllocateMemoryTYPE,
-                               fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
-                               fmi2CallbackLoggerTYPE)
+        from fmpy.fmi2 import FMU2Model, FMU2Slave
         cs = self.fmi_type == "CoSimulation"
         ident = (md.coSimulation if cs else md.modelExchange).modelIdentifier
-        name = self.instance_name or ident
         cls = FMU2Slave if cs else FMU2Model
         fmu = cls(guid=md.guid, unzipDirectory=self.unzipdir, modelIdentifier=ident,
-                  instanceName=name)
-        self._router.collectors[name] = self.log
-        cb = fmi2CallbackFunctions()
-        cb.logger = self._router.c_function(fmi2CallbackLoggerTYPE)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:
-            from fmpy.logging import addLoggerProxy
-            addLoggerProxy(byref(cb))
-        except (ImportError, OSError, AttributeError):
-            pass  # the proxy only formats variadic messages; raw ones still arrive
-        self._callbacks = cb  # the callback structure must outlive the instance
-        fmu.instantiate(callbacks=cb, loggingOn=False)
+                  instanceName=self.instance_name or ident)
+        if self._key is None:
+            self._key = _DISPATCH.register(self.log)
+        self._callbacks = _DISPATCH.callbacks(self._key)  # must outlive the instance
+        fmu.instantiate(callbacks=self._callbacks, loggingOn=False)
         return fmu
 
     def set_values(self, values):
@@ -600,6 +644,7 @@ class FMUInstance:
             True when the FMU was reset, False when it was instantiated anew.
         """
         exc_type = fmi_call_exception()
+        restore_log_proxy()   # another logger may have been registered since
         try:
             self.fmu.reset()
             return True
@@ -630,6 +675,9 @@ class FMUInstance:
         """Free the instance and remove the extracted folder; a second call does nothing
         (a second fmi2FreeInstance would free freed memory)."""
         self._free_quietly()
+        if self._key is not None:
+            _DISPATCH.release(self._key)
+            self._key = None
         if self.unzipdir:
             shutil.rmtree(self.unzipdir, ignore_errors=True)
             self.unzipdir = None

@@ -383,6 +383,13 @@ def _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval,
     """fmpy.simulate_fmu: Model Exchange runs and runs with inputs."""
     reached = [scenario.start_time]
     recorders = []
+    own = None
+    if fmu_instance is None:
+        # an instance of ours: its messages reach ``log`` through the process's one
+        # logger (a logger= callback of fmpy's would leave its proxy pointing at freed
+        # memory once the run is over, see pyharness.fmu.restore_log_proxy)
+        own = FMUInstance(info, scenario.fmi_type)
+        fmu_instance, unzipdir = own.fmu, own.unzipdir
 
     def step_finished(t, recorder):
         reached[0] = t
@@ -393,12 +400,12 @@ def _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval,
     try:
         # with an instance, fmpy extracts nothing when given the unzipped folder
         return fmpy.simulate_fmu(
-            str(unzipdir if fmu_instance is not None else info.path), validate=False,
+            str(unzipdir), validate=False,
             start_time=scenario.start_time,
             stop_time=scenario.stop_time, relative_tolerance=rtol,
             output_interval=interval, fmi_type=scenario.fmi_type,
             start_values=start_values, output=outputs,
-            input=_input_array(scenario.inputs), logger=log,
+            input=_input_array(scenario.inputs),
             step_finished=step_finished, model_description=md, fmu_instance=fmu_instance)
     except Exception as exc:  # fmpy raises plain Exception subclasses from the solver
         recorded = None
@@ -407,8 +414,15 @@ def _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval,
                 recorded = recorders[0].result()
             except Exception:   # a recorder the failure left unreadable
                 recorded = None
+        if own is not None:
+            log.messages.extend(own.log.messages)
+            own.log.messages.clear()
         raise _failure(scenario, reached[0], f"{type(exc).__name__}: {exc}", log,
                        recorded) from exc
+    finally:
+        if own is not None:
+            log.messages.extend(own.log.messages)
+            own.close()
 
 
 def _failure(scenario, reached, cause, log, recorded):

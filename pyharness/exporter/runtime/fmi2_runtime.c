@@ -185,6 +185,7 @@ static void reset_data(Instance *c)
     m->initializing = 0;
     m->event_mode = 0;
     m->error[0] = '\0';
+    c->last_warning = NULL;   /* a new run reports its warnings again */
     model_set_start_values(m);
     c->start_time = 0.0;
     c->rtol = model_default_tolerance;

@@ -8,15 +8,12 @@ equations written by hand. A rule the exporter does not translate is tested to b
 with ``file:line: unsupported construct``; a model the specification forbids, to be refused
 with ``file:line`` and the rule.
 """
-import ctypes
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import fmpy
-import fmpy.logging
 import numpy as np
 import pytest
-from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
 from pyharness.exporter import build_fmu
 
@@ -42,35 +39,6 @@ def cfmu(tmp_path_factory):
     b = _Builder(tmp_path_factory.mktemp("conformance_fmus"))
     yield b
     b.pool.shutdown(wait=True, cancel_futures=True)
-
-
-# fmpy formats FMU log messages in a native proxy that keeps one global pointer to the
-# logger of the last instance created with a logger= callback; once that simulation is over
-# the callback is freed, and the next FMU that logs through fmpy's default callbacks calls
-# freed memory (a segfault of the whole test run). Pointing the proxy at a logger that lives
-# as long as the process, before and after every test, keeps logging tests independent.
-_STATUS = {0: "OK", 1: "WARNING", 2: "DISCARD", 3: "ERROR", 4: "FATAL", 5: "PENDING"}
-
-
-def _print_log(component, instance, status, category, message):
-    text = message.decode(errors="replace") if message else ""
-    print(f"[{_STATUS.get(status, status)}] {text}")
-
-
-_LOGGER = fmi2CallbackLoggerTYPE(_print_log)
-_CALLBACKS = fmi2CallbackFunctions()
-
-
-def reset_fmpy_logger():
-    _CALLBACKS.logger = _LOGGER        # addLoggerProxy replaces it by the proxy itself
-    fmpy.logging.addLoggerProxy(ctypes.byref(_CALLBACKS))
-
-
-@pytest.fixture(autouse=True)
-def fmpy_logger_guard():
-    reset_fmpy_logger()
-    yield
-    reset_fmpy_logger()
 
 
 def export(mo, cls, out):
