@@ -120,6 +120,67 @@ def _last_error(ecospy):
         return ""
 
 
+class _EcosFailure(Exception):
+    """ecos failed ``where`` ("loading the system" or "stepping") at time ``t``."""
+
+    def __init__(self, where, t, message):
+        super().__init__(message)
+        self.where, self.t = where, t
+
+
+def _simulate(ecospy, models, *, step, start_time, n_steps, every, reads, connections=(),
+              parameters=None, processes=False):
+    """Build one ecos system, initialize it and take ``n_steps`` communication steps.
+
+    ``models``: instance name -> FMU path; ``connections``: (source id, destination id) of
+    Real variables (ids ``"instance::variable"``); ``parameters``: id -> value, set before
+    initialization; ``reads``: (id, FMI type) recorded at the start and after every
+    ``every``-th step. Returns the communication times ecos reports (it accumulates
+    ``t += step``) and the values, one row per record.
+
+    Raises
+    ------
+    _EcosFailure
+        With the engine's last error; the system is freed either way.
+    """
+    ss = ecospy.EcosSimulationStructure()
+    sim = None
+    t = start_time
+    where = "loading the system"
+    try:
+        for name, path in models.items():
+            uri = str(Path(path).resolve())
+            ss.add_model(name, f"proxyfmu://localhost?file={uri}" if processes else uri)
+        for src, dst in connections:
+            ss.make_real_connection(src, dst)
+        if parameters:
+            ss.add_parameter_set("config", dict(parameters))
+        sim = ecospy.EcosSimulation(structure=ss, step_size=step)
+        sim.init(start_time=start_time, parameter_set="config" if parameters else None)
+        where = "stepping"
+        read = [(i, _getter(sim, fmi_type)) for i, fmi_type in reads]
+        n_rec = n_steps // every + 1
+        ts = np.empty(n_rec)
+        ys = np.empty((n_rec, len(read)))
+        ts[0] = t = sim.get_time()
+        ys[0] = [g(i) for i, g in read]
+        k_rec = 1
+        for k in range(n_steps):
+            t = sim.step(1)
+            if (k + 1) % every == 0:
+                ts[k_rec] = t
+                ys[k_rec] = [g(i) for i, g in read]
+                k_rec += 1
+        sim.terminate()
+    except Exception as exc:  # ecospy raises plain Exception with the engine's last error
+        raise _EcosFailure(where, t, f"{exc} {_last_error(ecospy)}".strip()) from exc
+    finally:
+        if sim is not None:
+            sim.free()
+        ss.free()
+    return ts, ys
+
+
 def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None,
              write=False, fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None,
              name=None):
@@ -161,72 +222,40 @@ def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None
                                f"step {plan.step:g} s; ecos steps with one fixed step only",
                                source=cfg.name)
     ecospy = load_ecospy()
-
-    def fail(where, t, exc=None):
-        msg = f"{where}: {exc or ''} {_last_error(ecospy)}".strip()
-        return CosimStepError(cfg.name, "ecos", t, plan.stop_time, msg, [])
-
+    params = {}
+    for fname, vals in plan.values.items():
+        for k, v in vals.items():
+            var = plan.infos[fname].variables[k]
+            params[f"{fname}::{k}"] = (bool(v) if var.type == "Boolean" else
+                                      int(v) if var.type in ("Integer", "Enumeration")
+                                      else float(v))
     logs = {}
+    t0 = _time.perf_counter()
     with _proxy_workdir(processes, logs):
-        ss = ecospy.EcosSimulationStructure()
-        sim = None
-        t0 = _time.perf_counter()
         try:
-            for fname, spec in cfg.fmus.items():
-                uri = str(Path(spec.path).resolve())
-                if processes:
-                    uri = f"proxyfmu://localhost?file={uri}"
-                ss.add_model(fname, uri)
-            for sname, svar, dname, dvar in plan.resolved:
-                ss.make_real_connection(f"{sname}::{svar.name}", f"{dname}::{dvar.name}")
-            params = {}
-            for fname, vals in plan.values.items():
-                for k, v in vals.items():
-                    var = plan.infos[fname].variables[k]
-                    params[f"{fname}::{k}"] = (bool(v) if var.type == "Boolean" else
-                                              int(v) if var.type in ("Integer", "Enumeration")
-                                              else float(v))
-            if params:
-                ss.add_parameter_set("config", params)
-            sim = ecospy.EcosSimulation(structure=ss, step_size=plan.step)
-            sim.init(start_time=cfg.start_time, parameter_set="config" if params else None)
-        except Exception as exc:  # ecospy raises plain Exception with the engine's last error
-            if sim is not None:
-                sim.free()
-            ss.free()
-            raise fail("loading the system", cfg.start_time, exc) from exc
-
-        ids = [(f"{fname}::{var.name}", var.type) for _col, fname, var in plan.signals]
-        read = [(i, _getter(sim, t)) for i, t in ids]
-        n_rec = plan.n_total // plan.record_every + 1
-        t_rec = np.empty(n_rec)
-        data = np.empty((n_rec, len(read)))
-        t = cfg.start_time
-        k_rec = 0
-        try:
-            t_rec[0] = t
-            data[0] = [g(i) for i, g in read]
-            k_rec = 1
-            for k in range(plan.n_total):
-                t = sim.step(1)
-                if (k + 1) % plan.record_every == 0:
-                    t_rec[k_rec] = cfg.start_time + (k + 1) * plan.step
-                    data[k_rec] = [g(i) for i, g in read]
-                    k_rec += 1
-            sim.terminate()
-        except Exception as exc:  # as above
-            raise fail("stepping", t, exc) from exc
-        finally:
-            sim.free()
-            ss.free()
+            t_ecos, data = _simulate(
+                ecospy, {fname: spec.path for fname, spec in cfg.fmus.items()},
+                connections=[(f"{s}::{sv.name}", f"{d}::{dv.name}")
+                             for s, sv, d, dv in plan.resolved],
+                parameters=params, step=plan.step, start_time=cfg.start_time,
+                n_steps=plan.n_total, every=plan.record_every,
+                reads=[(f"{fname}::{var.name}", var.type) for _c, fname, var in plan.signals],
+                processes=processes)
+        except _EcosFailure as exc:
+            raise CosimStepError(cfg.name, "ecos", exc.t, plan.stop_time,
+                                 f"{exc.where}: {exc}", []) from exc
+    t = float(t_ecos[-1])
+    k_rec = len(t_ecos)
+    # the records at the exact grid (ecos's own times drift by round-off, see above)
+    t_rec = cfg.start_time + plan.step * plan.record_every * np.arange(k_rec)
     wall = _time.perf_counter() - t0
-    signals = {col: data[:k_rec, j].copy() for j, (col, _, _) in enumerate(plan.signals)}
+    signals = {col: data[:, j].copy() for j, (col, _, _) in enumerate(plan.signals)}
     meta = run_metadata(cfg, plan, {"engine": "ecos", "method": "jacobi",
                                     "processes": bool(processes),
                                     "ecos_version": repr(ecospy.EcosLib.version()),
                                     "engine_time_s": float(t)},
                         n_samples=k_rec, wall=wall, logs=logs, name=name)
-    result = Result(name or cfg.name, t_rec[:k_rec].copy(), signals, meta)
+    result = Result(name or cfg.name, t_rec, signals, meta)
     if write:
         write_results(result, out_dir or _sc.REPO_ROOT / "results")
     return result
@@ -273,33 +302,11 @@ def simulate_on_ecos(fmu, *, stop_time, step, names, parameters=None, start_time
     import fmpy
     md = fmpy.read_model_description(str(fmu))
     types = {v.name: v.type for v in md.modelVariables}
-    uri = str(Path(fmu).resolve())
-    if processes:
-        uri = f"proxyfmu://localhost?file={uri}"
-    ss = ecospy.EcosSimulationStructure()
-    sim = None
-    t = start_time
     try:
-        ss.add_model("m", uri)
-        if parameters:
-            ss.add_parameter_set("p", {f"m::{k}": v for k, v in parameters.items()})
-        sim = ecospy.EcosSimulation(structure=ss, step_size=step)
-        sim.init(start_time=start_time, parameter_set="p" if parameters else None)
-        read = [(f"m::{k}", _getter(sim, types.get(k))) for k in names]
-        ts = np.empty(n + 1)
-        ys = np.empty((n + 1, len(names)))
-        ts[0] = sim.get_time()
-        ys[0] = [g(i) for i, g in read]
-        for k in range(1, n + 1):
-            t = sim.step(1)
-            ts[k] = t
-            ys[k] = [g(i) for i, g in read]
-        sim.terminate()
-    except Exception as exc:  # ecospy raises plain Exception with the engine's last error
-        raise CosimStepError(Path(fmu).stem, "ecos", t, stop_time,
-                             f"{exc} {_last_error(ecospy)}".strip(), []) from exc
-    finally:
-        if sim is not None:
-            sim.free()
-        ss.free()
+        ts, ys = _simulate(ecospy, {"m": fmu}, step=step, start_time=start_time, n_steps=n,
+                           every=1, reads=[(f"m::{k}", types.get(k)) for k in names],
+                           parameters={f"m::{k}": v for k, v in (parameters or {}).items()},
+                           processes=processes)
+    except _EcosFailure as exc:
+        raise CosimStepError(Path(fmu).stem, "ecos", exc.t, stop_time, str(exc), []) from exc
     return ts, ys
