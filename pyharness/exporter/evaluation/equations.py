@@ -10,7 +10,7 @@ import sympy as sp
 
 from .. import ast as A
 from ..errors import ModelError
-from ..flatmodel import Assertion, Block, Equation, FlatVar, Trigger, WhenBranch, WhenClause
+from ..flatmodel import Assertion, Equation, FlatVar, Trigger, WhenBranch, WhenClause
 from .common import is_arr, shape
 
 __all__ = ["Equations"]
@@ -80,29 +80,6 @@ class Equations:
             self.add_array_equation(self.value(el, ctx), val, ctx.cls.file, eq.line, ctx,
                                     False, explicit=True, sink=target)
 
-    def hoist_event_call(self, fd, args, e, ctx):
-        """A call inside a when-equation: a block of the event system, run only when its
-        branch fires; its outputs are discrete variables."""
-        outs = []
-        for name, dims in fd.outputs:
-            self.tmp_counter += 1
-            v = FlatVar(f"_ecall{len(self.fm.event_blocks)}_{self.tmp_counter}.{name}", "Real",
-                        dims, "discrete", "local", hidden=True, file=ctx.cls.file, line=e.line)
-            self.fm.add_var(v)
-            outs.append(v.symbols if dims else v.symbols.item())
-        reads = set()
-        for a in args:
-            for x in (a.reshape(-1) if is_arr(a) else [a]):
-                reads |= {s for s in sp.sympify(x).free_symbols if s in self.fm.sym_info}
-        guard = self.current_guard()
-        reads |= {s for s in sp.sympify(guard).free_symbols if s in self.fm.sym_info}
-        writes = []
-        for o in outs:
-            writes.extend(o.reshape(-1) if is_arr(o) else [o])
-        self.fm.event_blocks.append(Block("call", reads, writes, call=(fd, args, outs),
-                                          file=ctx.cls.file, line=e.line, guard=guard))
-        return outs
-
     def add_array_equation(self, lhs, rhs, file, line, ctx, initial, explicit=False,
                            sink=None):
         target = sink if sink is not None else (
@@ -118,7 +95,10 @@ class Equations:
             boolean = l in self.fm.sym_info and self.fm.sym_info[l][0].type == "Boolean"
             target.append(Equation(l, r, file, line, explicit=ex, boolean=boolean))
 
-    def for_equation(self, eq, ctx, initial, target, k):
+    def for_iterations(self, eq, ctx, body, k=0):
+        """Call ``body(ctx)`` once for every combination of the values of the iterators
+        of for-equation ``eq`` from the ``k``-th on (section 8.3.2: an omitted range is
+        deduced from the subscripts of the body)."""
         name, rng = eq.iterators[k]
         if rng is None:
             rng = self.implicit_range(name, eq.body, eq, ctx)
@@ -128,10 +108,15 @@ class Equations:
         for v in vals.reshape(-1):
             c2 = ctx.with_env(**{name: v})
             if k + 1 < len(eq.iterators):
-                self.for_equation(eq, c2, initial, target, k + 1)
+                self.for_iterations(eq, c2, body, k + 1)
             else:
-                for sub in eq.body:
-                    self.equation(sub, c2, initial, sink=target)
+                body(c2)
+
+    def for_equation(self, eq, ctx, initial, target, k):
+        def body(c2):
+            for sub in eq.body:
+                self.equation(sub, c2, initial, sink=target)
+        self.for_iterations(eq, ctx, body, k)
 
     def if_equation(self, eq, ctx, initial, target):
         branches = [body for _, body in eq.branches]
@@ -314,18 +299,7 @@ class Equations:
             br.assigns.append((l, sp.sympify(r)))
 
     def when_for(self, eq, ctx, br, k):
-        name, rng = eq.iterators[k]
-        if rng is None:
-            rng = self.implicit_range(name, eq.body, eq, ctx)
-        vals = self.value(rng, ctx)
-        if not is_arr(vals):
-            raise self.err("for-equation range must be a vector", eq, ctx)
-        for v in vals.reshape(-1):
-            c2 = ctx.with_env(**{name: v})
-            if k + 1 < len(eq.iterators):
-                self.when_for(eq, c2, br, k + 1)
-            else:
-                self.when_body(eq.body, c2, br)
+        self.for_iterations(eq, ctx, lambda c2: self.when_body(eq.body, c2, br), k)
 
     def when_if(self, eq, ctx, br):
         """An if-equation inside a when-clause: each variable gets the branch's value."""

@@ -337,6 +337,33 @@ class Functions:
             return [val]
         return self.hoist_call(fd, args, e, ctx, first_only)
 
+    def call_block(self, fd, args, e, ctx, *, event):
+        """The block that runs a call of ``fd`` in the continuous system, or with
+        ``event`` in the event system (a call inside a when-equation: run only when its
+        branch fires, its outputs discrete variables); the outputs' symbols."""
+        blocks = self.fm.event_blocks if event else self.fm.blocks
+        outs = []
+        for name, dims in fd.outputs:
+            self.tmp_counter += 1
+            v = FlatVar(f"{'_ecall' if event else '_call'}{len(blocks)}_{self.tmp_counter}"
+                        f".{name}", "Real", dims, "discrete" if event else "continuous",
+                        "local", hidden=True, file=ctx.cls.file, line=e.line)
+            self.fm.add_var(v)
+            outs.append(v.symbols if dims else v.symbols.item())
+        reads = set()
+        for a in args:
+            for x in (a.reshape(-1) if is_arr(a) else [a]):
+                reads |= {s for s in sp.sympify(x).free_symbols if s in self.fm.sym_info}
+        writes = []
+        for o in outs:
+            writes.extend(o.reshape(-1) if is_arr(o) else [o])
+        guard = self.current_guard()
+        if guard is not None:
+            reads |= {s for s in sp.sympify(guard).free_symbols if s in self.fm.sym_info}
+        blocks.append(Block("call", reads, writes, call=(fd, args, outs),
+                            file=ctx.cls.file, line=e.line, guard=guard))
+        return outs
+
     def hoist_call(self, fd, args, e, ctx, first_only=False):
         """A call that cannot be inlined: run it as a C function before its use."""
         if self.quiet:
@@ -345,29 +372,9 @@ class Functions:
                                    "only functions whose body is one assignment are "
                                    "evaluated at export")
         if self.mode == "when_eq":
-            return self.hoist_event_call(fd, args, e, ctx)
+            return self.call_block(fd, args, e, ctx, event=True)
         if self.mode == "eq":
-            outs = []
-            for name, dims in fd.outputs:
-                self.tmp_counter += 1
-                v = FlatVar(f"_call{len(self.fm.blocks)}_{self.tmp_counter}.{name}", "Real",
-                            dims, "continuous", "local", hidden=True, file=ctx.cls.file,
-                            line=e.line)
-                self.fm.add_var(v)
-                outs.append(v.symbols if dims else v.symbols.item())
-            reads = set()
-            for a in args:
-                for x in (a.reshape(-1) if is_arr(a) else [a]):
-                    reads |= {s for s in sp.sympify(x).free_symbols if s in self.fm.sym_info}
-            writes = []
-            for o in outs:
-                writes.extend(o.reshape(-1) if is_arr(o) else [o])
-            guard = self.current_guard()
-            if guard is not None:
-                reads |= {s for s in guard.free_symbols if s in self.fm.sym_info}
-            self.fm.blocks.append(Block("call", reads, writes, call=(fd, args, outs),
-                                        file=ctx.cls.file, line=e.line, guard=guard))
-            return outs
+            return self.call_block(fd, args, e, ctx, event=False)
         recursive = self.mode == "func" and any(
             sfd is fd for _, sfd in self.__dict__.get("_fstack", ()))
         guard = getattr(self, "current_guard", lambda: None)()
