@@ -134,6 +134,20 @@ def _common(p):
                    help="folder of the scenario files (default scenarios/)")
 
 
+def _format_option(p):
+    """``--format csv|parquet|csv,parquet`` of ``run`` and ``cosim``."""
+    p.add_argument("--format", dest="formats", default="csv", metavar="FMT[,FMT]",
+                   help="table files written beside NAME.json: csv (default), parquet or "
+                        "csv,parquet (parquet needs pyarrow; units are in the JSON's "
+                        "'units' and in each Parquet field's metadata)")
+
+
+def _formats(args):
+    """The checked tuple of ``--format`` (:func:`pyharness.results.check_formats`)."""
+    from .results import check_formats
+    return check_formats(x.strip() for x in args.formats.split(",") if x.strip())
+
+
 def _fmt(x, unit=""):
     return "-" if x is None else f"{x:.4g}{unit}"
 
@@ -233,11 +247,7 @@ class RunCommand:
         p.add_argument("--max-time", type=float, default=3600.0, metavar="SECONDS",
                        help="refuse a run estimated (output samples times the cost of one) "
                             "to take longer than this before it starts (default 3600; 0: no limit)")
-        p.add_argument("--format", dest="formats", default="csv", metavar="FMT[,FMT]",
-                       help="table files written beside NAME.json: csv (default), parquet or "
-                            "csv,parquet (parquet "
-                            "needs pyarrow; units are in the JSON's 'units' and in each "
-                            "Parquet field's metadata)")
+        _format_option(p)
         p.add_argument("--name", dest="result_name", default=None,
                        help="name of the result files OUT/NAME.csv and .json (default: the "
                             "scenario's name, plus a tag of --set/--params/--signals/"
@@ -249,9 +259,8 @@ class RunCommand:
     def run(args):
         from pathlib import Path
 
-        from .results import check_formats
         from .runner import run_scenario
-        formats = check_formats(x.strip() for x in args.formats.split(",") if x.strip())
+        formats = _formats(args)
         overrides = parse_sets(args.sets)
         signals = None
         if args.signals is not None:
@@ -440,6 +449,7 @@ class CosimCommand:
                        help="with --engine ecos: every FMU in a process of its own")
         p.add_argument("--export-ssp", metavar="FILE.ssp", default=None,
                        help="write the system as an SSP 1.0 archive instead of running it")
+        _format_option(p)
 
     @staticmethod
     def run(args):
@@ -459,6 +469,7 @@ class CosimCommand:
                 n = len(z.namelist())
             print(f"{cfg.name}: SSP 1.0 archive -> {path} ({n} files)")
             return 0
+        formats = _formats(args)
         changed = {k: v for k, v in (("step", args.step), ("method", args.method),
                                      ("stop_time", args.stop_time)) if v is not None}
         if args.engine == "ecos":
@@ -472,7 +483,7 @@ class CosimCommand:
             from .ecos_engine import run_ecos
             r = run_ecos(cfg, step=args.step, stop_time=args.stop_time,
                          processes=args.processes, out_dir=args.out, write=True,
-                         overrides=overrides, name=check_name(name))
+                         overrides=overrides, name=check_name(name), formats=formats)
         else:
             if args.processes:
                 raise CosimConfigError("--processes needs --engine ecos",
@@ -480,12 +491,12 @@ class CosimCommand:
             r = run_cosim(cfg, step=args.step, method=args.method,
                           stop_time=args.stop_time, out_dir=args.out, write=True,
                           fmu_dir=args.fmu_dir, cosim_dir=args.cosim_dir,
-                          overrides=overrides, name=check_name(name))
+                          overrides=overrides, name=check_name(name), formats=formats)
         m = r.metadata["master"]
         print(f"{r.scenario}: {m['n_steps']} steps of {m['step']:g} s ({m['engine']}, "
               f"{m['method']}{', one process per FMU' if m.get('processes') else ''}) to "
               f"t = {r.time[-1]:g} s in {r.metadata['wall_time_s']:.2f} s -> "
-              f"{r.csv_path}, {r.json_path}")
+              f"{', '.join(str(p) for p in (r.csv_path, r.parquet_path, r.json_path) if p)}")
         return 0
 
 

@@ -78,7 +78,7 @@ import numpy as np
 from . import scenarios as _sc
 from .fmu import (FMUInfo, FMUInstance, LogCollector, LogRouter, check_run, default_value,
                   fmi_call_exception, read_fmu, variable_unit)
-from .results import MAX_RESULT_VALUES, Result, timestamp, versions, write_results
+from .results import MAX_RESULT_VALUES, Result, check_formats, timestamp, versions, write_results
 from .errors import (CosimConfigError, CosimIterationError, CosimStepError,  # noqa: F401
                      MissingFileError, NotCoSimulationError, SimulationError)
 from .cosim_config import (DEFAULT_COSIM_DIR, METHODS, CosimConfig, FMUSpec,  # noqa: F401
@@ -372,7 +372,8 @@ def run_metadata(cfg, plan, master, *, n_samples, wall, logs, name=None):
 
 
 def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, write=False,
-              fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None, name=None):
+              fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None, name=None,
+              formats=("csv",)):
     """Run a co-simulation with a fixed communication step.
 
     Parameters
@@ -389,6 +390,8 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
         Where ``NAME.csv`` and ``NAME.json`` go when ``write``; default ``results/``.
     write : bool
         Write the result through :func:`pyharness.results.write_results`.
+    formats : sequence of {"csv", "parquet"}
+        Table formats written when ``write`` (as :func:`pyharness.results.write_results`).
     fmu_dir, cosim_dir : path-like, optional
         Folders of the FMUs and of the configuration files.
     scenario_dir : path-like, optional
@@ -424,6 +427,8 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
         config = load_config(config, cosim_dir=cosim_dir, fmu_dir=fmu_dir)
     cfg = config
     result_name = name or cfg.name
+    if write:  # an unknown format is refused before the run, not after it
+        formats = check_formats(formats)
     plan = plan_run(cfg, step=step, method=method, stop_time=stop_time,
                     scenario_dir=scenario_dir, overrides=overrides)
     h, t_stop, meth, record_every = plan.step, plan.stop_time, plan.method, plan.record_every
@@ -692,7 +697,7 @@ def run_cosim(config, *, step=None, method=None, stop_time=None, out_dir=None, w
                         name=result_name)
     result = Result(result_name, t_arr, signals, meta)
     if write:
-        write_results(result, out_dir or _sc.REPO_ROOT / "results")
+        write_results(result, out_dir or _sc.REPO_ROOT / "results", formats)
     return result
 
 

@@ -40,7 +40,7 @@ from . import scenarios as _sc
 from .cosim import plan_run, run_metadata
 from .cosim_config import CosimConfig, load_config
 from .errors import CosimConfigError, CosimStepError, EcosUnavailableError
-from .results import Result, write_results
+from .results import Result, check_formats, write_results
 
 __all__ = ["EcosUnavailableError", "run_ecos", "simulate_on_ecos", "load_ecospy"]
 
@@ -122,7 +122,7 @@ def _last_error(ecospy):
 
 def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None,
              write=False, fmu_dir=None, cosim_dir=None, scenario_dir=None, overrides=None,
-             name=None):
+             name=None, formats=("csv",)):
     """Run a co-simulation on ecos.
 
     Parameters
@@ -133,7 +133,7 @@ def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None
         Override the configuration's communication step and end time [s].
     processes : bool
         Run every FMU in a process of its own (ecos's proxyfmu).
-    out_dir, write, fmu_dir, cosim_dir, scenario_dir, overrides, name
+    out_dir, write, fmu_dir, cosim_dir, scenario_dir, overrides, name, formats
         As in :func:`pyharness.cosim.run_cosim`.
 
     Returns
@@ -154,6 +154,8 @@ def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None
     if not isinstance(config, CosimConfig):
         config = load_config(config, cosim_dir=cosim_dir, fmu_dir=fmu_dir)
     cfg = config
+    if write:  # an unknown format is refused before the run, not after it
+        formats = check_formats(formats)
     plan = plan_run(cfg, step=step, method="jacobi", stop_time=stop_time,
                     scenario_dir=scenario_dir, overrides=overrides)
     if plan.n_total != plan.n_steps:
@@ -228,7 +230,7 @@ def run_ecos(config, *, step=None, stop_time=None, processes=False, out_dir=None
                         n_samples=k_rec, wall=wall, logs=logs, name=name)
     result = Result(name or cfg.name, t_rec[:k_rec].copy(), signals, meta)
     if write:
-        write_results(result, out_dir or _sc.REPO_ROOT / "results")
+        write_results(result, out_dir or _sc.REPO_ROOT / "results", formats)
     return result
 
 
