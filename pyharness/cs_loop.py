@@ -158,7 +158,7 @@ def _initialize(fmu, md, start_time, stop_time, relative_tolerance, start_values
 
 def simulate_cs(fmu, model_description, *, start_time, stop_time, output_interval,
                 relative_tolerance=None, start_values=None, output=(), terminate=True,
-                progress=None, native=None):
+                progress=None, native=None, states=None):
     """Initialize an instantiated (or reset) fmpy ``FMU2Slave`` and run it.
 
     Parameters
@@ -179,6 +179,9 @@ def simulate_cs(fmu, model_description, *, start_time, stop_time, output_interva
         fails).
     native : bool, optional
         False: the loop in Python; default: in C when it could be compiled.
+    states : pyharness.fmu.StateSampler, optional
+        Reads the model's states at the start and whenever it is due (the C loop
+        runs in chunks between its samples), so a failure can be judged by them.
 
     Returns
     -------
@@ -235,6 +238,9 @@ def simulate_cs(fmu, model_description, *, start_time, stop_time, output_interva
     # the hot loop: one doStep and one getter call per type and output point
     run = native_loop() if native is not False else None
     st = _OK
+    sample = states if states else None
+    if sample is not None:
+        sample.read(fmu, start_time)
     if run is not None and n > 1:
         pts = np.asarray(times, dtype=np.float64)
         nt = len(readers)
@@ -243,12 +249,24 @@ def simulate_cs(fmu, model_description, *, start_time, stop_time, output_interva
             *[ctypes.cast(getattr(dll, r[5]), ctypes.c_void_p).value for r in readers])
         vrs = (ctypes.c_void_p * nt)(*[r[1] for r in readers])
         nvr = (ctypes.c_size_t * nt)(*[r[2] for r in readers])
-        bases = (ctypes.c_void_p * nt)(*[r[3] for r in readers])
         strides = (ctypes.c_size_t * nt)(*[r[4] for r in readers])
         c_last, c_status, c_which = ctypes.c_long(0), ctypes.c_int(0), ctypes.c_int(0)
-        rc = run(comp, addr, pts.ctypes.data, n, nt, getters, vrs, nvr, bases, strides,
-                 ctypes.byref(c_last), ctypes.byref(c_status), ctypes.byref(c_which))
-        last = c_last.value
+        # one call for the whole run, or one per stretch between two state samples
+        chunks = 64 if sample is not None else 1
+        ends = sorted({min(n - 1, max(1, round(i * (n - 1) / chunks)))
+                       for i in range(1, chunks + 1)})
+        a, rc = 0, 0
+        for b in ends:
+            bases = (ctypes.c_void_p * nt)(*[r[3] + a * r[4] for r in readers])
+            rc = run(comp, addr, pts.ctypes.data + a * 8, b - a + 1, nt, getters, vrs, nvr,
+                     bases, strides, ctypes.byref(c_last), ctypes.byref(c_status),
+                     ctypes.byref(c_which))
+            last = a + c_last.value
+            if rc != 0:
+                break
+            if sample is not None:
+                sample.read(fmu, times[b])
+            a = b
         if rc == 2:
             raise FMICallException(readers[c_which.value][5], c_status.value)
         st = c_status.value
@@ -263,6 +281,8 @@ def simulate_cs(fmu, model_description, *, start_time, stop_time, output_interva
             if st > _WARNING:
                 raise FMICallException(fname, st)
             last = k
+            if sample is not None and sample.due(times[k]):
+                sample.read(fmu, times[k])
     else:
         for k in range(1, n):
             t0 = times[k - 1]
@@ -271,6 +291,8 @@ def simulate_cs(fmu, model_description, *, start_time, stop_time, output_interva
                 break
             record(k)
             last = k
+            if sample is not None and sample.due(times[k]):
+                sample.read(fmu, times[k])
     if last < n - 1:
         if progress is not None:
             progress[0] = times[last]

@@ -52,6 +52,8 @@ __all__ = [
     "tunable_parameters",
     "parameter_summary",
     "recordable_variables",
+    "state_variables",
+    "StateSampler",
     "check_run",
     "check_model",
     "variable_unit",
@@ -345,6 +347,82 @@ def recordable_variables(info: FMUInfo):
     return [{"name": v.name, "unit": variable_unit(v), "description": v.description or "",
              "causality": v.causality}
             for v in sorted(found, key=lambda v: rank[v.causality])]
+
+
+def state_variables(model_description):
+    """The model's states: the variables that have a derivative in modelDescription.xml
+    (``ModelStructure/Derivatives``), in that order.
+
+    Parameters
+    ----------
+    model_description : fmpy ModelDescription
+
+    Returns
+    -------
+    list of fmpy ScalarVariable
+    """
+    out = []
+    for unknown in model_description.derivatives:
+        state = getattr(unknown.variable, "derivative", None)
+        if state is not None and all(state is not s for s in out):
+            out.append(state)
+    return out
+
+
+class StateSampler:
+    """The states of a run read from its instance at a few times, for the diagnosis of a
+    failure (a state that is not recorded can still be the one growing).
+
+    Parameters
+    ----------
+    model_description : fmpy ModelDescription
+    start_time, stop_time : float
+        The run's span; :meth:`due` asks for a sample about every
+        ``(stop_time - start_time) / samples`` seconds.
+    samples : int
+        Samples over the whole run (besides the one at the failure).
+    """
+
+    def __init__(self, model_description, start_time, stop_time, samples=64):
+        self.names = [v.name for v in state_variables(model_description)]
+        self._vrs = [v.valueReference for v in state_variables(model_description)]
+        self._every = max(float(stop_time) - float(start_time), 0.0) / max(int(samples), 1)
+        self._next = float(start_time)
+        self.times, self.values = [], []
+
+    def __bool__(self):
+        return bool(self._vrs)
+
+    def due(self, t) -> bool:
+        """Whether a sample at time ``t`` is wanted."""
+        return bool(self._vrs) and t >= self._next
+
+    def read(self, fmu, t):
+        """Read every state of the fmpy instance ``fmu`` (at time ``t``); an instance that
+        refuses the call (after a failed step) adds no sample.
+
+        Returns
+        -------
+        bool
+            Whether a sample was added.
+        """
+        if not self._vrs:
+            return False
+        try:
+            values = fmu.getReal(self._vrs)
+        except (fmi_call_exception(), OSError, ValueError):
+            return False
+        self.times.append(float(t))
+        self.values.append([float(x) for x in values])
+        self._next = float(t) + self._every
+        return True
+
+    def history(self):
+        """``(t, {state: values})`` of every sample, in time order."""
+        import numpy as np
+        v = np.asarray(self.values, dtype=float).reshape(len(self.times), len(self.names))
+        return (np.asarray(self.times, dtype=float),
+                {n: v[:, j] for j, n in enumerate(self.names)})
 
 
 def check_run(info: FMUInfo, values: Mapping, signals, inputs=None):

@@ -394,7 +394,7 @@ its samples is this many times its largest magnitude over the first half (or bec
 an exponential e^(lambda t) that ran for T gives e^(lambda T / 2)."""
 
 
-def failure_kind(t, signals, *, factor=GROWTH_FACTOR):
+def failure_kind(t, signals, *, factor=GROWTH_FACTOR, min_samples=8, what="recorded signal"):
     """Whether a run that failed was diverging (its signals growing) or stopped in bounds.
 
     Parameters
@@ -405,6 +405,10 @@ def failure_kind(t, signals, *, factor=GROWTH_FACTOR):
         The signals recorded until then.
     factor : float
         Growth that counts as diverging.
+    min_samples : int
+        Fewer samples than this cannot be judged (``unknown``).
+    what : str
+        What the signals are, in ``detail`` ("recorded signal", "state").
 
     Returns
     -------
@@ -419,7 +423,7 @@ def failure_kind(t, signals, *, factor=GROWTH_FACTOR):
     """
     t = np.asarray(t, dtype=float)
     n = len(t)
-    if n < 8:
+    if n < max(min_samples, 2):
         return "unknown", f"only {n} samples recorded before the failure: cannot tell " \
                           f"whether the states were growing"
     w = max(2, n // 4)
@@ -442,12 +446,12 @@ def failure_kind(t, signals, *, factor=GROWTH_FACTOR):
         if worst is None or growth > worst_growth:
             worst, worst_growth = (name, peak_before, peak_last), growth
     if worst is None:
-        return "unknown", "no recorded signal to judge the states by"
+        return "unknown", f"no {what} to judge the states by"
     name, before, last = worst
     span = f"{t[-w]:.6g} to {t[-1]:.6g} s"
     first = f"until {t[n // 2 - 1]:.6g} s"
     if worst_growth >= factor:
         return "diverged", (f"|{name}| grew from at most {before:.3g} {first} to {last:.3g} "
                             f"from {span} ({worst_growth:.3g} times)")
-    return "solver", (f"no recorded signal was growing (largest: |{name}| {last:.3g} from "
+    return "solver", (f"no {what} was growing (largest: |{name}| {last:.3g} from "
                       f"{span} against {before:.3g} {first})")

@@ -25,8 +25,9 @@ import numpy as np
 from . import cs_loop
 from . import scenarios as _sc
 from .errors import CheckError, FMUNotFoundError, SimulationError
-from .fmu import (POSITIVE_UNITS, FMUInfo, FMUInstance, LogCollector, check_model, check_run, coerce_value,
-                  default_value, file_sha256, read_fmu, tunable_parameters, variable_unit)
+from .fmu import (POSITIVE_UNITS, FMUInfo, FMUInstance, LogCollector, StateSampler, check_model,
+                  check_run, coerce_value, default_value, file_sha256, read_fmu,
+                  tunable_parameters, variable_unit)
 from .results import MAX_RESULT_VALUES, Result, check_formats, fmu_metadata, timestamp, versions, write_results
 from .scenarios import Scenario
 
@@ -359,19 +360,21 @@ def _run_own_loop(scenario, info, fmu_instance, log, rtol, interval, start_value
         own = FMUInstance(info, "CoSimulation")
         fmu_instance = own.fmu
     reached = [scenario.start_time]
+    states = StateSampler(info.model_description, scenario.start_time, scenario.stop_time)
     try:
         return cs_loop.simulate_cs(
             fmu_instance, info.model_description, start_time=scenario.start_time,
             stop_time=scenario.stop_time, relative_tolerance=rtol,
             output_interval=interval if interval is not None
             else auto_interval(scenario.stop_time - scenario.start_time),
-            start_values=start_values, output=outputs, progress=reached)
+            start_values=start_values, output=outputs, progress=reached, states=states)
     except Exception as exc:  # fmpy's FMICallException, or a failure of its setters
+        states.read(fmu_instance, reached[0])   # the states at the failure
         if own is not None:
             log.messages.extend(own.log.messages)
             own.log.messages.clear()
         raise _failure(scenario, reached[0], f"{type(exc).__name__}: {exc}", log,
-                       getattr(exc, "recorded", None)) from exc
+                       getattr(exc, "recorded", None), states) from exc
     finally:
         if own is not None:
             log.messages.extend(own.log.messages)
@@ -383,11 +386,14 @@ def _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval,
     """fmpy.simulate_fmu: Model Exchange runs and runs with inputs."""
     reached = [scenario.start_time]
     recorders = []
+    states = StateSampler(md, scenario.start_time, scenario.stop_time)
 
     def step_finished(t, recorder):
         reached[0] = t
         if not recorders:
             recorders.append(recorder)
+        if states.due(t):
+            states.read(recorder.fmu, t)
         return True
 
     try:
@@ -403,17 +409,20 @@ def _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval,
     except Exception as exc:  # fmpy raises plain Exception subclasses from the solver
         recorded = None
         if recorders:
+            states.read(recorders[0].fmu, reached[0])   # the states at the failure
             try:
                 recorded = recorders[0].result()
             except Exception:   # a recorder the failure left unreadable
                 recorded = None
         raise _failure(scenario, reached[0], f"{type(exc).__name__}: {exc}", log,
-                       recorded) from exc
+                       recorded, states) from exc
 
 
-def _failure(scenario, reached, cause, log, recorded):
-    """The SimulationError of a failed run; what was recorded until the failure says
-    whether the states were growing (the controller diverged) or the solver gave up."""
+def _failure(scenario, reached, cause, log, recorded, states=None):
+    """The SimulationError of a failed run; what was recorded until the failure, and the
+    model's states read from the instance during the run and at the failure
+    (:class:`pyharness.fmu.StateSampler`), say whether the states were growing (the
+    controller diverged) or the solver gave up."""
     from .metrics import failure_kind
     kind, detail = "unknown", "nothing recorded before the failure"
     if recorded is not None and len(recorded):
@@ -422,5 +431,13 @@ def _failure(scenario, reached, cause, log, recorded):
                                                            recorded.dtype.names if n != "time"})
         except Exception as exc:  # noqa: BLE001 - the diagnosis must not hide the failure
             detail = f"the recorded samples could not be read ({exc})"
+    if kind != "diverged" and states:
+        t, x = states.history()
+        s_kind, s_detail = failure_kind(t, {f"state {n}": v for n, v in x.items()},
+                                        min_samples=3, what="state")
+        if s_kind == "diverged" or (kind == "unknown" and s_kind == "solver"):
+            kind, detail = s_kind, s_detail
+        elif kind == "solver" and s_kind == "solver":
+            detail += " (nor was any state)"
     return SimulationError(scenario.name, reached, scenario.stop_time, cause, log.messages,
                            kind, detail)

@@ -213,6 +213,47 @@ def test_a_bounded_run_the_model_stops_is_reported_as_the_solver_giving_up(
     assert "the solver gave up (states bounded)" in str(info.value)
 
 
+@pytest.mark.parametrize("interface", ["cs", "me"])
+def test_a_state_that_is_not_recorded_is_judged_too(scenario_dir, fixture_fmu_dir, tmp_path,
+                                                    interface):
+    """The unstable motor (eigenvalue 119 1/s, above) recording only its inputs v and tau_L,
+    which are constant or a step: no recorded signal can tell. The states motor.i, motor.w
+    (modelDescription.xml: der(motor.i), der(motor.w)), read from the instance during the
+    run and at the failure, grow as e^(119 t)."""
+    write_scenario(scenario_dir, "inputs_only", MOTOR_SCENARIO.replace(
+        'signals = ["theta_m", "w_m", "i_a", "tau_m", "v", "tau_L"]',
+        f'signals = ["v", "tau_L"]\ninterface = "{interface}"'))
+    with pytest.raises(SimulationError) as info:
+        run_scenario("inputs_only", scenario_dir=scenario_dir, fmu_dir=fixture_fmu_dir,
+                     out_dir=tmp_path, overrides={"plant_Bm": -1e-3})
+    exc = info.value
+    assert exc.kind == "diverged", str(exc)
+    assert "the controller diverged (states growing)" in str(exc)
+    assert "|state motor." in exc.detail and "grew from at most" in exc.detail
+    # samples every 1/64 s; the first-half peak is the 15.6 ms one, the last the failure
+    # at ~50 ms: e^(119 (0.050 - 0.0156)) = 60 (the start of the exponential rounds it)
+    growth = float(exc.detail.rsplit("(", 1)[1].split(" times")[0])
+    assert 20 < growth < 200, exc.detail
+
+
+def test_bounded_states_keep_the_solver_diagnosis(scenario_dir, fixture_fmu_dir, tmp_path):
+    """The fuse case (above) recording only its inputs: the states stay bounded (the angle
+    grows linearly: about twice its first-half value, not tenfold)."""
+    write_scenario(scenario_dir, "inputs_only", MOTOR_SCENARIO.replace(
+        'signals = ["theta_m", "w_m", "i_a", "tau_m", "v", "tau_L"]', 'signals = ["v", "tau_L"]'))
+    with pytest.raises(SimulationError) as info:
+        run_scenario("inputs_only", scenario_dir=scenario_dir, fmu_dir=fixture_fmu_dir,
+                     out_dir=tmp_path, overrides={"i_max": 0.3, "load_tau": 2.0})
+    assert info.value.kind == "solver", str(info.value)
+    assert "no state was growing" in info.value.detail
+
+
+def test_state_variables_are_the_derivatives_targets(fixture_fmu):
+    from pyharness.fmu import read_fmu, state_variables
+    md = read_fmu(fixture_fmu).model_description
+    assert [v.name for v in state_variables(md)] == ["motor.i", "motor.w", "motor.phi"]
+
+
 def test_failure_kind_closed_forms():
     from pyharness.metrics import failure_kind
     t = np.linspace(0, 1, 101)

@@ -22,7 +22,7 @@ def loop(request):
     return request.param
 
 
-def _both(fmu_path, output, native=None, **kw):
+def _both(fmu_path, output, native=None, states=None, **kw):
     md = fmpy.read_model_description(str(fmu_path))
     ref = fmpy.simulate_fmu(str(fmu_path), fmi_type="CoSimulation", output=output, **kw)
     unzip = fmpy.extract(str(fmu_path))
@@ -30,7 +30,9 @@ def _both(fmu_path, output, native=None, **kw):
     # forwards to the logger registered last, maybe one of a freed instance
     fmu = instantiate_fmu(unzip, md, fmi_type="CoSimulation", logger=LogCollector())
     try:
-        own = simulate_cs(fmu, md, output=output, native=native, **kw)
+        if states is not None:
+            states = states(md)
+        own = simulate_cs(fmu, md, output=output, native=native, states=states, **kw)
     finally:
         fmu.freeInstance()
     return ref, own
@@ -52,6 +54,28 @@ def test_same_values_as_fmpy_with_events_and_integers(fmus, interval, loop):
                      relative_tolerance=1e-6)
     _assert_identical(ref, own)
     assert own["n_bounce"][-1] > 0
+
+
+def test_state_samples_leave_the_values_fmpys(fmus, loop):
+    """With a StateSampler the C loop runs in 64 chunks and reads the states between
+    them: the recorded values stay fmpy's bit for bit, and each sample is the state at
+    its communication point."""
+    from pyharness.fmu import StateSampler
+    made = []
+
+    def sampler(md):
+        made.append(StateSampler(md, 0.0, 1.5))
+        return made[0]
+
+    ref, own = _both(fmus["BouncingBall"], ["h", "v"], loop, states=sampler,
+                     start_time=0.0, stop_time=1.5, output_interval=1e-3,
+                     relative_tolerance=1e-6)
+    _assert_identical(ref, own)
+    t, x = made[0].history()
+    assert set(x) == {"h", "v"} and 60 <= len(t) <= 70
+    k = np.searchsorted(own["time"], t)
+    np.testing.assert_array_equal(own["time"][k], t)
+    np.testing.assert_array_equal(own["h"][k], x["h"])
 
 
 def test_same_values_as_fmpy_when_the_model_terminates(fmus, loop):
