@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 from .errors import UnitError
 
-__all__ = ["BASE", "BaseUnit", "UnitError", "base_unit"]
+__all__ = ["BASE", "BaseUnit", "UnitError", "base_unit", "display_conversion", "PREFIXES"]
 
 BASE = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
 """The exponents of a base unit, in the order of FMI 2.0 and SSP 1.0."""
@@ -50,25 +50,43 @@ def _u(factor=1.0, **exp):
 _SYMBOLS = {
     "1": _u(),
     "kg": _u(kg=1), "g": _u(1e-3, kg=1),
-    "m": _u(m=1), "mm": _u(1e-3, m=1), "cm": _u(1e-2, m=1), "km": _u(1e3, m=1),
-    "s": _u(s=1), "ms": _u(1e-3, s=1), "min": _u(60.0, s=1), "h": _u(3600.0, s=1),
-    "A": _u(A=1), "mA": _u(1e-3, A=1),
+    "m": _u(m=1),
+    "s": _u(s=1), "min": _u(60.0, s=1), "h": _u(3600.0, s=1),
+    "A": _u(A=1),
     "K": _u(K=1), "mol": _u(mol=1), "cd": _u(cd=1),
     "rad": _u(rad=1), "deg": _u(math.pi / 180, rad=1), "rev": _u(2 * math.pi, rad=1),
+    "rpm": _u(2 * math.pi / 60, rad=1, s=-1),
     "Hz": _u(s=-1),
     "N": _u(kg=1, m=1, s=-2),
     "Pa": _u(kg=1, m=-1, s=-2),
     "J": _u(kg=1, m=2, s=-2),
     "W": _u(kg=1, m=2, s=-3),
     "C": _u(s=1, A=1),
-    "V": _u(kg=1, m=2, s=-3, A=-1), "mV": _u(1e-3, kg=1, m=2, s=-3, A=-1),
+    "V": _u(kg=1, m=2, s=-3, A=-1),
     "F": _u(kg=-1, m=-2, s=4, A=2),
     "Ohm": _u(kg=1, m=2, s=-3, A=-2),
     "S": _u(kg=-1, m=-2, s=3, A=2),
     "Wb": _u(kg=1, m=2, s=-2, A=-1),
     "T": _u(kg=1, s=-2, A=-1),
-    "H": _u(kg=1, m=2, s=-2, A=-2), "mH": _u(1e-3, kg=1, m=2, s=-2, A=-2),
+    "H": _u(kg=1, m=2, s=-2, A=-2),
 }
+
+PREFIXES = {"T": 1e12, "G": 1e9, "M": 1e6, "k": 1e3, "h": 1e2, "d": 1e-1, "c": 1e-2,
+            "m": 1e-3, "u": 1e-6, "n": 1e-9, "p": 1e-12}
+"""SI prefixes of a symbol (Modelica 19.1: ``mm``, ``kN``, ``us``); a symbol of the table
+above is read as itself first (``min``, ``mol``, ``cd``, ``h``), and ``kg`` takes none."""
+
+_PREFIXABLE = frozenset(_SYMBOLS) - {"1", "kg", "min", "h", "deg", "rev", "rpm"}
+
+
+def _symbol(tok, unit):
+    if tok in _SYMBOLS:
+        return _SYMBOLS[tok]
+    if len(tok) > 1 and tok[0] in PREFIXES and tok[1:] in _PREFIXABLE:
+        f, e = _SYMBOLS[tok[1:]]
+        return PREFIXES[tok[0]] * f, e
+    raise UnitError(f"unit '{unit}': unknown symbol '{tok}'")
+
 
 _TOKEN = re.compile(r"\s*(\(|\)|\.|/|[A-Za-z]+|1)(-?\d+)?")
 
@@ -100,10 +118,8 @@ def _parse(text, pos, unit):
                 raise UnitError(f"unit '{unit}': unbalanced '('")
             pos = m2.end()
             power = m2.group(1)
-        elif tok in _SYMBOLS:
-            f, e = _SYMBOLS[tok]
         else:
-            raise UnitError(f"unit '{unit}': unknown symbol '{tok}'")
+            f, e = _symbol(tok, unit)
         p = sign * (int(power) if power else 1)
         factor *= f ** p
         for k, v in e.items():
@@ -146,3 +162,33 @@ def base_unit(unit: str) -> BaseUnit:
     if pos != len(text):
         raise UnitError(f"unit '{unit}': unbalanced ')'")
     return BaseUnit(factor=factor, **{k: v for k, v in exp.items() if v})
+
+
+def display_conversion(unit: str, display_unit: str):
+    """``factor`` and ``offset`` of a display unit: ``display = factor * value + offset``
+    for a value in ``unit`` (FMI 2.0, section 2.2.2, ``<DisplayUnit>``).
+
+    Parameters
+    ----------
+    unit, display_unit : str
+        E.g. ``"rad"`` and ``"deg"``, ``"rad/s"`` and ``"rpm"``, ``"m"`` and ``"mm"``.
+
+    Returns
+    -------
+    (float, float)
+
+    Raises
+    ------
+    UnitError
+        Either unit cannot be read, or they are of different dimensions.
+
+    Examples
+    --------
+    >>> display_conversion("s", "ms")
+    (1000.0, 0.0)
+    """
+    u, d = base_unit(unit), base_unit(display_unit)
+    if u.exponents() != d.exponents():
+        raise UnitError(f"display unit '{display_unit}' is not a unit of the dimension of "
+                        f"'{unit}'")
+    return u.factor / d.factor, (u.offset - d.offset) / d.factor

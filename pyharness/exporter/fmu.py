@@ -35,7 +35,7 @@ def sanitize_identifier(name: str) -> str:
 class _Var:
     def __init__(self, name, vr, type_, causality, variability, initial=None, start=None,
                  description="", unit=None, derivative_of=None, min_=None, max_=None,
-                 nominal=None):
+                 nominal=None, quantity=None, display_unit=None):
         self.__dict__.update(locals())
         del self.__dict__["self"]
 
@@ -50,15 +50,17 @@ def _attr_text(v, name):
     return None
 
 
-def build_model(lib: Library, model: str, identifier=None):
+def build_model(lib: Library, model: str, identifier=None, notes=None):
     """Translate one model (:func:`translate.translate`) and describe it: returns the flat
-    model, its analysis, the identifier, the GUID, the C code and modelDescription.xml."""
+    model, its analysis, the identifier, the GUID, the C code and modelDescription.xml.
+    ``notes`` (a list) receives what the description had to leave out."""
     identifier = identifier or sanitize_identifier(model)
     tr = translate(lib, model, identifier)
     fm, an, table = tr.fm, tr.an, tr.an.values
     deriv_index = {d: s for s, d in zip(an.states, an.derivatives)}
     xml = model_description(fm, an, identifier, tr.guid, table.values, table.info,
-                            deriv_index, set(an.states), set(an.freed), table.calc_start)
+                            deriv_index, set(an.states), set(an.freed), table.calc_start,
+                            notes=notes)
     return fm, an, identifier, tr.guid, tr.c_text, xml
 
 
@@ -72,11 +74,55 @@ def _der_unit(base):
     return f"{base}/s"
 
 
+def _display_unit(unit, display, displays, notes):
+    """``display`` when its conversion from ``unit`` is known (then kept in ``displays``:
+    unit -> {display: (factor, offset)}), else None and one note per unit and display."""
+    from ..units import UnitError, display_conversion
+    if not display or display == unit:   # the default display unit is the unit itself
+        return None
+    if display in displays.get(unit, {}):
+        return display
+    try:
+        conv = display_conversion(unit, display) if unit else None
+    except UnitError as exc:
+        conv, why = None, str(exc)
+    else:
+        why = "the variable has no unit"
+    if conv is None:
+        note = (f"displayUnit '{display}' of unit '{unit or ''}' left out of "
+                f"modelDescription.xml: its conversion is not known ({why})")
+        if notes is not None and note not in notes:
+            notes.append(note)
+        return None
+    displays.setdefault(unit, {})[display] = conv
+    return display
+
+
+def _unit_definitions(units, displays):
+    """<UnitDefinitions>: every unit, with its <DisplayUnit> factor and offset
+    (FMI 2.0 section 2.2.2: display value = factor * value + offset)."""
+    if not units:
+        return []
+    out = ["  <UnitDefinitions>"]
+    for u in sorted(units):
+        shown = displays.get(u)
+        if not shown:
+            out.append(f"    <Unit name={quoteattr(u)}/>")
+            continue
+        out.append(f"    <Unit name={quoteattr(u)}>")
+        out += [f'      <DisplayUnit name={quoteattr(d)} factor="{f!r}" offset="{o!r}"/>'
+                for d, (f, o) in sorted(shown.items())]
+        out.append("    </Unit>")
+    out.append("  </UnitDefinitions>")
+    return out
+
+
 def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, state_set,
-                      freed=frozenset(), calc_start=frozenset()):
+                      freed=frozenset(), calc_start=frozenset(), notes=None):
     rows = []
     index = {}
     units = set()
+    displays = {}       # unit -> {displayUnit: (factor, offset)}
     enums = {}          # name -> enumeration ClassDef of a variable (FMI 2.0 section 2.2.3)
     disc = an.discrete
     for v in fm.vars:
@@ -89,6 +135,10 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
         if v.name.startswith("der(") and getattr(v, "der_unit", None) is not None:
             base = v.der_unit[0].value if isinstance(v.der_unit[0], A.Str) else None
             unit = _der_unit(base)
+        quantity = display = None
+        if v.type == "Real" and not v.name.startswith("der("):
+            quantity = _attr_text(v, "quantity") or None
+            display = _display_unit(unit, _attr_text(v, "displayUnit"), displays, notes)
         for k, (name, s) in enumerate(zip(v.element_names(), v.symbols.reshape(-1))):
             vr = v.vr + k
             start = None
@@ -118,7 +168,8 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
                     deriv_of = deriv_index[s]
             index[s] = len(rows) + 1
             rows.append(_Var(name, vr, v.type, caus, var_, initial, start, v.description, unit,
-                             deriv_of, _attr_text(v, "min"), _attr_text(v, "max")))
+                             deriv_of, _attr_text(v, "min"), _attr_text(v, "max"),
+                             quantity=quantity, display_unit=display))
             if v.enum is not None:
                 rows[-1].type_, rows[-1].declared = "Enumeration", v.enum.full_name
                 enums[v.enum.full_name] = v.enum
@@ -145,10 +196,7 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
              *[f'      <File name="{n}"/>' for n in ["model.c"] + RUNTIME_SOURCES],
              '    </SourceFiles>',
              '  </CoSimulation>']
-    if units:
-        lines.append("  <UnitDefinitions>")
-        lines += [f"    <Unit name={quoteattr(u)}/>" for u in sorted(units)]
-        lines.append("  </UnitDefinitions>")
+    lines += _unit_definitions(units, displays)
     lines += _type_definitions(enums)
     exp = fm.experiment
     attrs = f'startTime="{exp.get("StartTime", 0.0)!r}" stopTime="{exp.get("StopTime", 1.0)!r}"'
@@ -171,8 +219,12 @@ def model_description(fm, an, identifier, guid, values, pinfo, deriv_index, stat
                 t += f' start="{int(row.start)}"'
             else:
                 t += f' start="{float(row.start)!r}"'
+        if row.type_ == "Real" and row.quantity:
+            t = f" quantity={quoteattr(row.quantity)}" + t
         if row.unit and row.type_ == "Real":
             t += f" unit={quoteattr(row.unit)}"
+        if row.type_ == "Real" and row.display_unit:
+            t += f" displayUnit={quoteattr(row.display_unit)}"
         if row.type_ == "Enumeration":
             t = f" declaredType={quoteattr(row.declared)}" + t
         if row.derivative_of is not None:
@@ -245,7 +297,7 @@ def compile_shared(c_path: Path, out_so: Path, cc=None):
 
 
 def build_fmu(mo_file, model, out_dir, identifier=None, validate=True, work_dir=None,
-              extra_paths=()):
+              extra_paths=(), log=None):
     """Export ``model`` defined in (or reachable from) ``mo_file`` as ``out_dir/<id>.fmu``.
 
     Parameters
@@ -260,6 +312,9 @@ def build_fmu(mo_file, model, out_dir, identifier=None, validate=True, work_dir=
         FMI model identifier; defaults to the class name with dots as underscores.
     validate : bool
         Run fmpy's validator on the result and raise :class:`ValidationFailure` on problems.
+    log : callable, optional
+        Receives one line per thing the modelDescription.xml leaves out (a displayUnit
+        whose conversion is not known, once per unit); default: printed on stderr.
 
     Returns
     -------
@@ -270,7 +325,15 @@ def build_fmu(mo_file, model, out_dir, identifier=None, validate=True, work_dir=
     lib.load(mo_file)
     for p in extra_paths:
         lib.load(p)
-    fm, an, ident, guid, c_text, xml = build_model(lib, model, identifier)
+    notes = []
+    fm, an, ident, guid, c_text, xml = build_model(lib, model, identifier, notes=notes)
+    if log is None:
+        import sys
+
+        def log(line):
+            print(line, file=sys.stderr)
+    for line in notes:
+        log(f"{model}: {line}")
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     work = Path(work_dir) if work_dir else out_dir / ".build" / ident
