@@ -20,7 +20,9 @@ For an n-joint manipulator scenario (``q[j]``, ``q_ref[j]``, ``e[j]``, ``tau[j]`
 ``p_ee[k]``, ArmTracking.Manipulators.Scenarios): ``<name>_angles.png``,
 ``<name>_errors.png``, ``<name>_torques.png`` (one panel per joint) and
 ``<name>_ee3d.png``, the end-effector path in the base frame against the desired
-path (the toolbox's forward kinematics of ``q_ref``, where the robot is known).
+path (the toolbox's forward kinematics of ``q_ref``, where the robot is known):
+:mod:`pyharness.manipulator_plots`. Any recorded signal of one or several runs:
+:func:`plot_signals` (:mod:`pyharness.signal_plots`).
 
 For the open-loop scenario (no references) the joint angles replace the
 angle/error figures and the 3D view has no desired path. For a motor
@@ -448,86 +450,6 @@ def motor_figures(name, t, sig, meta):
     return figs
 
 
-def _joints(sig):
-    n = 0
-    while f"q[{n + 1}]" in sig:
-        n += 1
-    return n
-
-
-def _robot_of(meta):
-    """Toolbox model of a manipulator result (from its FMU's class name), or None."""
-    model = ((meta.get("fmu") or {}).get("model_name") or "").rsplit(".", 1)[-1]
-    from .reference import manipulators as rm
-    for prefix, make in (("Puma560", rm.puma560), ("Scara", rm.scara)):
-        if model.startswith(prefix):
-            return make()
-    return None
-
-
-def manipulator_figures(name, t, sig, meta):
-    """Figures of an n-joint manipulator scenario.
-
-    Parameters
-    ----------
-    name : str
-    t : numpy.ndarray
-    sig : dict of str to numpy.ndarray
-        ``q[j]``, ``q_ref[j]``, ``e[j]``, ``tau[j]`` (j = 1..n) and ``p_ee[1..3]``.
-    meta : dict
-
-    Returns
-    -------
-    dict of str to matplotlib.figure.Figure
-        Keyed by ``angles``, ``errors``, ``torques``, ``ee3d``.
-    """
-    n = _joints(sig)
-    title = _title(meta, name)
-    cols = 2 if n > 3 else 1
-    rows = -(-n // cols)
-    figs = {}
-    for key, what in (("angles", "joint coordinates and references (rad; m if prismatic)"),
-                      ("errors", "tracking errors e = q_ref - q (rad; m if prismatic)"),
-                      ("torques", "joint torques (N.m; N if prismatic)")):
-        fig, axes = plt.subplots(rows, cols, figsize=(10, 1.9 * rows + 1.2), sharex=True,
-                                 squeeze=False)
-        for j in range(1, n + 1):
-            ax = axes[(j - 1) % rows, (j - 1) // rows]
-            if key == "angles":
-                ax.plot(t, sig[f"q_ref[{j}]"], color="black", ls="--", lw=1.1, label="q_ref")
-                ax.plot(t, sig[f"q[{j}]"], color=_C1, lw=1.3, label="q")
-            elif key == "errors":
-                ax.plot(t, sig[f"e[{j}]"], color=_C2, lw=1.2, label="e")
-                ax.axhline(0, color="gray", lw=0.7)
-            else:
-                ax.plot(t, sig[f"tau[{j}]"], color="tab:green", lw=1.2, label="tau")
-            ax.set_ylabel(f"joint {j}", fontsize=9)
-        for ax in axes[-1]:
-            ax.set_xlabel("time [s]")
-        fig.suptitle(title + "\n" + what, fontsize=10)
-        figs[key] = _finish(fig, axes.ravel(), t)
-
-    fig = plt.figure(figsize=(7.5, 6.5))
-    ax = fig.add_subplot(projection="3d")
-    p = np.column_stack([sig[f"p_ee[{k}]"] for k in (1, 2, 3)])
-    robot = _robot_of(meta)
-    if robot is not None:
-        q_ref = np.column_stack([sig[f"q_ref[{j}]"] for j in range(1, n + 1)])
-        step = max(1, len(t) // 500)
-        desired = np.array([robot.fkine(q).t for q in q_ref[::step]])
-        ax.plot(*desired.T, color="black", ls="--", lw=1.1, label="desired (fkine of q_ref)")
-    ax.plot(*p.T, color=_C1, lw=1.4, label="end-effector")
-    ax.scatter(*p[0], color="tab:green", s=25, label="start")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_zlabel("z [m]")
-    ax.set_title(f"{name}: end-effector path in the base frame", fontsize=10)
-    ax.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    figs["ee3d"] = fig
-    return figs
-
-
 def figures_for(name, t, sig, meta):
     """Figures of one result, arm or motor according to its signals.
 
@@ -575,102 +497,6 @@ def plot_scenario(name, results_dir="results", out_dir=None, dpi=100):
         plt.close(fig)
         paths.append(p)
     return paths
-
-
-def signal_figure(signals, runs, *, tmin=None, tmax=None, logy=False):
-    """One panel per signal, one line per run, on a shared time axis.
-
-    Parameters
-    ----------
-    signals : sequence of str
-        Recorded variables (columns of the runs' CSVs).
-    runs : mapping of str to (t, signals, meta)
-        Run name -> what :func:`load_result` returns.
-    tmin, tmax : float, optional
-        Time window [s]; default the runs' whole span.
-    logy : bool
-        Plot ``|value|`` on a logarithmic axis (errors decaying over decades).
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-
-    Raises
-    ------
-    PlotError
-        A run without one of the signals, or an empty time window.
-    """
-    from .errors import close_matches
-    for run, (t, sig, meta) in runs.items():
-        for s in signals:
-            if s not in sig:
-                close = close_matches(s, sig)
-                raise PlotError(f"run '{run}' has no signal '{s}'"
-                                + (f" (close matches: {close})" if close else "")
-                                + "; record it with `pyharness run SCENARIO --signals ...`")
-    t0 = min(float(r[0][0]) for r in runs.values()) if tmin is None else float(tmin)
-    t1 = max(float(r[0][-1]) for r in runs.values()) if tmax is None else float(tmax)
-    if not t1 > t0:
-        raise PlotError(f"empty time window: tmin {t0:g} s is not before tmax {t1:g} s")
-    fig, axes = plt.subplots(len(signals), 1, figsize=(9, 2.6 * len(signals) + 0.8),
-                             sharex=True, squeeze=False)
-    for ax, s in zip(axes[:, 0], signals):
-        unit = ""
-        for run, (t, sig, meta) in runs.items():
-            keep = (t >= t0) & (t <= t1)
-            if not keep.any():
-                raise PlotError(f"run '{run}' has no samples between {t0:g} and {t1:g} s")
-            y = np.abs(sig[s][keep]) if logy else sig[s][keep]
-            ax.plot(t[keep], y, lw=1.2, label=run)
-            unit = unit or (meta.get("units") or {}).get(s, "")
-        if logy:
-            ax.set_yscale("log")
-        label = f"|{s}|" if logy else s
-        ax.set_ylabel(f"{label} [{unit}]" if unit else label)
-        ax.grid(alpha=0.3, which="both" if logy else "major")
-        if len(runs) > 1:
-            ax.legend(loc="best", fontsize=8)
-    axes[-1, 0].set_xlabel("time [s]")
-    axes[-1, 0].set_xlim(t0, t1)
-    names = list(runs)
-    title = names[0] if len(names) == 1 else f"{len(names)} runs: {', '.join(names)}"
-    fig.suptitle(title if len(title) <= 90 else title[:87] + "...", fontsize=10)
-    fig.tight_layout()
-    return fig
-
-
-def plot_signals(signals, runs, results_dir="results", out_path=None, *, tmin=None,
-                 tmax=None, logy=False, dpi=100):
-    """Plot recorded signals of one or several runs into one PNG.
-
-    Parameters
-    ----------
-    signals : sequence of str
-    runs : sequence of str
-        Result names in ``results_dir``.
-    results_dir : path-like
-    out_path : path-like, optional
-        Default ``<results_dir>/plots/<first run>[_and_N]_<signals>.png``.
-    tmin, tmax, logy, dpi
-        See :func:`signal_figure`.
-
-    Returns
-    -------
-    Path
-    """
-    if not signals or not runs:
-        raise PlotError("give at least one signal and one run")
-    data = {r: load_result(r, results_dir) for r in runs}
-    fig = signal_figure(list(signals), data, tmin=tmin, tmax=tmax, logy=logy)
-    if out_path is None:
-        stem = runs[0] + (f"_and_{len(runs) - 1}" if len(runs) > 1 else "")
-        tag = "_".join(s.replace("/", "_") for s in signals)
-        out_path = Path(results_dir) / "plots" / f"{stem}_{tag[:60]}.png"
-    out_path = Path(out_path)
-    out_path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out_path, dpi=dpi)
-    plt.close(fig)
-    return out_path
 
 
 def plot_all(names=None, results_dir="results", out_dir=None, gif="auto"):
@@ -723,4 +549,7 @@ def plot_all(names=None, results_dir="results", out_dir=None, gif="auto"):
     return paths
 
 
-from .animation import animate_arm  # noqa: E402  (animation.py draws on this module's helpers)
+# the figure families of their own modules draw on this module's helpers
+from .animation import animate_arm  # noqa: E402
+from .manipulator_plots import manipulator_figures  # noqa: E402
+from .signal_plots import plot_signals, signal_figure  # noqa: E402
