@@ -376,13 +376,14 @@ def format_learning_table(curves, periods=(1, 2, 5, 10, 20)):
     return "\n".join(lines)
 
 
-def plot_learning(curves, path):
-    """RMS error per period (log scale), one panel per motor, one line per controller."""
+def learning_figure(curves):
+    """RMS error per period (log scale), one panel per motor, one line per controller,
+    the legend below the panels; returns the matplotlib Figure."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.ticker import MaxNLocator
-    fig, axes = plt.subplots(1, 2, figsize=(13, 5.2), sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5.8), sharey=True)
     cmap = plt.get_cmap("tab20")
     for k, (name, c) in enumerate(curves.items()):
         if "error" in c:
@@ -401,8 +402,22 @@ def plot_learning(curves, path):
         ax.text(1, 1.1e-3, "target 1e-3 rad", fontsize=7)
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("RMS |qm_ref - qm| [rad]")
-    axes[1].legend(fontsize=7, ncol=2)
-    fig.tight_layout()
+    # one legend for both panels, below them: inside a panel it covered the curves
+    handles, labels = axes[0].get_legend_handles_labels()
+    ncol = min(6, max(1, len(labels)))
+    rows = -(-len(labels) // ncol) if labels else 0
+    bottom = min(0.4, 0.02 + 0.04 * rows)
+    if labels:
+        fig.legend(handles, labels, loc="lower center", ncol=ncol, fontsize=8,
+                   bbox_to_anchor=(0.5, 0.0), frameon=False)
+    fig.tight_layout(rect=(0, bottom, 1, 1))
+    return fig
+
+
+def plot_learning(curves, path):
+    """Write :func:`learning_figure` to ``path`` (PNG)."""
+    import matplotlib.pyplot as plt
+    fig = learning_figure(curves)
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=100)
     plt.close(fig)

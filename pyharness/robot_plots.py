@@ -54,10 +54,14 @@ def scenario_figure(robot_name, name, t, sig, path, length_ratio=1.0):
     ax1 = fig.add_subplot(1, 3, 1)
     colors = plt.cm.tab10(np.arange(q.shape[1]))
     for j in range(q.shape[1]):
-        ax1.plot(t, q[:, j], color=colors[j], label=f"q{j + 1}")
-        ax1.plot(t, q_ref[:, j], color=colors[j], ls="--", lw=0.8)
+        # the reference wide and light underneath, the actual curve thin on top: both
+        # stay visible where they coincide (a dashed reference vanished under the curve)
+        ax1.plot(t, q_ref[:, j], color=colors[j], lw=4.5, alpha=0.3, zorder=1,
+                 solid_capstyle="butt")
+        ax1.plot(t, q[:, j], color=colors[j], lw=1.2, zorder=2, label=f"q{j + 1}")
     ax1.set(xlabel="time [s]", ylabel="joint coordinate [rad or m]",
-            title="joint coordinates (dashed: reference)")
+            title=f"joint coordinates (wide, light: reference)\nthey differ by at most "
+                  f"{np.max(np.abs(q_ref - q)):.1e}")
     ax1.legend(fontsize=7, ncol=2)
     ax2 = fig.add_subplot(1, 3, 2)
     for j in range(e.shape[1]):
@@ -66,8 +70,9 @@ def scenario_figure(robot_name, name, t, sig, path, length_ratio=1.0):
             ylim=(1e-12, None))
     ax2.legend(fontsize=7, ncol=2)
     ax3 = fig.add_subplot(1, 3, 3, projection="3d")
-    ax3.plot(pd[:, 0], pd[:, 1], pd[:, 2], "k--", lw=1, label="desired")
-    ax3.plot(p[:, 0], p[:, 1], p[:, 2], color="tab:red", lw=1.5, label="end effector")
+    ax3.plot(pd[:, 0], pd[:, 1], pd[:, 2], color="k", lw=5, alpha=0.25,
+             label="desired (wide, light)")
+    ax3.plot(p[:, 0], p[:, 1], p[:, 2], color="tab:red", lw=1.3, label="end effector")
     ax3.scatter(*p[0], color="tab:green", s=20, label="start")
     ax3.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]", title="end-effector path")
     ax3.legend(fontsize=7)
