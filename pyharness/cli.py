@@ -128,10 +128,37 @@ def _refuse_empty_folders(args):
                              f"results)")
 
 
-def _common(p):
+# One home for each option that several subcommands take, so that its name, default and
+# help read the same everywhere.
+
+ROBOTS = ("puma560", "scara")
+"""Robots with scenarios, for ``robot-table`` and ``robot-plots``."""
+
+
+def _fmu_dir(p):
     p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
+
+
+def _scenario_dir(p):
     p.add_argument("--scenario-dir", default=None,
                    help="folder of the scenario files (default scenarios/)")
+
+
+def _common(p):
+    """``--fmu-dir`` and ``--scenario-dir``."""
+    _fmu_dir(p)
+    _scenario_dir(p)
+
+
+def _results_out(p):
+    """``--out`` of the commands that write results."""
+    p.add_argument("--out", default="results", help="result folder (default results/)")
+
+
+def _robot(p):
+    """The ``ROBOT`` argument and ``--fmu-dir`` of ``robot-table`` and ``robot-plots``."""
+    p.add_argument("robot", choices=ROBOTS)
+    _fmu_dir(p)
 
 
 def _format_option(p):
@@ -238,7 +265,7 @@ class RunCommand:
         p.add_argument("--params", nargs="+", action="extend", default=[],
                        metavar="SETNAME",
                        help="extra parameter sets applied after the scenario's own")
-        p.add_argument("--out", default="results", help="result folder (default results/)")
+        _results_out(p)
         p.add_argument("--signals", default=None, metavar="A,B,...",
                        help="record these variables instead of the scenario's signals "
                             "(pyharness list SCENARIO --signals lists them)")
@@ -378,7 +405,7 @@ class SimulateAllCommand:
 
     @staticmethod
     def setup(p):
-        p.add_argument("--out", default="results", help="result folder (default results/)")
+        _results_out(p)
         p.add_argument("--plots", action="store_true",
                        help="draw the figures and the arm animation into OUT/plots "
                             "afterwards")
@@ -435,8 +462,8 @@ class CosimCommand:
         p.add_argument("--stop-time", type=float, default=None, help="end time in s")
         p.add_argument("--set", dest="sets", action="append", metavar="FMU.PARAM=VALUE",
                        help="override one parameter of one FMU (repeatable)")
-        p.add_argument("--out", default="results", help="result folder (default results/)")
-        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
+        _results_out(p)
+        _fmu_dir(p)
         p.add_argument("--cosim-dir", default=None,
                        help="folder of the configuration files (default cosim/)")
         p.add_argument("--name", dest="result_name", default=None,
@@ -520,7 +547,7 @@ class MakeReferencesCommand:
                             "tolerances.toml)")
         p.add_argument("--ref-dir", default=None,
                        help="reference folder (default tests/reference_results/)")
-        p.add_argument("--scenario-dir", default=None)
+        _scenario_dir(p)
 
     @staticmethod
     def run(args):
@@ -557,8 +584,7 @@ class CompareCommand:
                             "regression_out/)")
         p.add_argument("--ref-dir", default=None,
                        help="reference folder (default tests/reference_results/)")
-        p.add_argument("--fmu-dir", default=None)
-        p.add_argument("--scenario-dir", default=None)
+        _common(p)
         p.add_argument("--runs", nargs=2, default=None, metavar=("A", "B"),
                        help="instead: compare run B with run A (results in --results) with "
                             "the same tube, one plot per signal in --out; exit code 1 if "
@@ -688,7 +714,7 @@ class Table41Command:
 
     @staticmethod
     def setup(p):
-        p.add_argument("--fmu-dir", default="fmus", help="folder of the FMUs (default fmus/)")
+        _fmu_dir(p)
         p.add_argument("--amplitude", type=float, default=20.0,
                        help="second trajectory: ref_amplitude [rad] (default 20)")
         p.add_argument("--move-time", type=float, default=1.0,
@@ -712,7 +738,7 @@ class ThesisTableCommand:
         p.add_argument("--markdown", action="store_true", help="print a markdown table")
         p.add_argument("--write", metavar="PATH", default=None,
                        help="also write the table to PATH (with a heading if --markdown)")
-        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
+        _fmu_dir(p)
         p.add_argument("--update-readme", action="store_true",
                        help="also replace the results table in README.md")
 
@@ -771,9 +797,7 @@ class SweepCommand:
         p.add_argument("--parquet", action="store_true",
                        help="also write NAME.parquet (needs pyarrow)")
         p.add_argument("--no-progress", action="store_true", help="no progress bar")
-        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
-        p.add_argument("--scenario-dir", default=None,
-                       help="folder of the scenario files (default scenarios/)")
+        _common(p)
 
     @staticmethod
     def run(args):
@@ -825,7 +849,7 @@ class NNStudyCommand:
         p.add_argument("--table", default="results/sweeps/nn_iterations.csv",
                        help="iterations: the sweep's result table")
         p.add_argument("--plot", help="PNG to write (default docs/figures/nn_<study>.png)")
-        p.add_argument("--fmu-dir", default="fmus", help="learning: folder of the FMUs")
+        _fmu_dir(p)
         p.add_argument("--scenarios", nargs="*", help="learning, generalisation: scenario "
                        "names (default: LEARNING_SCENARIOS, GENERALISATION_SCENARIOS)")
         p.add_argument("--reuse", action="store_true",
@@ -847,8 +871,7 @@ class RobotTableCommand:
 
     @staticmethod
     def setup(p):
-        p.add_argument("robot", choices=("puma560", "scara"))
-        p.add_argument("--fmu-dir", default="fmus", help="folder of the FMUs (default fmus/)")
+        _robot(p)
         p.add_argument("--write", metavar="PATH", help="also write the table (markdown) to PATH")
 
     @staticmethod
@@ -866,11 +889,10 @@ class RobotPlotsCommand:
 
     @staticmethod
     def setup(p):
-        p.add_argument("robot", choices=("puma560", "scara"))
+        _robot(p)
         p.add_argument("--scenarios", nargs="*", help="cases to draw (default pd, "
                        "ctc_structured, ctc_ffc_unstructured, line)")
         p.add_argument("--out", default="docs/figures/robots", help="output folder")
-        p.add_argument("--fmu-dir", default="fmus", help="folder of the FMUs (default fmus/)")
         p.add_argument("--animation", default="ctc", help="case to animate ('' for none)")
 
     @staticmethod

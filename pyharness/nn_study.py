@@ -426,7 +426,11 @@ def plot_learning(curves, path):
 
 def main(study, table="results/sweeps/nn_iterations.csv", plot=None, fmu_dir="fmus",
          scenarios=None, reuse=False, learning_csv="results/nn_learning.csv"):
-    """Print the study's table (Markdown) and write its plot; return the number of failures."""
+    """Print the study's table (Markdown) and write its plot; return the number of failures.
+    ``fmu_dir`` None: the repository's ``fmus/``."""
+    if fmu_dir is None:
+        from .scenarios import DEFAULT_FMU_DIR
+        fmu_dir = DEFAULT_FMU_DIR
     plot = plot or f"docs/figures/nn_{study}.png"
     if study == "iterations":
         rows = iteration_rows(table)

@@ -80,3 +80,42 @@ def test_list_shows_scenarios_sets_and_parameters(two_scenarios, fixture_fmu_dir
 def test_no_command_prints_help(capsys):
     assert main([]) == 2
     assert "run" in capsys.readouterr().out
+
+
+def _subparsers():
+    import argparse
+    from pyharness.cli import build_parser
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    return sub.choices
+
+
+@pytest.mark.parametrize("option", ["--fmu-dir", "--scenario-dir"])
+def test_a_shared_option_reads_the_same_in_every_command(option):
+    """One home per option: every subcommand that takes --fmu-dir (--scenario-dir) has the
+    same default (None: the repository's folder, whatever the working folder) and help."""
+    seen = {}
+    for name, p in _subparsers().items():
+        for a in p._actions:
+            if option in a.option_strings:
+                seen[name] = (a.default, a.help)
+    assert len(seen) >= (10 if option == "--fmu-dir" else 4), seen
+    assert len(set(seen.values())) == 1, seen
+    assert next(iter(seen.values()))[0] is None
+
+
+def test_option_blocks_are_defined_once_in_cli():
+    from pathlib import Path
+
+    import pyharness.cli as cli
+    text = Path(cli.__file__).read_text()
+    for call in ('add_argument("--fmu-dir"', 'add_argument("--scenario-dir"',
+                 'add_argument("--out", default="results"', 'add_argument("robot"',
+                 'add_argument("--format"'):
+        assert text.count(call) == 1, call
+
+
+def test_robot_commands_share_their_arguments():
+    subs = _subparsers()
+    for cmd in ("robot-table", "robot-plots"):
+        robot = next(a for a in subs[cmd]._actions if a.dest == "robot")
+        assert tuple(robot.choices) == ("puma560", "scara")
