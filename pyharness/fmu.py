@@ -384,8 +384,9 @@ class StateSampler:
     """
 
     def __init__(self, model_description, start_time, stop_time, samples=64):
-        self.names = [v.name for v in state_variables(model_description)]
-        self._vrs = [v.valueReference for v in state_variables(model_description)]
+        states = state_variables(model_description)
+        self.names = [v.name for v in states]
+        self._vrs = [v.valueReference for v in states]
         self._every = max(float(stop_time) - float(start_time), 0.0) / max(int(samples), 1)
         self._next = float(start_time)
         self.times, self.values = [], []
