@@ -53,3 +53,13 @@ def test_run_cosim_refuses_an_unknown_format_before_stepping(tmp_path):
     with pytest.raises(UsageError, match="csv, parquet"):
         run_cosim("arm_pd", stop_time=0.02, out_dir=tmp_path, write=True, formats=("xlsx",))
     assert list(tmp_path.iterdir()) == []
+
+
+def test_cosim_format_on_the_ecos_engine(tmp_path):
+    pytest.importorskip("pyarrow")
+    pytest.importorskip("ecospy")
+    assert _cosim(tmp_path, "--engine", "ecos", "--format", "csv,parquet") == 0
+    t_c, sig_c = rs.read_csv(tmp_path / "pd.csv")
+    t_p, sig_p, units_p = rs.read_parquet(tmp_path / "pd.parquet")
+    assert list(sig_p) == list(sig_c) and units_p["q1"] == "rad"
+    np.testing.assert_allclose(sig_p["q1"], sig_c["q1"], rtol=1e-9, atol=1e-300)
