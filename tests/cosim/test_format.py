@@ -57,7 +57,6 @@ def test_run_cosim_refuses_an_unknown_format_before_stepping(tmp_path):
 
 def test_cosim_format_on_the_ecos_engine(tmp_path):
     pytest.importorskip("pyarrow")
-    pytest.importorskip("ecospy")
     assert _cosim(tmp_path, "--engine", "ecos", "--format", "csv,parquet") == 0
     t_c, sig_c = rs.read_csv(tmp_path / "pd.csv")
     t_p, sig_p, units_p = rs.read_parquet(tmp_path / "pd.parquet")
