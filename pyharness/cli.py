@@ -128,10 +128,51 @@ def _refuse_empty_folders(args):
                              f"results)")
 
 
-def _common(p):
+# One home for each option that several subcommands take, so that its name, default and
+# help read the same everywhere.
+
+ROBOTS = ("puma560", "scara")
+"""Robots with scenarios, for ``robot-table`` and ``robot-plots``."""
+
+
+def _fmu_dir(p):
     p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
+
+
+def _scenario_dir(p):
     p.add_argument("--scenario-dir", default=None,
                    help="folder of the scenario files (default scenarios/)")
+
+
+def _common(p):
+    """``--fmu-dir`` and ``--scenario-dir``."""
+    _fmu_dir(p)
+    _scenario_dir(p)
+
+
+def _results_out(p):
+    """``--out`` of the commands that write results."""
+    p.add_argument("--out", default="results", help="result folder (default results/)")
+
+
+def _robot(p):
+    """The ``ROBOT`` argument and ``--fmu-dir`` of ``robot-table`` and ``robot-plots``."""
+    p.add_argument("robot", choices=ROBOTS)
+    _fmu_dir(p)
+
+
+def _format_option(p):
+    """``--format csv|parquet|csv,parquet`` of ``run`` and ``cosim``."""
+    p.add_argument("--format", dest="formats", default="csv", metavar="FMT[,FMT]",
+                   help="table files written beside NAME.json: csv (default), parquet or "
+                        "csv,parquet (parquet needs pyarrow; units are in the JSON's "
+                        "'units' and in each Parquet field's metadata)")
+
+
+def _formats(args):
+    """The checked tuple of ``--format`` (:func:`pyharness.results.check_formats`)."""
+    from .results import check_formats
+    return check_formats(x.strip() for x in args.formats.split(",") if x.strip())
 
 
 def _fmt(x, unit=""):
@@ -224,7 +265,7 @@ class RunCommand:
         p.add_argument("--params", nargs="+", action="extend", default=[],
                        metavar="SETNAME",
                        help="extra parameter sets applied after the scenario's own")
-        p.add_argument("--out", default="results", help="result folder (default results/)")
+        _results_out(p)
         p.add_argument("--signals", default=None, metavar="A,B,...",
                        help="record these variables instead of the scenario's signals "
                             "(pyharness list SCENARIO --signals lists them)")
@@ -233,11 +274,7 @@ class RunCommand:
         p.add_argument("--max-time", type=float, default=3600.0, metavar="SECONDS",
                        help="refuse a run estimated (output samples times the cost of one) "
                             "to take longer than this before it starts (default 3600; 0: no limit)")
-        p.add_argument("--format", dest="formats", default="csv", metavar="FMT[,FMT]",
-                       help="table files written beside NAME.json: csv (default), parquet or "
-                            "csv,parquet (parquet "
-                            "needs pyarrow; units are in the JSON's 'units' and in each "
-                            "Parquet field's metadata)")
+        _format_option(p)
         p.add_argument("--name", dest="result_name", default=None,
                        help="name of the result files OUT/NAME.csv and .json (default: the "
                             "scenario's name, plus a tag of --set/--params/--signals/"
@@ -249,9 +286,8 @@ class RunCommand:
     def run(args):
         from pathlib import Path
 
-        from .results import check_formats
         from .runner import run_scenario
-        formats = check_formats(x.strip() for x in args.formats.split(",") if x.strip())
+        formats = _formats(args)
         overrides = parse_sets(args.sets)
         signals = None
         if args.signals is not None:
@@ -369,7 +405,7 @@ class SimulateAllCommand:
 
     @staticmethod
     def setup(p):
-        p.add_argument("--out", default="results", help="result folder (default results/)")
+        _results_out(p)
         p.add_argument("--plots", action="store_true",
                        help="draw the figures and the arm animation into OUT/plots "
                             "afterwards")
@@ -426,8 +462,8 @@ class CosimCommand:
         p.add_argument("--stop-time", type=float, default=None, help="end time in s")
         p.add_argument("--set", dest="sets", action="append", metavar="FMU.PARAM=VALUE",
                        help="override one parameter of one FMU (repeatable)")
-        p.add_argument("--out", default="results", help="result folder (default results/)")
-        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
+        _results_out(p)
+        _fmu_dir(p)
         p.add_argument("--cosim-dir", default=None,
                        help="folder of the configuration files (default cosim/)")
         p.add_argument("--name", dest="result_name", default=None,
@@ -440,6 +476,7 @@ class CosimCommand:
                        help="with --engine ecos: every FMU in a process of its own")
         p.add_argument("--export-ssp", metavar="FILE.ssp", default=None,
                        help="write the system as an SSP 1.0 archive instead of running it")
+        _format_option(p)
 
     @staticmethod
     def run(args):
@@ -459,6 +496,7 @@ class CosimCommand:
                 n = len(z.namelist())
             print(f"{cfg.name}: SSP 1.0 archive -> {path} ({n} files)")
             return 0
+        formats = _formats(args)
         changed = {k: v for k, v in (("step", args.step), ("method", args.method),
                                      ("stop_time", args.stop_time)) if v is not None}
         if args.engine == "ecos":
@@ -472,7 +510,7 @@ class CosimCommand:
             from .ecos_engine import run_ecos
             r = run_ecos(cfg, step=args.step, stop_time=args.stop_time,
                          processes=args.processes, out_dir=args.out, write=True,
-                         overrides=overrides, name=check_name(name))
+                         overrides=overrides, name=check_name(name), formats=formats)
         else:
             if args.processes:
                 raise CosimConfigError("--processes needs --engine ecos",
@@ -480,12 +518,12 @@ class CosimCommand:
             r = run_cosim(cfg, step=args.step, method=args.method,
                           stop_time=args.stop_time, out_dir=args.out, write=True,
                           fmu_dir=args.fmu_dir, cosim_dir=args.cosim_dir,
-                          overrides=overrides, name=check_name(name))
+                          overrides=overrides, name=check_name(name), formats=formats)
         m = r.metadata["master"]
         print(f"{r.scenario}: {m['n_steps']} steps of {m['step']:g} s ({m['engine']}, "
               f"{m['method']}{', one process per FMU' if m.get('processes') else ''}) to "
               f"t = {r.time[-1]:g} s in {r.metadata['wall_time_s']:.2f} s -> "
-              f"{r.csv_path}, {r.json_path}")
+              f"{', '.join(str(p) for p in (r.csv_path, r.parquet_path, r.json_path) if p)}")
         return 0
 
 
@@ -509,7 +547,7 @@ class MakeReferencesCommand:
                             "tolerances.toml)")
         p.add_argument("--ref-dir", default=None,
                        help="reference folder (default tests/reference_results/)")
-        p.add_argument("--scenario-dir", default=None)
+        _scenario_dir(p)
 
     @staticmethod
     def run(args):
@@ -546,8 +584,7 @@ class CompareCommand:
                             "regression_out/)")
         p.add_argument("--ref-dir", default=None,
                        help="reference folder (default tests/reference_results/)")
-        p.add_argument("--fmu-dir", default=None)
-        p.add_argument("--scenario-dir", default=None)
+        _common(p)
         p.add_argument("--runs", nargs=2, default=None, metavar=("A", "B"),
                        help="instead: compare run B with run A (results in --results) with "
                             "the same tube, one plot per signal in --out; exit code 1 if "
@@ -677,7 +714,7 @@ class Table41Command:
 
     @staticmethod
     def setup(p):
-        p.add_argument("--fmu-dir", default="fmus", help="folder of the FMUs (default fmus/)")
+        _fmu_dir(p)
         p.add_argument("--amplitude", type=float, default=20.0,
                        help="second trajectory: ref_amplitude [rad] (default 20)")
         p.add_argument("--move-time", type=float, default=1.0,
@@ -701,7 +738,7 @@ class ThesisTableCommand:
         p.add_argument("--markdown", action="store_true", help="print a markdown table")
         p.add_argument("--write", metavar="PATH", default=None,
                        help="also write the table to PATH (with a heading if --markdown)")
-        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
+        _fmu_dir(p)
         p.add_argument("--update-readme", action="store_true",
                        help="also replace the results table in README.md")
 
@@ -760,9 +797,7 @@ class SweepCommand:
         p.add_argument("--parquet", action="store_true",
                        help="also write NAME.parquet (needs pyarrow)")
         p.add_argument("--no-progress", action="store_true", help="no progress bar")
-        p.add_argument("--fmu-dir", default=None, help="folder of the FMUs (default fmus/)")
-        p.add_argument("--scenario-dir", default=None,
-                       help="folder of the scenario files (default scenarios/)")
+        _common(p)
 
     @staticmethod
     def run(args):
@@ -814,7 +849,7 @@ class NNStudyCommand:
         p.add_argument("--table", default="results/sweeps/nn_iterations.csv",
                        help="iterations: the sweep's result table")
         p.add_argument("--plot", help="PNG to write (default docs/figures/nn_<study>.png)")
-        p.add_argument("--fmu-dir", default="fmus", help="learning: folder of the FMUs")
+        _fmu_dir(p)
         p.add_argument("--scenarios", nargs="*", help="learning, generalisation: scenario "
                        "names (default: LEARNING_SCENARIOS, GENERALISATION_SCENARIOS)")
         p.add_argument("--reuse", action="store_true",
@@ -836,8 +871,7 @@ class RobotTableCommand:
 
     @staticmethod
     def setup(p):
-        p.add_argument("robot", choices=("puma560", "scara"))
-        p.add_argument("--fmu-dir", default="fmus", help="folder of the FMUs (default fmus/)")
+        _robot(p)
         p.add_argument("--write", metavar="PATH", help="also write the table (markdown) to PATH")
 
     @staticmethod
@@ -855,11 +889,10 @@ class RobotPlotsCommand:
 
     @staticmethod
     def setup(p):
-        p.add_argument("robot", choices=("puma560", "scara"))
+        _robot(p)
         p.add_argument("--scenarios", nargs="*", help="cases to draw (default pd, "
                        "ctc_structured, ctc_ffc_unstructured, line)")
         p.add_argument("--out", default="docs/figures/robots", help="output folder")
-        p.add_argument("--fmu-dir", default="fmus", help="folder of the FMUs (default fmus/)")
         p.add_argument("--animation", default="ctc", help="case to animate ('' for none)")
 
     @staticmethod
