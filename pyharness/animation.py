@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import PlotError
-from .plots import _arm_params, _has_refs, desired_path, load_result, plt
+from .plot_common import _arm_params, _has_refs, desired_path, load_result, plt
 
 __all__ = ["animate_arm", "ZOOM_HALF_WIDTH"]
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .plots import _C1, _C2, _finish, _title, plt
+from .plot_common import _C1, _C2, _finish, _title, plt
 
 __all__ = ["manipulator_figures"]
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import PlotError
-from .plots import load_result, plt
+from .plot_common import load_result, plt
 
 __all__ = ["signal_figure", "plot_signals"]
 

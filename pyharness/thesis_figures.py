@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .plots import _C1, _C2, _clip_initial_transient, _gears, _title, plt
+from .plot_common import _C1, _C2, _clip_initial_transient, _gears, _title, plt
 
 __all__ = ["ZOOM_END", "THESIS_DECAY", "WITHOUT_NETWORK", "decay_time", "settling_time",
            "total_disturbance", "zoom_figure", "network_figure", "disturbance_figure"]

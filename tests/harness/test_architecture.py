@@ -151,3 +151,22 @@ def test_public_api_is_exported_lazily():
         assert getattr(pyharness, name) is not None
     with pytest.raises(AttributeError):
         pyharness.no_such_name  # noqa: B018
+
+
+def test_every_library_module_imports_on_its_own():
+    """Each module imported first, in a fresh interpreter (a notebook's `from pyharness
+    import animation`): no import cycle that only works in one order."""
+    names = [p.stem for p in LIBRARY if p.stem != "__init__"]
+    code = ("import importlib, sys, traceback\n"
+            "bad = []\n"
+            f"for n in {names!r}:\n"
+            "    for m in [k for k in sys.modules if k.startswith('pyharness')]:\n"
+            "        del sys.modules[m]\n"
+            "    try:\n"
+            "        importlib.import_module('pyharness.' + n)\n"
+            "    except Exception as exc:\n"
+            "        bad.append(f'{n}: {type(exc).__name__}: {exc}')\n"
+            "print('\\n'.join(bad))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, cwd=PKG.parent).stdout.strip()
+    assert out == "", out
