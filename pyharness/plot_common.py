@@ -23,7 +23,7 @@ _C1, _C2 = "tab:blue", "tab:orange"
 
 
 def load_result(name, results_dir="results"):
-    """Read ``NAME.csv`` and ``NAME.json`` of a run.
+    """Read ``NAME.csv`` (or ``NAME.parquet``) and ``NAME.json`` of a run.
 
     Parameters
     ----------
@@ -40,12 +40,12 @@ def load_result(name, results_dir="results"):
     Raises
     ------
     PlotError
-        If the CSV does not exist.
+        If neither table exists.
     """
     from .results import read_result
     d = Path(results_dir)
     csv = d / f"{name}.csv"
-    if not csv.is_file():
+    if not csv.is_file() and not (d / f"{name}.parquet").is_file():
         raise PlotError(f"no result {csv} (run `pyharness run {name}`)")
     r = read_result(name, d)
     return r.time, r.signals, r.metadata

@@ -236,3 +236,16 @@ def test_open_loop_angles_in_two_panels_as_figures_2_13_and_2_14(tmp_path):
     np.testing.assert_allclose(_line(ax2, "q2 (elbow; thesis figure 2.14)").get_ydata(),
                                np.degrees(q2))
     assert ax1.get_ylim()[1] - ax1.get_ylim()[0] < 100  # not the elbow's 460 degrees
+
+
+def test_a_run_written_as_parquet_only_is_plotted(tmp_path):
+    """`run --format parquet` writes no CSV; `plot` reads the Parquet table."""
+    from pyharness.results import Result, write_results
+    sig = _arm_result(tmp_path, "arm_csv")
+    meta = json.loads((tmp_path / "arm_csv.json").read_text())
+    write_results(Result("arm_pq", T, sig, meta), tmp_path / "pq", formats=("parquet",))
+    assert not (tmp_path / "pq" / "arm_pq.csv").exists()
+    t, s, m = plots.load_result("arm_pq", tmp_path / "pq")
+    np.testing.assert_array_equal(s["qm1"], sig["qm1"])
+    paths = plots.plot_scenario("arm_pq", tmp_path / "pq", tmp_path / "out")
+    assert "arm_pq_angles.png" in {p.name for p in paths}
