@@ -209,6 +209,9 @@ class FlatModel:
         self.n_slots = 0
         self.file = ""
         self.structural_params: set = set()
+        # parameters whose binding reads a parameter with fixed = false: their binding is
+        # an equation of the initial system (section 8.6), not a value before it
+        self.init_bound: set = set()
 
     # ------------------------------------------------------------ variables
     def add_var(self, v: FlatVar):

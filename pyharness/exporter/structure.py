@@ -807,7 +807,8 @@ class Analyser:
         # free the states the initial equations determine, keep the others at start
         cand = [s for s in states if not self.fixed(s)]
         # parameters declared fixed=false are computed by the initial equations
-        cand += [s for v in fm.vars if v.variability == "parameter" and _fixed_attr(v) is False
+        cand += [s for v in fm.vars if v.variability == "parameter"
+                 and (_fixed_attr(v) is False or v.name in fm.init_bound)
                  for s in v.symbols.reshape(-1)]
         # so are discrete variables of when-clauses that an initial equation determines
         in_init = set().union(*[e.residual.free_symbols for e in init_eqs])

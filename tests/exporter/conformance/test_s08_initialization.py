@@ -119,3 +119,32 @@ def test_initial_algorithm_is_refused(tmp_path):
     msg = str(exc.value)
     assert f"{MO}:{line_of('// initial algorithm')}:" in msg
     assert "unsupported construct: initial algorithm" in msg
+
+
+# 8.6: "All variables declared as parameter having fixed = false are treated as unknowns
+# during the initialization phase"; a parameter bound to such a parameter (its binding is a
+# parameter equation) therefore gets its value only from that phase: before, the exporter
+# evaluated the bindings before the initial equations and gave 0 (a silently wrong FMU).
+@BOTH
+def test_parameters_bound_to_a_free_parameter(cfmu, fmi_type):
+    r = run(cfmu, "BoundToFreeParameter", ["x", "z", "q", "r", "g.k", "g.y"], fmi_type)
+    for t in T:
+        assert at(r, t, "q") == pytest.approx(6.0)
+        assert at(r, t, "r") == pytest.approx(7.0)
+        assert at(r, t, "g.k") == pytest.approx(3.0)
+        assert at(r, t, "g.y") == pytest.approx(3.0)
+        assert at(r, t, "z") == pytest.approx(7.0 * t, abs=1e-12)
+    check(r, "x", lambda t: np.exp(-6 * t))
+
+
+@BOTH
+def test_an_initial_equation_reads_a_binding_of_a_free_parameter(cfmu, fmi_type):
+    r = run(cfmu, "FreeParameterThroughBinding", ["x", "b"], fmi_type)
+    check(r, "x", lambda t: 3 * np.exp(-t))
+    assert at(r, 0.5, "b") == pytest.approx(3.0)
+
+
+def test_a_size_from_a_free_parameter_is_refused(tmp_path):
+    with pytest.raises((UnsupportedConstruct, ModelError)) as ei:
+        export(MO, "Initialization.FreeParameterSizesArray", tmp_path)
+    assert f"{MO}:" in str(ei.value)

@@ -121,4 +121,46 @@ package Initialization "Conformance models for section 8.6 (initialization)"
     y = if initial() then 7 else x;
   end InitialCall;
 
+  model BoundToFreeParameter "parameters bound to a fixed = false parameter, directly, through
+    another binding and through a component modifier: computed during initialization"
+    model Gain
+      parameter Real k = 1;
+      input Real u;
+      output Real y = k*u;
+    end Gain;
+    parameter Real p(fixed = false, start = 1);
+    parameter Real q = 2*p;
+    parameter Real r = q + 1;
+    Gain g(k = p, u = 1);
+    Real x(start = 1, fixed = true);
+    Real z;
+  initial equation
+    p = 3;
+  equation
+    der(x) = -q*x;
+    z = r*time;
+  end BoundToFreeParameter;
+
+  model FreeParameterThroughBinding "an initial equation reads a parameter bound to a
+    fixed = false parameter that another initial equation determines"
+    parameter Real a(fixed = false, start = 1);
+    parameter Real b = a + 1;
+    Real x;
+  initial equation
+    a = 2;
+    x = b;
+  equation
+    der(x) = -x;
+  end FreeParameterThroughBinding;
+
+  model FreeParameterSizesArray "an array size from a parameter computed at initialization"
+    parameter Real p(fixed = false, start = 1);
+    parameter Integer n = integer(p);
+    Real x[n](each start = 1, each fixed = true);
+  initial equation
+    p = 2;
+  equation
+    der(x) = -x;
+  end FreeParameterSizesArray;
+
 end Initialization;
