@@ -20,9 +20,9 @@ equation
   thesis.e = e;
   y_online = online.y;
   y_thesis = thesis.y;
-  W1 = online.online.W1;
-  b1 = online.online.b1;
-  W2 = online.online.W2;
-  b2 = online.online.b2;
+  W1 = online.W1;
+  b1 = online.b1;
+  W2 = online.W2;
+  b2 = online.b2;
   annotation(experiment(StopTime=0.35, Interval=1e-2));
 end PerceptronNOnlineBench;
