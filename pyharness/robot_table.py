@@ -1,7 +1,8 @@
 """``python -m pyharness robot-table ROBOT``: a Table 4.1-style table of the n-joint robots.
 
 For every scenario of the robot (PD per joint, computed torque exact / structured /
-unstructured, CTC + FFC exact / structured / unstructured, the Cartesian line) the FMU is run
+unstructured, and, driven by DC motors, CTC + FFC, PD on the motor angles alone, OTC and FEL,
+each exact / structured / unstructured; the Cartesian line) the FMU is run
 with the scenario's settings and, per joint, the tracking error e = q_ref - q is summarised over
 the holds and over the moves of the pick-and-place pattern (hold, move, hold, move back; the
 line's path parameter follows the same pattern): the largest |e| of each kind of phase, in rad
@@ -17,7 +18,10 @@ __all__ = ["ROBOT_SCENARIOS", "phase_errors", "robot_rows", "format_table", "mai
 ROBOT_SCENARIOS = {
     robot: [f"{robot}_{case}" for case in ("pd", "ctc", "ctc_structured", "ctc_unstructured",
                                           "ctc_ffc", "ctc_ffc_structured",
-                                          "ctc_ffc_unstructured", "line")]
+                                          "ctc_ffc_unstructured",
+                                          "motor_pd", "motor_pd_structured", "motor_pd_unstructured",
+                                          "otc", "otc_structured", "otc_unstructured",
+                                          "fel", "fel_structured", "fel_unstructured", "line")]
     for robot in ("puma560", "scara")}
 """The scenarios of each robot, in the table's order."""
 

@@ -15,13 +15,25 @@ protected
   Real b1[size(W1_0, 1)] "Hidden-layer biases";
   Real W2[size(e, 1), size(W1_0, 1)] "Output-layer weights";
   Real b2[size(e, 1)] "Output-layer biases";
+  Real W1n[size(W1_0, 1), size(x, 1)] "Hidden-layer weights after the step";
+  Real b1n[size(W1_0, 1)] "Hidden-layer biases after the step";
+  Real W2n[size(e, 1), size(W1_0, 1)] "Output-layer weights after the step";
+  Real b2n[size(e, 1)] "Output-layer biases after the step";
 algorithm
   W1 := W1_0;
   b1 := b1_0;
   W2 := W2_0;
   b2 := b2_0;
+  W1n := W1_0;
+  b1n := b1_0;
+  W2n := W2_0;
+  b2n := b2_0;
   for it in 1:N loop
-    (W1, b1, W2, b2) := perceptronStep(W1, b1, W2, b2, x, e, alpha);
+    (W1n, b1n, W2n, b2n) := perceptronStep(W1, b1, W2, b2, x, e, alpha);
+    W1 := W1n;
+    b1 := b1n;
+    W2 := W2n;
+    b2 := b2n;
   end for;
   y := perceptronForward(W1, b1, W2, b2, x);
 end perceptronThesisOutput;

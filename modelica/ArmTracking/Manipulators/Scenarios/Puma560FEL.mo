@@ -4,7 +4,7 @@ model Puma560FEL
   extends PartialPuma560Motors;
   parameter Integer nn_learningMode = 1 "Network learning mode: 1 thesis (Appendix D: reset + N iterations at every evaluation), 2 online (weights persist, one step every nn_Ts) [1]";
   parameter Integer nn_N = 40 "Thesis mode: backpropagation iterations per evaluation (Appendix D: 40) [1]";
-  parameter Real nn_alpha(unit="1") = 0.1 "Learning rate (thesis: 0.1; the online scenarios: 0.02)";
+  parameter Real nn_alpha(unit="1") = 0.005 "Learning rate (thesis: 0.1, which with N = 39-40 steps makes the network a gain that destabilises the PUMA 560: see the package documentation)";
   parameter Units.Time nn_Ts = 0.02 "Online mode: sample period of the weight updates";
   parameter Integer nn_nHidden = n + 1 "Hidden neurons (the thesis's 2-joint network: 3 = n + 1)";
   parameter Integer nn_seed = 123456789 "Seed of the hidden layer's pseudo-random starting weights (Controllers.PerceptronNLearning)";
