@@ -31,6 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .scenarios import STUDY_DIR  # the folder of the study scenario files
+
 
 __all__ = [
     "TABLE41_KEYS",
@@ -79,8 +81,6 @@ GENERALISATION_SCENARIOS = ("arm_rct_learning", "arm_nnlewis_learning")
 VOLTAGE_LIMIT = 12.0
 """Motor rating used by the learning target [V]: the thesis's motors are of the 12 V class."""
 
-STUDY_DIR = Path(__file__).resolve().parents[1] / "scenarios" / "studies"
-"""Folder of the study scenario files (the parameter sets stay those of ``scenarios/``)."""
 
 
 # ============================================================ iteration study

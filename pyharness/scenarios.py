@@ -57,6 +57,7 @@ __all__ = [
     "ParameterSet",
     "REPO_ROOT",
     "DEFAULT_SCENARIO_DIR",
+    "STUDY_DIR",
     "DEFAULT_FMU_DIR",
     "PARAMETER_SETS_FILE",
     "load_parameter_sets",
@@ -70,6 +71,8 @@ __all__ = [
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_SCENARIO_DIR = REPO_ROOT / "scenarios"
+STUDY_DIR = DEFAULT_SCENARIO_DIR / "studies"
+"""Scenarios beside the regression ones (no committed reference; judged by their own tests)."""
 DEFAULT_FMU_DIR = REPO_ROOT / "fmus"
 PARAMETER_SETS_FILE = "parameter_sets.toml"
 _FMU_LIST = REPO_ROOT / "modelica" / "fmus.toml"

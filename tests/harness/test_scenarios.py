@@ -19,10 +19,7 @@ SCENARIO_NAMES = ["motor_step", "motor_pd_step", "arm_open_loop", "arm_pd", "arm
                   # the thesis's CTC + FFC driving DC motors, and the Cartesian lines
                   "puma560_ctc_ffc", "puma560_ctc_ffc_structured", "puma560_ctc_ffc_unstructured",
                   "scara_ctc_ffc", "scara_ctc_ffc_structured", "scara_ctc_ffc_unstructured",
-                  "puma560_line", "scara_line",
-                  # the thesis's OTC and FEL for n joints, and their PD-alone baseline
-                  *(f"{r}_{c}{case}" for r in ("puma560", "scara") for c in ("otc", "fel", "motor_pd")
-                    for case in ("", "_structured", "_unstructured"))]
+                  "puma560_line", "scara_line"]
 
 
 def test_every_thesis_scenario_has_a_valid_file():

@@ -2,6 +2,8 @@
 4.4 with the network sized by the number of joints) on the PUMA 560 and the SCARA, in Co-Simulation
 (the scenarios' interface) and Model Exchange, against PD on the motor angles alone on the same
 plant (the scenarios <robot>_motor_pd*: the FEL model with its network frozen at zero output).
+The scenario files are in scenarios/studies/: the regression's independent route (scipy on the
+toolbox's dynamics) has no network yet, so they have no committed reference.
 
 The claim tested is the thesis's (section 4.4.1: the OTC "is effectively capable of compensating
 for both structured and unstructured uncertainties"; section 4.4.2 and Table 4.1: the FEL reduces
@@ -37,11 +39,11 @@ _RUNS = {}
 def _errors(name, fmi_type):
     key = (name, fmi_type)
     if key not in _RUNS:
-        s = sc.load_scenario(name)
+        s = sc.load_scenario(name, sc.STUDY_DIR)
         n = N_JOINTS[name.split("_")[0]]
         outs = [f"e[{j}]" for j in range(1, n + 1)]
         if fmi_type == "CoSimulation":
-            r = run_scenario(s, write=False)
+            r = run_scenario(s, write=False, scenario_dir=sc.STUDY_DIR)
             t, e = r.time, np.column_stack([r.signals[k] for k in outs])
         else:
             r = simulate(s.fmu, outs, fmi_type="ModelExchange", start_values=s.parameters,
