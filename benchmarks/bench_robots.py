@@ -7,7 +7,10 @@ and fmpy validation included) into a temporary folder, the models in turn, ``--r
 1e-7) in Co-Simulation (the FMU's own solver) and in Model Exchange (fmpy's CVode), models
 interleaved, best of ``--repeat`` runs.
 
-    python benchmarks/bench_robots.py [--repeat N]
+    python benchmarks/bench_robots.py [--repeat N] [--only NAME ...]
+
+``--only`` limits the run to some models (class names without the package; the arm is always
+measured, as the reference of the ratios).
 """
 
 import argparse
@@ -21,7 +24,7 @@ REPO = Path(__file__).resolve().parents[1]
 ARM = "ArmTracking.Scenarios.ArmCTCFFC"
 MODELS = [ARM] + [f"ArmTracking.Manipulators.Scenarios.{m}" for m in
                   ("Puma560CTC", "ScaraCTC", "Puma560CTCFFC", "ScaraCTCFFC", "Puma560Line",
-                   "ScaraLine")]
+                   "ScaraLine", "Puma560OTC", "ScaraOTC", "Puma560FEL", "ScaraFEL")]
 
 
 def build(model, out):
@@ -47,17 +50,21 @@ def simulate(fmu, fmi_type):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--only", nargs="+", metavar="NAME",
+                    help="measure only these models (e.g. Puma560OTC ScaraFEL) beside the arm")
     args = ap.parse_args(argv)
-    builds = {m: [] for m in MODELS}
-    runs = {(m, k): [] for m in MODELS for k in ("CoSimulation", "ModelExchange")}
+    models = MODELS if not args.only else [ARM] + [m for m in MODELS[1:]
+                                                   if m.rsplit(".", 1)[-1] in args.only]
+    builds = {m: [] for m in models}
+    runs = {(m, k): [] for m in models for k in ("CoSimulation", "ModelExchange")}
     with tempfile.TemporaryDirectory() as tmp:
         fmus = {}
         for r in range(args.repeat):
-            for m in MODELS:
+            for m in models:
                 dt, fmus[m] = build(m, Path(tmp) / f"round{r}")
                 builds[m].append(dt)
         for _ in range(args.repeat):
-            for m in MODELS:
+            for m in models:
                 for k in ("CoSimulation", "ModelExchange"):
                     runs[(m, k)].append(simulate(fmus[m], k))
     b0 = min(builds[ARM])
@@ -66,7 +73,7 @@ def main(argv=None):
           f"ratios to {ARM.rsplit('.', 1)[-1]}")
     print(f"{'model':16s} {'build s':>8s} {'ratio':>6s} {'CS s':>7s} {'ratio':>6s} "
           f"{'ME s':>7s} {'ratio':>6s}")
-    for m in MODELS:
+    for m in models:
         b = min(builds[m])
         cs, me = min(runs[(m, 'CoSimulation')]), min(runs[(m, 'ModelExchange')])
         print(f"{m.rsplit('.', 1)[-1]:16s} {b:8.1f} {b / b0:6.2f} {cs:7.2f} "
