@@ -66,19 +66,17 @@ def robot_rows(robot, *, fmu_dir=None, scenario_dir=None):
     list of (str, numpy.ndarray, numpy.ndarray)
         (scenario, hold errors, move errors) per scenario.
     """
-    from pathlib import Path
-
     from .runner import run_scenario
-    from .scenarios import DEFAULT_SCENARIO_DIR, STUDY_DIR, load_scenario
+    from .scenarios import load_scenario, load_study_scenario
     if robot not in ROBOT_SCENARIOS:
         raise ValueError(f"unknown robot {robot!r}: choose one of {', '.join(ROBOT_SCENARIOS)}")
     rows = []
     for name in ROBOT_SCENARIOS[robot]:
-        where = Path(scenario_dir or DEFAULT_SCENARIO_DIR)
         if name.removeprefix(f"{robot}_").startswith(STUDY_CASES) and scenario_dir is None:
-            where = STUDY_DIR
-        s = load_scenario(name, where)
-        r = run_scenario(s, write=False, fmu_dir=fmu_dir, scenario_dir=where)
+            s = load_study_scenario(name)
+        else:
+            s = load_scenario(name, scenario_dir)
+        r = run_scenario(s, write=False, fmu_dir=fmu_dir, scenario_dir=scenario_dir)
         n = len([k for k in r.signals if k.startswith("e[")])
         e = np.column_stack([r.signals[f"e[{j}]"] for j in range(1, n + 1)])
         rows.append((name, *phase_errors(r.time, e)))

@@ -58,6 +58,7 @@ __all__ = [
     "REPO_ROOT",
     "DEFAULT_SCENARIO_DIR",
     "STUDY_DIR",
+    "load_study_scenario",
     "DEFAULT_FMU_DIR",
     "PARAMETER_SETS_FILE",
     "load_parameter_sets",
@@ -527,6 +528,13 @@ def load_scenario(path_or_name, scenario_dir=None, *, known_fmus=None,
     if problems:
         raise SchemaError(problems, source=str(p))
     return _build(p, data)
+
+
+def load_study_scenario(name, *, known_fmus=None):
+    """Load a scenario of ``scenarios/studies/`` by name; its parameter sets are those of
+    ``scenarios/`` (the study folder has no ``parameter_sets.toml`` of its own)."""
+    return load_scenario(STUDY_DIR / f"{name}.toml", known_fmus=known_fmus,
+                         parameter_sets=load_parameter_sets(DEFAULT_SCENARIO_DIR))
 
 
 def _build(path, data):

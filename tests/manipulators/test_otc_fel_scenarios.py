@@ -39,11 +39,11 @@ _RUNS = {}
 def _errors(name, fmi_type):
     key = (name, fmi_type)
     if key not in _RUNS:
-        s = sc.load_scenario(name, sc.STUDY_DIR)
+        s = sc.load_study_scenario(name)
         n = N_JOINTS[name.split("_")[0]]
         outs = [f"e[{j}]" for j in range(1, n + 1)]
         if fmi_type == "CoSimulation":
-            r = run_scenario(s, write=False, scenario_dir=sc.STUDY_DIR)
+            r = run_scenario(s, write=False)   # parameter sets: those of scenarios/
             t, e = r.time, np.column_stack([r.signals[k] for k in outs])
         else:
             r = simulate(s.fmu, outs, fmi_type="ModelExchange", start_values=s.parameters,
