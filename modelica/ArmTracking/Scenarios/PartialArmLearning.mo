@@ -1,6 +1,6 @@
 within ArmTracking.Scenarios;
 partial model PartialArmLearning
-  "Switched pick-and-place, disturbance and tracking errors shared by ArmRCT and ArmNNLewis"
+  "Switched pick-and-place, disturbance and tracking errors shared by the learning scenarios (PartialArmFEL, PartialArmOTC, ArmRCT, ArmNNLewis)"
   // the plant defaults to Table 3.1's 'accurate' values (structured uncertainty), as ArmFEL/ArmOTC
   extends PartialArmPlant(plant_R=4, plant_L=2.4e-3, plant_K=0.053, plant_Jm=4.2e-6, plant_Bm=1e-3,
     plant_a1=0.35, plant_a2=0.30, plant_m1=2.3, plant_m2=1.2);
@@ -45,11 +45,12 @@ equation
   de2 = ref.dy - motor2.w_m;
   tau_d1 = dist1.tau_d;
   tau_d2 = dist2.tau_d;
-  annotation(Documentation(info="<html><p>The part of the learning-controller scenarios that act on
-the references or on the torques (ArmRCT, ArmNNLewis): the plant of PartialArmPlant with Table
+  annotation(Documentation(info="<html><p>The part every learning-controller scenario shares (PartialArmFEL and
+PartialArmOTC with their steepest-descent and Levenberg-Marquardt networks, ArmRCT, ArmNNLewis): the plant of PartialArmPlant with Table
 3.1's 'accurate' values, a pick-and-place reference that switches to a second, unseen pattern at
 <code>ref_switchTime</code> (the generalisation study), the disturbance torques from
-<code>dist_startTime</code>, and the motor tracking errors and their rates. The extending model
+<code>dist_startTime</code>, and the motor tracking errors and their rates. With the default <code>ref_switchTime</code> (never) the reference is
+the first pattern alone, as Sources.PickAndPlace gives it. The extending model
 sets the motor voltages <code>motor1.v</code>, <code>motor2.v</code> and the outputs
 <code>u_pd1</code>, <code>u_pd2</code>.</p></html>"));
 end PartialArmLearning;

@@ -1,17 +1,11 @@
 within ArmTracking.Scenarios;
 partial model PartialArmOTC
   "ArmOTC without its network (ArmOTC: steepest descent, ArmOTCLM: Levenberg-Marquardt)"
-  // the plant defaults to Table 3.1's 'accurate' values (structured uncertainty)
-  extends PartialArmPlant(plant_R=4, plant_L=2.4e-3, plant_K=0.053, plant_Jm=4.2e-6, plant_Bm=1e-3,
-    plant_a1=0.35, plant_a2=0.30, plant_m1=2.3, plant_m2=1.2);
+  // Table 3.1 plant, switched pick-and-place reference (second pattern never followed unless
+  // ref_switchTime is set: the generalisation study) and disturbance from PartialArmLearning
+  extends PartialArmLearning;
   parameter Units.ProportionalGain pd_Kp = 9.42 "PD proportional gain (Appendix B)";
   parameter Units.DerivativeGain pd_Kd = 0.0345 "PD derivative gain (Appendix B)";
-  parameter Units.Angle ref_offset = 0 "Pick-and-place reference: lower motor-angle level";
-  parameter Units.Angle ref_amplitude = 10 "Pick-and-place reference: upper minus lower level (motor angle)";
-  parameter Units.Time ref_startTime = 0 "Pick-and-place reference: start of the pattern";
-  parameter Units.Time ref_holdTime = 1 "Pick-and-place reference: hold duration";
-  parameter Units.Time ref_moveTime = 1.5 "Pick-and-place reference: move duration";
-  parameter Units.Time ref_blendTime = 0.3 "Pick-and-place reference: blend duration at each end of a move";
   parameter Units.Length ctrl_a1 = 0.25 "Computed-torque controller's copy of a1";
   parameter Units.Length ctrl_a2 = 0.15 "Computed-torque controller's copy of a2";
   parameter Units.Mass ctrl_m1 = 1.95 "Computed-torque controller's copy of m1";
@@ -26,16 +20,6 @@ partial model PartialArmOTC
   parameter Units.TorqueConstant ctrl_K = 0.047 "Feed-forward controller's copy of Kb = Km";
   parameter Units.Inertia ctrl_Jm = 3.3e-6 "Feed-forward controller's copy of Jm";
   parameter Units.RotationalDampingConstant ctrl_Bm = 1e-4 "Feed-forward controller's copy of Bm";
-  parameter Units.Torque dist_tau1 = 2 "Disturbance torque added to joint 1's load from dist_startTime (section 4.4.1: 2; 0 = no disturbance)";
-  parameter Units.Torque dist_tau2 = 2 "Disturbance torque added to joint 2's load from dist_startTime (section 4.4.1: 2; 0 = no disturbance)";
-  parameter Units.Time dist_startTime = 5 "Time at which the disturbance torques are switched on";
-  Sources.DisturbanceStep distStep1(tau_d=dist_tau1, startTime=dist_startTime) "Joint 1 disturbance torque";
-  Sources.DisturbanceStep distStep2(tau_d=dist_tau2, startTime=dist_startTime) "Joint 2 disturbance torque";
-  Components.Disturbance dist1 "Adds the disturbance to joint 1's load";
-  Components.Disturbance dist2 "Adds the disturbance to joint 2's load";
-  Sources.PickAndPlace ref(offset=ref_offset, amplitude=ref_amplitude, startTime=ref_startTime,
-    holdTime=ref_holdTime, moveTime=ref_moveTime, blendTime=ref_blendTime)
-    "Pick-and-place reference, fed to both motors as in the thesis";
   Controllers.PD pd1(Kp=pd_Kp, Kd=pd_Kd) "Shoulder motor PD";
   Controllers.PD pd2(Kp=pd_Kp, Kd=pd_Kd) "Elbow motor PD";
   Controllers.ComputedTorque ctc(a1=ctrl_a1, a2=ctrl_a2, m1=ctrl_m1, m2=ctrl_m2, I1=ctrl_I1, I2=ctrl_I2, g=ctrl_g,
@@ -48,8 +32,6 @@ partial model PartialArmOTC
   output Real tau_ctc2(unit="N.m") "Computed torque (without the network's) on the elbow motor rotor";
   output Real u_ff1(unit="V") "Shoulder feed-forward voltage";
   output Real u_ff2(unit="V") "Elbow feed-forward voltage";
-  output Real tau_d1(unit="N.m") "Disturbance torque on joint 1";
-  output Real tau_d2(unit="N.m") "Disturbance torque on joint 2";
   output Real nn_y1(unit="N.m") "Network torque added on the shoulder motor rotor";
   output Real nn_y2(unit="N.m") "Network torque added on the elbow motor rotor";
   output Real nn_E(unit="V2") "Performance index (u_pd1 + u_ff1)^2 + (u_pd2 + u_ff2)^2";
@@ -62,16 +44,8 @@ equation
   connect(ref.dy, pd2.dref);
   connect(motor2.theta_m, pd2.theta);
   connect(motor2.w_m, pd2.w);
-  connect(distStep1.tau, dist1.tau_d);
-  connect(distStep2.tau, dist2.tau_d);
-  connect(dist1.flange, arm.flange_1);
-  connect(dist2.flange, arm.flange_2);
-  qm1_ref = ref.y;
-  qm2_ref = ref.y;
   u_pd1 = pd1.u;
   u_pd2 = pd2.u;
-  tau_d1 = dist1.tau_d;
-  tau_d2 = dist2.tau_d;
   nn_E = (pd1.u + ffc1.u)^2 + (pd2.u + ffc2.u)^2;
   connect(ref.dy, ffc1.dref);
   connect(ref.d2y, ffc1.d2ref);

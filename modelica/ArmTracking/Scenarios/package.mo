@@ -9,7 +9,9 @@ dist_startTime=5).</p>
 <p>The uncertainty cases are parameter sets of ArmCTCFFC, not models of their own. The arm
 scenarios extend PartialArmPlant (the motors, gears, arm, plant_* parameters and standard
 outputs); the network scenarios of chapter 4 (ArmOTC, ArmFEL and their online and
-Levenberg-Marquardt forms) extend PartialArmOTC and PartialArmFEL in turn.</p>
+Levenberg-Marquardt forms) extend PartialArmOTC and PartialArmFEL in turn; those two, ArmRCT and ArmNNLewis extend
+PartialArmLearning (Table 3.1 plant, disturbance, and the pick-and-place that can switch to an
+unseen pattern at ref_switchTime, default never).</p>
 <p>Every tunable number is a top-level parameter propagated by modifiers (plant_*, ctrl_*, pd_*, ref_*,
 dist_*, step_*, load_*), so that an FMU user can change it with start values.</p></html>"));
 end Scenarios;
