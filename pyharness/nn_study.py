@@ -72,9 +72,14 @@ LEARNING_SCENARIOS = (
 2 N.m from 5 s. They live beside the regression scenarios, not among them: 100 s runs of
 10 s FMUs, judged by ``tests/neural`` rather than by a reference CSV."""
 
-GENERALISATION_SCENARIOS = ("arm_rct_learning", "arm_nnlewis_learning")
-"""Learning-curve scenarios whose model has the switched reference (``ref_switchTime``,
-``Scenarios.PartialArmLearning``): the generalisation study runs these."""
+GENERALISATION_SCENARIOS = (
+    "arm_otc_online_learning", "arm_fel_online_learning",
+    "arm_otc_lm_online_learning", "arm_fel_lm_online_learning",
+    "arm_rct_learning", "arm_nnlewis_learning",
+)
+"""The learning-curve scenarios of the controllers that keep learning (online modes, reference
+compensation, Lewis); their models have the switched reference (``ref_switchTime``,
+``Scenarios.PartialArmLearning``). The generalisation study runs these."""
 
 VOLTAGE_LIMIT = 12.0
 """Motor rating used by the learning target [V]: the thesis's motors are of the 12 V class."""
@@ -201,8 +206,8 @@ def period_errors(t, ref, actual, period, start=0.0):
     return np.array(rms), np.array(peak)
 
 
-def _curves(name, fmu_dir, scenario_dir, overrides=None, stop_time=None, pattern=1, start=None):
-    """Run one study scenario; per-period errors of the chosen reference pattern (1 or 2)."""
+def _run(name, fmu_dir, scenario_dir, overrides=None, stop_time=None):
+    """Run one study scenario: (result, wall time [s]), or (None, error text) when it fails."""
     import time
 
     from . import scenarios as sc
@@ -215,18 +220,33 @@ def _curves(name, fmu_dir, scenario_dir, overrides=None, stop_time=None, pattern
                            stop_time=stop_time)
     except (SimulationError, sc.ScenarioError, FileNotFoundError) as exc:
         # a controller that fails is a row of the table, not a crash
-        return {"error": " ".join(str(exc).split())[:160]}
+        return None, " ".join(str(exc).split())[:160]
+    return res, time.time() - t0
+
+
+def _window(res, wall_time, pattern=1, start=None, end=None):
+    """Per-period errors of a result on the chosen reference pattern (1 or 2) in [start, end]."""
     sig, par = res.signals, res.metadata["parameters"]
     suffix = "" if pattern == 1 else "2"
     period = 2 * (par[f"ref_holdTime{suffix}"] + par[f"ref_moveTime{suffix}"])
     if start is None:
         start = par["ref_startTime"]
     m = res.time >= start - 1e-9
+    if end is not None:
+        m &= res.time <= end + 1e-9
     rms, peak = zip(*(period_errors(res.time[m], sig[f"{q}_ref"][m], sig[q][m], period, start)
                       for q in ("qm1", "qm2")))
     return {"rms": np.array(rms), "peak": np.array(peak),
             "peak_v": tuple(float(np.max(np.abs(sig[v][m]))) for v in ("v1", "v2")),
-            "wall_time": time.time() - t0}
+            "wall_time": wall_time}
+
+
+def _curves(name, fmu_dir, scenario_dir, overrides=None, stop_time=None, pattern=1, start=None):
+    """Run one study scenario; per-period errors of the chosen reference pattern (1 or 2)."""
+    res, wall = _run(name, fmu_dir, scenario_dir, overrides, stop_time)
+    if res is None:
+        return {"error": wall}
+    return _window(res, wall, pattern, start)
 
 
 def run_learning(names=LEARNING_SCENARIOS, fmu_dir="fmus", scenario_dir=STUDY_DIR):
@@ -242,29 +262,38 @@ def run_learning(names=LEARNING_SCENARIOS, fmu_dir="fmus", scenario_dir=STUDY_DI
 
 
 def run_generalisation(names=GENERALISATION_SCENARIOS, fmu_dir="fmus", scenario_dir=STUDY_DIR,
-                       switch_time=100.0, new_periods=10):
+                       switch_time=100.0, new_periods=10, learning=False):
     """Each controller on the second reference pattern, after learning and from a fresh start.
 
     ``continued``: one run, the first pattern until ``switch_time`` (the 20 learning periods),
     then ``new_periods`` periods of the second one with the weights carried over. ``fresh``:
     the second pattern from t = 0 with the initial weights, the disturbance on from t = 0 too
-    (as it is during the whole second part of the continued run).
+    (as it is during the whole second part of the continued run). With ``learning``, also
+    ``learning``: the first pattern's periods before ``switch_time`` of the same continued run
+    (the learning curve, without a run of its own).
 
     Returns
     -------
     dict of str to dict
-        Scenario -> {"continued": curves, "fresh": curves} (curves as :func:`run_learning`'s,
-        over the new pattern's periods only).
+        Scenario -> {"continued": curves, "fresh": curves[, "learning": curves]} (curves as
+        :func:`run_learning`'s; ``continued`` and ``fresh`` over the new pattern's periods only).
     """
     out = {}
     for name in names:
         period2 = _pattern2_period(name, fmu_dir, scenario_dir)
-        out[name] = {
-            "continued": _curves(name, fmu_dir, scenario_dir, {"ref_switchTime": switch_time},
-                                 switch_time + new_periods * period2, 2, switch_time),
-            "fresh": _curves(name, fmu_dir, scenario_dir,
-                             {"ref_switchTime": 0.0, "dist_startTime": 0.0},
-                             new_periods * period2, 2, 0.0)}
+        res, wall = _run(name, fmu_dir, scenario_dir, {"ref_switchTime": switch_time},
+                         switch_time + new_periods * period2)
+        if res is None:
+            out[name] = {"continued": {"error": wall}}
+            if learning:
+                out[name]["learning"] = {"error": wall}
+        else:
+            out[name] = {"continued": _window(res, wall, 2, switch_time)}
+            if learning:
+                out[name]["learning"] = _window(res, wall, 1, None, switch_time)
+        out[name]["fresh"] = _curves(name, fmu_dir, scenario_dir,
+                                     {"ref_switchTime": 0.0, "dist_startTime": 0.0},
+                                     new_periods * period2, 2, 0.0)
     return out
 
 
