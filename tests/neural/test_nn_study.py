@@ -21,12 +21,12 @@ def _table41(fmu, start, scenario):
     return np.array([mm["qm1"].ss_hold, mm["qm1"].ss_move, mm["qm2"].ss_hold, mm["qm2"].ss_move])
 
 
-def _curves(fmu_dir, name, **over):
+def _curves(fmu_dir, name, stop_time=None, **over):
     from pyharness import scenarios as sc
     from pyharness.nn_study import STUDY_DIR
     from pyharness.runner import run_scenario
     spec = sc.load_scenario(STUDY_DIR / f"{name}.toml", parameter_sets=sc.load_parameter_sets())
-    res = run_scenario(spec, fmu_dir=fmu_dir, write=False, overrides=over)
+    res = run_scenario(spec, fmu_dir=fmu_dir, write=False, overrides=over, stop_time=stop_time)
     return np.array([period_errors(res.time, res.signals[f"{m}_ref"], res.signals[m], 5.0)[0]
                      for m in ("qm1", "qm2")])
 
@@ -82,21 +82,36 @@ def test_fel_thesis_lm_output_is_y0_plus_pd(neural_fmus):
 
 
 def test_thesis_mode_does_not_learn_over_periods(neural_fmus):
-    """Thesis-mode FEL over 20 periods: from period 2 on (the disturbance is on) every period's
-    RMS error equals period 2's within 0.5 %: nothing carries over from one period to the next."""
-    c = _curves(neural_fmus["fel"].parent, "arm_fel_learning")
+    """Thesis-mode FEL over 6 periods (30 s of the 100 s study): from period 2 on (the disturbance
+    is on) every period's RMS error equals period 2's within 0.5 %: nothing carries over from one
+    period to the next."""
+    c = _curves(neural_fmus["fel"].parent, "arm_fel_learning", stop_time=30.0)
+    assert c.shape == (2, 6)
     for rms in c:
         np.testing.assert_allclose(rms[1:], rms[1], rtol=5e-3)
 
 
-def test_online_fel_learning_curves(neural_fmus):
+ONLINE = ("arm_fel_online_learning", "arm_fel_lm_online_learning",
+          "arm_otc_online_learning", "arm_otc_lm_online_learning")
+
+
+@pytest.fixture(scope="module")
+def online_runs(neural_fmus):
+    """The generalisation study of the online networks, 2 periods of the new pattern: one run per
+    controller gives both the learning curve (the 20 periods before the switch at 100 s) and the
+    continued errors; plus the fresh start on the new pattern."""
+    from pyharness.nn_study import run_generalisation
+    return run_generalisation(ONLINE, fmu_dir=neural_fmus["fel_online"].parent, new_periods=2,
+                              learning=True)
+
+
+def test_online_fel_learning_curves(online_runs):
     """FEL online over 20 periods, steepest descent (alpha 0.02) and Levenberg-Marquardt (mu >= 10):
     the last period's RMS error is below 0.15 (shoulder) and 0.7 (elbow) times the first's;
     the curves have flattened (period 20 within 10 % of period 10); LM ends below steepest descent
     on both motors; neither reaches 1e-3 rad (measured: 0.017 / 0.014 rad with LM)."""
-    d = neural_fmus["fel_online"].parent
-    sd = _curves(d, "arm_fel_online_learning")
-    lm = _curves(d, "arm_fel_lm_online_learning")
+    sd = online_runs["arm_fel_online_learning"]["learning"]["rms"]
+    lm = online_runs["arm_fel_lm_online_learning"]["learning"]["rms"]
     for c in (sd, lm):
         assert c.shape == (2, 20)
         assert c[0, -1] < 0.15 * c[0, 0]
@@ -104,3 +119,19 @@ def test_online_fel_learning_curves(neural_fmus):
         np.testing.assert_allclose(c[:, -1], c[:, 9], rtol=0.1)
         assert np.all(c[:, -1] > 1e-3)
     assert np.all(lm[:, -1] < sd[:, -1])
+
+
+@pytest.mark.parametrize("name", ONLINE)
+def test_online_generalisation_carries_over(online_runs, name):
+    """After the 20 periods, on the unseen pattern (amplitude 14 rad, moves of 1.2 s): the first
+    period's RMS error with the learnt weights is below 0.3 of a fresh start's on the shoulder
+    (measured 0.22 FEL, 0.19 FEL-LM, 0.11 OTC, 0.10 OTC-LM) and below the fresh start's on the
+    elbow (measured 0.74, 0.67, 0.14, 0.11); and the continued run starts where learning ended,
+    not from the fresh start's level: its first new period is within a factor 3 of the last
+    learnt one (measured 1.8-2.1: the new pattern is faster)."""
+    g = online_runs[name]
+    cont, fresh, learnt = g["continued"]["rms"], g["fresh"]["rms"], g["learning"]["rms"]
+    assert cont.shape == fresh.shape == (2, 2)
+    assert cont[0, 0] < 0.3 * fresh[0, 0]
+    assert cont[1, 0] < fresh[1, 0]
+    assert np.all(cont[:, 0] < 3 * learnt[:, -1])

@@ -73,12 +73,12 @@ def test_lewis_rates_match_numpy(neural_fmus, seed):
 
 # ------------------------------------------------------------------ 100 s learning runs
 
-def _run(fmu_dir, name, **over):
+def _run(fmu_dir, name, stop_time=None, **over):
     from pyharness import scenarios as sc
     from pyharness.nn_study import STUDY_DIR
     from pyharness.runner import run_scenario
     spec = sc.load_scenario(STUDY_DIR / f"{name}.toml", parameter_sets=sc.load_parameter_sets())
-    return run_scenario(spec, fmu_dir=fmu_dir, write=False, overrides=over)
+    return run_scenario(spec, fmu_dir=fmu_dir, write=False, overrides=over, stop_time=stop_time)
 
 
 def _rms(res, period=5.0, start=0.0):
@@ -88,36 +88,45 @@ def _rms(res, period=5.0, start=0.0):
                                    period, start)[0] for q in ("qm1", "qm2")])
 
 
+LEWIS_STOP = 30.0
+"""The Lewis tests run 6 periods of the 100 s study: the curve is flat from period 3 on (the
+100 s study, README: 1.0e-4 / 1.1e-4 rad from period 3 to 20), and 6 periods cost 30 % of 20."""
+
+
 @pytest.fixture(scope="module")
 def lewis_run(neural_fmus):
-    return _run(neural_fmus["nnlewis"].parent, "arm_nnlewis_learning")
+    return _run(neural_fmus["nnlewis"].parent, "arm_nnlewis_learning", stop_time=LEWIS_STOP)
 
 
 def test_lewis_learning_curve(lewis_run):
-    """Lewis controller over 20 periods: the last period's RMS error is below 1e-3 rad on both
-    motors (measured 1.0e-4 / 1.1e-4, a margin of 5 for solver and gain changes) and the shoulder's
-    is below a tenth of its first period's (measured 0.085); the elbow's first period, before the
-    disturbance, is already small (1.9e-4 rad), so its last/first ratio stays above 0.3 (measured
-    0.57): the issue's ratio target is missed on the elbow for that reason. Peak voltage below the
-    12 V rating."""
+    """Lewis controller over 6 periods: the last period's RMS error is below 5e-4 rad on both
+    motors (measured 1.02e-4 / 1.10e-4, a margin of 4.5 for solver and gain changes) and the
+    shoulder's is below a tenth of its first period's (measured 0.084); the elbow's first period,
+    before the disturbance, is already small (1.9e-4 rad) and the error left is that of the moves,
+    which does not fall (period 1: 1.44e-4 rad RMS over the moves, period 6: 1.41e-4), so the
+    elbow's last/first ratio stays above 0.3 (measured 0.57): the issue's ratio target is missed
+    on the elbow for that reason. Flat from period 4 (period 6 within 10 % of period 4, measured
+    0.3 %). Peak voltage below the 12 V rating (measured 11.50 V)."""
     c = _rms(lewis_run)
-    assert c.shape == (2, 20)
-    assert np.all(c[:, -1] < 2e-4 * 5)
+    assert c.shape == (2, 6)
+    assert np.all(c[:, -1] < 5e-4)
     assert c[0, -1] < 0.1 * c[0, 0]
     assert c[1, -1] > 0.3 * c[1, 0]
-    np.testing.assert_allclose(c[:, -1], c[:, 9], rtol=0.1)       # flat from period 10 on
+    np.testing.assert_allclose(c[:, -1], c[:, 3], rtol=0.1)
     assert max(np.abs(lewis_run.signals["v1"]).max(), np.abs(lewis_run.signals["v2"]).max()) < 12
 
 
 def test_lewis_weights_stay_bounded(lewis_run):
-    """||diag(W, V)||_F over the 100 s: finite, below 10 everywhere, and not growing: the largest
-    value of the last 25 s is not above that of the 25 s before (measured 2.313 and 2.352: the
-    e-modification leak pulls the norm down by about 2 % per 25 s under the persistent disturbance,
-    it never climbs); it stays above half its start value (the network is not switched off)."""
+    """||diag(W, V)||_F over the 6 periods: finite, below 10 everywhere, and never climbing: each
+    period's largest value is not above the one before (measured 2.445, 2.424, 2.414, 2.406, 2.399,
+    2.391: the e-modification leak pulls the norm down under the persistent disturbance; the
+    100 s study continues the same way, 2.35 in 50-75 s and 2.31 in 75-100 s); it stays above half
+    its start value (the network is not switched off)."""
     t, z = lewis_run.time, lewis_run.signals["nn_normZ"]
     assert np.all(np.isfinite(z)) and z.max() < 10
-    late, mid = z[t >= 75].max(), z[(t >= 50) & (t < 75)].max()
-    assert late <= mid
+    peaks = [z[(t >= a) & (t < a + 5.0)].max() for a in np.arange(0.0, LEWIS_STOP, 5.0)]
+    assert len(peaks) == 6
+    assert np.all(np.diff(peaks) <= 0)
     assert z.min() > 0.5 * z[0]
 
 
