@@ -13,8 +13,8 @@ LIB = Path(__file__).resolve().parents[2] / "modelica" / "ArmTracking"
 SCEN = LIB / "Scenarios"
 PLANT_DECLS = ("Components.DCMotor motor1(", "Components.IdealGear gear1(",
                "Components.Arm2DOF arm(", "parameter Units.Resistance plant_R")
-ARM_SCENARIOS = ["ArmOpenLoop", "ArmPD", "ArmCTC", "ArmCTCFFC", "PartialArmOTC",
-                 "PartialArmFEL"]
+ARM_SCENARIOS = ["ArmOpenLoop", "ArmPD", "ArmCTC", "ArmCTCFFC", "PartialArmLearning"]
+LEARNING_SCENARIOS = ["PartialArmOTC", "PartialArmFEL", "ArmRCT", "ArmNNLewis"]
 
 
 def _text(name):
@@ -39,8 +39,18 @@ def test_each_arm_scenario_extends_the_plant_base(name):
     assert re.search(r"^  extends PartialArmPlant\b", _text(name), re.M), name
 
 
+@pytest.mark.parametrize("name", LEARNING_SCENARIOS)
+def test_each_learning_scenario_extends_the_learning_base(name):
+    """Plant, reference and disturbance of the learning scenarios are declared once, in
+    PartialArmLearning; none of them repeats the reference or the disturbance."""
+    text = _text(name)
+    assert re.search(r"^  extends PartialArmLearning;", text, re.M), name
+    for d in ("Sources.PickAndPlace", "Sources.DisturbanceStep", "parameter Units.Time ref_"):
+        assert d not in text, f"{name} repeats {d}"
+
+
 def test_the_structured_uncertainty_defaults_are_modifiers_of_the_base():
-    for name in ("PartialArmOTC", "PartialArmFEL"):
+    for name in ("PartialArmLearning",):
         m = re.search(r"extends PartialArmPlant\(([^;]*)\);", _text(name), re.S)
         mods = dict(x.split("=") for x in re.sub(r"\s", "", m.group(1)).split(","))
         # Table 3.1 'accurate' (section 3.2), typed here from the thesis

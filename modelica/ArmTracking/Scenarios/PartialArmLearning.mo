@@ -1,6 +1,6 @@
 within ArmTracking.Scenarios;
 partial model PartialArmLearning
-  "Switched pick-and-place, disturbance and tracking errors shared by the learning scenarios (PartialArmFEL, PartialArmOTC, ArmRCT, ArmNNLewis)"
+  "Table 3.1 plant, switched pick-and-place, disturbance and tracking errors: the base of the learning scenarios"
   // the plant defaults to Table 3.1's 'accurate' values (structured uncertainty), as ArmFEL/ArmOTC
   extends PartialArmPlant(plant_R=4, plant_L=2.4e-3, plant_K=0.053, plant_Jm=4.2e-6, plant_Bm=1e-3,
     plant_a1=0.35, plant_a2=0.30, plant_m1=2.3, plant_m2=1.2);
