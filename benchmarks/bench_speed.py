@@ -105,20 +105,23 @@ class Case:
         for m in msgs:
             txt = m.decode() if isinstance(m, bytes) else str(m)
             if "integrator statistics" in txt:
+                passed = re.search(r"passed inside a step (\d+)", txt)
                 return {k: int(v) for k, v in re.findall(r"(\w+)=(\d+)", txt)} | {
-                    "quiet": int(re.search(r"unchanged (\d+)", txt).group(1))}
+                    "quiet": int(re.search(r"unchanged (\d+)", txt).group(1)),
+                    "passed": int(passed.group(1)) if passed else 0}
         return {}
 
 
 class _solver:
-    """PYHARNESS_RT_SOLVER=legacy while instantiating (read by fmi2Instantiate)."""
+    """PYHARNESS_RT_SOLVER=legacy (legacy=True) or =land (legacy="land") while
+    instantiating (read by fmi2Instantiate)."""
 
     def __init__(self, legacy):
         self.legacy = legacy
 
     def __enter__(self):
         if self.legacy:
-            os.environ[LEGACY] = "legacy"
+            os.environ[LEGACY] = "land" if self.legacy == "land" else "legacy"
 
     def __exit__(self, *exc):
         os.environ.pop(LEGACY, None)
@@ -169,38 +172,46 @@ def bench_neural(name, repeat, with_me):
     now = best(lambda: c.own(), repeat)
     alone = best(lambda: c.own(interval=c.s.stop_time), repeat)
     legacy_own = best(lambda: c.own(legacy=True), repeat)
+    land = best(lambda: c.own(legacy="land"), repeat)
+    land_alone = best(lambda: c.own(interval=c.s.stop_time, legacy="land"), repeat)
     rows = [("today: fmpy CS loop, solver restarting at every event", today),
             ("  the same solver through the harness's loop", legacy_own),
-            ("now: harness loop, solver keeping its step over quiet events", now),
+            ("before: harness loop, steps ending on every time event", land),
+            ("  the same, solver alone (one communication step)", land_alone),
+            ("now: harness loop, steps passing quiet time events", now),
             ("  solver alone (one communication step)", alone)]
     if with_me:
         rows.append(("peer: fmpy Model Exchange + CVODE", best(c.fmpy_me, 1)))
     print(f"  {'route':62s} {'best [cpu s]':>12s} {'/ today':>8s}")
     for label, w in rows:
         print(f"  {label:62s} {w:12.3f} {w / today:8.3f}")
+    print(f"  now / before = {now / land:.3f}, solver alone now / before = "
+          f"{alone / land_alone:.3f}")
     print(f"  now / today = {now / today:.3f} (target <= 0.1); results of the two routes "
           f"identical: {same(c.fmpy_cs(legacy=True), c.own(legacy=True))} (same solver), "
           f"max |change| of the solution over the signals with the new solver: "
-          f"{_max_change(c):.2e}")
+          f"{_max_change(c):.2e} (against steps ending on every time event: "
+          f"{_max_change(c, 'land'):.2e})")
     _counters(c, alone)
 
 
-def _max_change(c):
-    a, b = c.own(legacy=True), c.own()
+def _max_change(c, before=True):
+    a, b = c.own(legacy=True if before is True else before), c.own()
     return max(float(np.max(np.abs(a[f] - b[f]))) for f in c.output)
 
 
 def _counters(c, alone):
-    for legacy in (True, False):
+    for legacy in (True, "land", False):
         st = c.statistics(legacy=legacy)
         if not st:
             continue
         steps = st.get("steps", 0)
-        print(f"  {'legacy' if legacy else 'now':6s}: steps {steps}, rejected "
+        label = {True: "legacy", "land": "before", False: "now"}[legacy]
+        print(f"  {label:6s}: steps {steps}, rejected "
               f"{st.get('rejected', 0)}, rhs {st.get('rhs', 0)} "
               f"({st.get('rhs', 0) / max(steps, 1):.1f} per step), jacobians "
               f"{st.get('jacobians', 0)}, time events {st.get('time_events', 0)} (continuous "
-              f"part unchanged {st.get('quiet', 0)})"
+              f"part unchanged {st.get('quiet', 0)}, passed inside a step {st.get('passed', 0)})"
               + ("" if legacy else f"; {alone / max(st.get('rhs', 1), 1) * 1e6:.2f} us per "
                  "rhs (solver-alone CPU time / rhs)"))
 

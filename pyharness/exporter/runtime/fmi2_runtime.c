@@ -365,10 +365,11 @@ fmi2Status fmi2Terminate(fmi2Component comp)
         logmsg(c, fmi2OK, "logAll",
                "integrator statistics: steps=%ld rejected=%ld (indicators %ld) rhs=%ld "
                "jacobians=%ld state_events=%ld time_events=%ld (continuous part unchanged "
-               "%ld)%s",
+               "%ld, passed inside a step %ld) redone=%ld%s",
                c->it.n_steps, c->it.n_rejected, c->it.n_zrejected, c->it.n_rhs, c->it.n_jac,
                c->it.n_state_events, c->it.n_time_events, c->it.n_quiet_events,
-               c->it.legacy ? " [legacy solver]" : "");
+               c->it.n_passed_events, c->it.n_redone,
+               c->it.legacy ? " [legacy solver]" : c->it.step_over ? "" : " [landing solver]");
     }
     c->state = ST_TERMINATED;
     return fmi2OK;

@@ -90,6 +90,9 @@ int rt_integrator_init(RtIntegrator *it, size_t n, size_t nz, double rtol,
      * the continuous part unchanged (the solver before; side-by-side benchmarks) */
     const char *mode = getenv("PYHARNESS_RT_SOLVER");
     it->legacy = mode != NULL && strcmp(mode, "legacy") == 0;
+    /* PYHARNESS_RT_SOLVER=land: every step ends on the next time event (the solver
+     * before steps passed quiet time events) */
+    it->step_over = !it->legacy && !(mode != NULL && strcmp(mode, "land") == 0);
 
     size_t nd = (22 + NSTAGE) * n + 10 * nz + 2 * n * n + 2;
     it->nblock = nd;
@@ -528,6 +531,90 @@ static int restart_after_event(RtIntegrator *it, ModelData *m, double t)
     return 0;
 }
 
+/* Restart at t from the state y, derivative f and indicators z (consistent in r):
+ * the solution past t is discarded, the step-size history forgotten. */
+static void restart_at(RtIntegrator *it, double t, const double *y, const double *f,
+                       const double *z)
+{
+    if (it->y != y) memcpy(it->y, y, it->n * sizeof(double));
+    if (it->f0 != f) memcpy(it->f0, f, it->n * sizeof(double));
+    if (it->nz > 0 && it->za != z) memcpy(it->za, z, it->nz * sizeof(double));
+    note_indicators(it, it->za);
+    double h_before = it->h;
+    rt_integrator_restart(it);
+    it->h_scale = h_before;
+    it->t_reached = t;
+    it->last_quiet = 0;
+}
+
+/* The time events strictly inside the accepted step [t0, t1] (yprev -> y, the stages
+ * in kst, f0 = f(t1, y), za = z(t1)) and not after t_upto, in order, each handled on
+ * the step's continuous extension at its exact time te: the state there y(te), the
+ * derivatives and indicators before the event iteration, the iteration, and the same
+ * after it.  An event that left all of them unchanged bit for bit was quiet and the
+ * step stands; the first that changed one restarts the solution at te from the state
+ * the iteration left (the rest of the step is discarded).  After the quiet events the
+ * step's end is evaluated again under the new discrete values: derivatives or
+ * indicators that differ there restart the solution at the last event.
+ * Returns 1 on failure (it->msg); *restarted and *t_new tell where the solution
+ * continues; it->terminated if the model asked to stop (at m->time). */
+static int pass_time_events(RtIntegrator *it, ModelData *m, double t0, double t1,
+                            double t_upto, int *restarted, double *t_new)
+{
+    size_t n = it->n, nz = it->nz;
+    size_t bn = n * sizeof(double), bz = nz * sizeof(double);
+    double te_last = t0;
+    int handled = 0;
+    *restarted = 0;
+    *t_new = t1;
+    while (it->next_time > t0 && it->next_time < t1 && it->next_time <= t_upto) {
+        double te = it->next_time;
+        dense(it, it->yprev, it->y, t0, t1 - t0, te, it->ymid);
+        if (rhs(it, m, te, it->ymid, it->k3)) return 1;
+        if (nz > 0) model_zero_crossings(m, it->zlo);
+        it->n_time_events++;
+        int term = 0;
+        double nt;
+        if (rt_event_iteration(m, &term, &nt, it->msg, sizeof it->msg)) return 1;
+        if (term) {
+            memcpy(it->y, it->ymid, bn);
+            it->terminated = 1;
+            it->t_reached = te;
+            it->ahead = 0;
+            return 0;
+        }
+        it->next_time = nt;
+        get_states(m, n, it->yhi);
+        if (rhs(it, m, te, it->yhi, it->k4)) return 1;
+        if (nz > 0) model_zero_crossings(m, it->zhi);
+        handled = 1;
+        te_last = te;
+        if (memcmp(it->yhi, it->ymid, bn) != 0 || memcmp(it->k4, it->k3, bn) != 0
+            || (nz > 0 && memcmp(it->zhi, it->zlo, bz) != 0)) {
+            restart_at(it, te, it->yhi, it->k4, it->zhi);
+            *restarted = 1;
+            *t_new = te;
+            return 0;
+        }
+        it->n_quiet_events++;
+        it->n_passed_events++;
+        it->last_quiet = 1;
+    }
+    if (!handled) return 0;
+    /* the step's end under the discrete values the events left */
+    if (rhs(it, m, t1, it->y, it->ftmp)) return 1;
+    if (nz > 0) model_zero_crossings(m, it->zmid);
+    if (memcmp(it->ftmp, it->f0, bn) != 0 || (nz > 0 && memcmp(it->zmid, it->za, bz) != 0)) {
+        /* yhi still holds the state at te_last (that event was quiet) */
+        if (rhs(it, m, te_last, it->yhi, it->k4)) return 1;
+        if (nz > 0) model_zero_crossings(m, it->zhi);
+        restart_at(it, te_last, it->yhi, it->k4, it->zhi);
+        *restarted = 1;
+        *t_new = te_last;
+    }
+    return 0;
+}
+
 static int handle_event(RtIntegrator *it, ModelData *m, double t)
 {
     int term = 0;
@@ -567,6 +654,7 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
     int fresh = 1;      /* r holds the evaluation at (t, y) */
     long steps = 0;
     int n_near_events = 0;
+    int land_next = 0;  /* the step that passed a time event met a state event: redo it */
     double t_last_event = -HUGE_VAL;
     if (it->ahead && it->ev_pending) {
         /* a state event located past the previous communication point */
@@ -590,6 +678,14 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         /* the last step already passed the previous communication point */
         t = it->t_int;
         fresh = 0;
+        if (it->next_time > it->t_prev && it->next_time < t) {
+            /* time events that step passed after the previous communication point:
+             * those up to this one now (one within rounding of it is the end point) */
+            if (fabs(it->next_time - t_end) <= RT_TIME_TOL(t_end)) t_end = it->next_time;
+            int restarted;
+            if (pass_time_events(it, m, it->t_prev, t, t_end, &restarted, &t)) return 1;
+            if (it->terminated) { m->time = it->t_reached; return 0; }
+        }
     } else {
         it->t_reached = t;
         get_states(m, n, it->y);
@@ -637,6 +733,9 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
                 it->h = h_keep;
                 it->h_scale = 0.0;
                 it->n_quiet_events++;
+                it->last_quiet = 1;
+            } else {
+                it->last_quiet = 0;
             }
             continue;                     /* the next time event may be near t_end */
         }
@@ -644,7 +743,10 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
         /* steps may run past t_end (dense output) but never past the stop time */
         double t_clip = it->t_stop > t_end ? it->t_stop : t_end;
 
-        double target = t_clip < it->next_time ? t_clip : it->next_time;
+        /* after a quiet time event a step may pass the next ones (pass_time_events
+         * handles them on its continuous extension); else it ends on the next */
+        int over = it->step_over && it->last_quiet && !land_next;
+        double target = (over || t_clip < it->next_time) ? t_clip : it->next_time;
         double tiny = 64.0 * DBL_EPSILON * fmax(fabs(t), 1.0);
         if (target - t <= tiny) {
             /* gap below time resolution (rounded communication points); no step
@@ -793,6 +895,17 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
             break;
         }
 
+        if (kfirst < 4 && over && it->next_time <= tnew) {
+            /* a state event in a step that passed a time event: the step is taken
+             * again, ending on the time event (the events in their order, the time
+             * event at its landed state); the Jacobian at t still holds */
+            it->h = h;
+            it->n_redone++;
+            land_next = 1;
+            continue;
+        }
+        land_next = 0;
+
         if (kfirst < 4) {
             /* a crossing in the sub-interval [k/4, (k+1)/4] of the step */
             size_t k = (size_t)kfirst;
@@ -845,6 +958,14 @@ int rt_integrate(RtIntegrator *it, ModelData *m, double t_end)
          * the arm scenarios (most of them rejected), so every step gets its own */
         it->jac_valid = 0;
         fresh = !sample;   /* sampling left r at an interior point */
+        if (over && it->next_time < t) {
+            /* the step passed time events: those up to the communication point now,
+             * the rest in the doStep that reaches them */
+            int restarted;
+            if (pass_time_events(it, m, it->t_prev, t, t_end, &restarted, &t)) return 1;
+            if (it->terminated) { m->time = it->t_reached; return 0; }
+            fresh = 0;
+        }
     }
 
     if (t > t_end) {

@@ -61,11 +61,19 @@ typedef struct RtIntegrator {
                          * PYHARNESS_RT_SOLVER=legacy, for side-by-side benchmarks) */
     int    jac_valid;   /* J, dfdt hold the Jacobian at the current (t, y): the retry of
                          * a rejected step reuses it */
+    int    step_over;   /* 1: a step may pass time events while the last one was quiet
+                         * (PYHARNESS_RT_SOLVER=land or legacy: 0, every step ends on
+                         * the next time event) */
+    int    last_quiet;  /* the last time event left states, derivatives and indicators
+                         * unchanged: the next steps may pass time events */
 
     /* statistics */
     long n_steps, n_rejected, n_rhs, n_jac, n_state_events, n_time_events;
     long n_quiet_events;/* time events after which states and derivatives were unchanged */
     long n_zrejected;   /* steps rejected because the indicators were not resolved */
+    long n_passed_events;  /* quiet time events a step passed (handled on its interpolant) */
+    long n_redone;      /* steps that passed a time event and had to end on it instead
+                         * (a state event in the same step) */
 
     /* work storage (one allocation of nblock doubles) */
     size_t nblock;
