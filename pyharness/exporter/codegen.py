@@ -224,10 +224,10 @@ class CodeGen:
 
     def call_lines(self, fd, names, args, outs_flat):
         """The call of a function block; a pure function with loops remembers, per call
-        site and thread, its last inputs and outputs and is not run again on the same inputs
-        (bit for bit): the solver's Jacobian columns and the evaluations after an
-        event repeat the arguments of the previous call (a network trained at every
-        evaluation: 29 % of its calls in the FEL scenario)."""
+        site and thread, its last two inputs and outputs and is not run again on the same
+        inputs (bit for bit): the solver's Jacobian columns, the evaluations after an
+        event and the re-evaluation of a step's end after a time event the step passed
+        repeat the arguments of a recent call (a network trained at every evaluation)."""
         call = (f"{fd.c_name}({', '.join(names)})) return rt_fail_call(m, "
                 f"{_cstr('function ' + fd.name + ' failed')});")
         prefixes = getattr(fd.cls, "prefixes", None) or set()
@@ -244,28 +244,37 @@ class CodeGen:
             return [f"        if ({call}"]
         self.n_memo += 1
         k = self.n_memo
-        lines = [f"        static _Thread_local double memo{k}_in[{nin}], memo{k}_out[{nout}];",
-                 f"        static _Thread_local int memo{k}_ok;",
-                 f"        double memo{k}_key[{nin}];"]
+        # two entries, the one used least recently replaced: the evaluations around a
+        # time event a step passes alternate between the event's time and the step's end
+        lines = [f"        static _Thread_local double memo{k}_in[2][{nin}], "
+                 f"memo{k}_out[2][{nout}];",
+                 f"        static _Thread_local int memo{k}_ok[2], memo{k}_next;",
+                 f"        double memo{k}_key[{nin}];",
+                 f"        int memo{k}_hit = -1;"]
         off = 0
         for j, n in enumerate(n_in):
             lines.append(f"        memcpy(memo{k}_key + {off}, in{j}, {n} * sizeof(double));")
             off += n
-        lines.append(f"        if (rt_function_memo && memo{k}_ok && "
-                     f"memcmp(memo{k}_key, memo{k}_in, sizeof memo{k}_key) == 0) {{")
+        lines += [f"        if (rt_function_memo) for (int s = 0; s < 2; s++)",
+                  f"            if (memo{k}_ok[s] && memcmp(memo{k}_key, memo{k}_in[s], "
+                  f"sizeof memo{k}_key) == 0) {{ memo{k}_hit = s; break; }}",
+                  f"        if (memo{k}_hit >= 0) {{",
+                  f"            memo{k}_next = 1 - memo{k}_hit;"]
         off = 0
         for j, n in enumerate(n_out):
-            lines.append(f"            memcpy(out{j}, memo{k}_out + {off}, {n} * sizeof(double));")
+            lines.append(f"            memcpy(out{j}, memo{k}_out[memo{k}_hit] + {off}, "
+                         f"{n} * sizeof(double));")
             off += n
         lines += ["        } else {",
-                  f"            memo{k}_ok = 0;",
+                  f"            int s = memo{k}_next;",
+                  f"            memo{k}_ok[s] = 0;",
                   f"            if ({call}"]
-        lines.append(f"            memcpy(memo{k}_in, memo{k}_key, sizeof memo{k}_key);")
+        lines.append(f"            memcpy(memo{k}_in[s], memo{k}_key, sizeof memo{k}_key);")
         off = 0
         for j, n in enumerate(n_out):
-            lines.append(f"            memcpy(memo{k}_out + {off}, out{j}, {n} * sizeof(double));")
+            lines.append(f"            memcpy(memo{k}_out[s] + {off}, out{j}, {n} * sizeof(double));")
             off += n
-        lines += [f"            memo{k}_ok = 1;", "        }"]
+        lines += [f"            memo{k}_ok[s] = 1;", f"            memo{k}_next = 1 - s;", "        }"]
         return lines
 
     def zero_crossings(self):
