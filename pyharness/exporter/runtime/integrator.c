@@ -551,11 +551,10 @@ static void restart_at(RtIntegrator *it, double t, const double *y, const double
  * in kst, f0 = f(t1, y), za = z(t1)) and not after t_upto, in order, each handled on
  * the step's continuous extension at its exact time te: the state there y(te), the
  * derivatives and indicators before the event iteration, the iteration, and the same
- * after it.  An event that left all of them unchanged bit for bit was quiet and the
- * step stands; the first that changed one restarts the solution at te from the state
- * the iteration left (the rest of the step is discarded).  After the quiet events the
- * step's end is evaluated again under the new discrete values: derivatives or
- * indicators that differ there restart the solution at the last event.
+ * after it, and the step's end again under the discrete values the event left.  An
+ * event that left all of them unchanged bit for bit was quiet and the step stands; the
+ * first that changed one restarts the solution at te from the state the iteration left
+ * (the rest of the step is discarded).
  * Returns 1 on failure (it->msg); *restarted and *t_new tell where the solution
  * continues; it->terminated if the model asked to stop (at m->time). */
 static int pass_time_events(RtIntegrator *it, ModelData *m, double t0, double t1,
@@ -563,8 +562,6 @@ static int pass_time_events(RtIntegrator *it, ModelData *m, double t0, double t1
 {
     size_t n = it->n, nz = it->nz;
     size_t bn = n * sizeof(double), bz = nz * sizeof(double);
-    double te_last = t0;
-    int handled = 0;
     *restarted = 0;
     *t_new = t1;
     while (it->next_time > t0 && it->next_time < t1 && it->next_time <= t_upto) {
@@ -587,10 +584,23 @@ static int pass_time_events(RtIntegrator *it, ModelData *m, double t0, double t1
         get_states(m, n, it->yhi);
         if (rhs(it, m, te, it->yhi, it->k4)) return 1;
         if (nz > 0) model_zero_crossings(m, it->zhi);
-        handled = 1;
-        te_last = te;
-        if (memcmp(it->yhi, it->ymid, bn) != 0 || memcmp(it->k4, it->k3, bn) != 0
-            || (nz > 0 && memcmp(it->zhi, it->zlo, bz) != 0)) {
+        int changed = memcmp(it->yhi, it->ymid, bn) != 0 || memcmp(it->k4, it->k3, bn) != 0
+                      || (nz > 0 && memcmp(it->zhi, it->zlo, bz) != 0);
+        if (!changed) {
+            /* the step's end under the discrete values this event left (before the
+             * next event changes them again): a discrete value the derivatives read
+             * only past te shows there */
+            if (rhs(it, m, t1, it->y, it->ftmp)) return 1;
+            if (nz > 0) model_zero_crossings(m, it->zmid);
+            changed = memcmp(it->ftmp, it->f0, bn) != 0
+                      || (nz > 0 && memcmp(it->zmid, it->za, bz) != 0);
+            if (changed) {
+                /* r back to te under the new discrete values */
+                if (rhs(it, m, te, it->yhi, it->k4)) return 1;
+                if (nz > 0) model_zero_crossings(m, it->zhi);
+            }
+        }
+        if (changed) {
             restart_at(it, te, it->yhi, it->k4, it->zhi);
             *restarted = 1;
             *t_new = te;
@@ -599,18 +609,6 @@ static int pass_time_events(RtIntegrator *it, ModelData *m, double t0, double t1
         it->n_quiet_events++;
         it->n_passed_events++;
         it->last_quiet = 1;
-    }
-    if (!handled) return 0;
-    /* the step's end under the discrete values the events left */
-    if (rhs(it, m, t1, it->y, it->ftmp)) return 1;
-    if (nz > 0) model_zero_crossings(m, it->zmid);
-    if (memcmp(it->ftmp, it->f0, bn) != 0 || (nz > 0 && memcmp(it->zmid, it->za, bz) != 0)) {
-        /* yhi still holds the state at te_last (that event was quiet) */
-        if (rhs(it, m, te_last, it->yhi, it->k4)) return 1;
-        if (nz > 0) model_zero_crossings(m, it->zhi);
-        restart_at(it, te_last, it->yhi, it->k4, it->zhi);
-        *restarted = 1;
-        *t_new = te_last;
     }
     return 0;
 }
