@@ -69,7 +69,8 @@ reached; a timeout or a lost worker. Every failed run that touched its FMU
 carries the tail of the FMU log, and the whole log stays in
 ``NAME.logs/runID.log`` beside the table: the worker writes each message
 there as it comes, on every backend, so a worker killed in a hung call leaves
-its log for the parent to quote. Rows are appended and flushed as
+its log for the parent to quote (a Dask worker on another machine publishes the
+log to the scheduler before it ends, and the row quotes that). Rows are appended and flushed as
 runs finish; rerunning the same sweep skips every ``run_id`` already in the
 table with the same scenario and parameter values, so an interrupted sweep
 resumes where it stopped. A table holding rows of another design (changed
@@ -303,10 +304,16 @@ def _progress(total, show, desc):
     return tqdm(total=total, desc=desc, unit="run", dynamic_ncols=True, file=sys.stderr)
 
 
-def _failed_row(task, error, wall):
+def _failed_row(task, error, wall, remote_log=None):
+    """The row of a failed run, with the tail of its FMU log: from the log file when this
+    process can read it, else from ``remote_log`` (the lines a Dask worker on another
+    machine published before it ended, :func:`_end_hung_worker`)."""
     from .sweep_worker import with_log
     if task.get("log_path") and Path(task["log_path"]).is_file():
         error = with_log(error, task["log_path"])
+    elif remote_log:
+        error += (f"; FMU log (on the worker, {task['log_path']}): "
+                  + " | ".join(remote_log[-3:]))
     elif task.get("log_path"):
         error += "; FMU log: (none written before the worker was lost)"
     row = {"run_id": task["run_id"], "status": "failed", "error": _one_line(error),
@@ -438,13 +445,48 @@ def _iter_processes(tasks, workers, timeout):
                 w.stop()
 
 
+LOG_TOPIC = "pyharness-sweep-log"
+"""Dask event topic on which a worker ending a hung run publishes that run's FMU log."""
+
+
+def _end_hung_worker(task, worker=None, exit=os._exit, grace=1.0):
+    """Watchdog of a Dask run past its timeout: publish the run's FMU log so far to the
+    scheduler (the client reads it even when the worker's files are on another machine),
+    give the message ``grace`` seconds to leave, then end the process (a hung FMU call
+    cannot be interrupted; the worker's nanny starts a fresh one)."""
+    try:
+        if worker is None:
+            from distributed import get_worker
+            worker = get_worker()
+        path = task.get("log_path")
+        lines = []
+        if path and Path(path).is_file():
+            lines = [x for x in Path(path).read_text(encoding="utf-8", errors="replace")
+                     .splitlines() if x][-50:]
+        worker.log_event(LOG_TOPIC, {"run_id": task["run_id"], "lines": lines})
+        _time.sleep(grace)
+    except Exception:  # nothing must keep the watchdog from ending the hung process
+        pass
+    exit(75)
+
+
+def _published_log(client, run_id):
+    """The FMU log lines a Dask worker published for ``run_id`` before it ended, or None."""
+    try:
+        events = client.get_events(LOG_TOPIC)
+    except Exception:  # an older scheduler without events, or a closed client
+        return None
+    for _stamp, msg in reversed(list(events or [])):
+        if isinstance(msg, dict) and msg.get("run_id") == run_id:
+            return list(msg.get("lines") or [])
+    return None
+
+
 def _dask_task(task, timeout):
     """Dask task: :func:`worker_run` under a watchdog that ends a hung worker."""
     timer = None
     if timeout is not None:
-        # a hung FMU call cannot be interrupted; losing the worker process is the
-        # only way out (its nanny starts a fresh one, the client sees KilledWorker)
-        timer = threading.Timer(timeout, os._exit, args=(75,))
+        timer = threading.Timer(timeout, _end_hung_worker, args=(task,))
         timer.daemon = True
         timer.start()
     try:
@@ -475,10 +517,12 @@ def _iter_dask(tasks, workers, client, timeout):
             try:
                 yield f.result()
             except Exception as exc:  # KilledWorker and the like: the run failed
-                yield (_failed_row(futures[f], f"worker died during this run (timeout "
-                                               f"after {timeout} s or a crash): "
-                                               f"{type(exc).__name__}: {exc}",
-                                   _time.monotonic() - started),
+                task = futures[f]
+                yield (_failed_row(task, f"worker died during this run (timeout "
+                                         f"after {timeout} s or a crash): "
+                                         f"{type(exc).__name__}: {exc}",
+                                   _time.monotonic() - started,
+                                   remote_log=_published_log(client, task["run_id"])),
                        {"pid": None, "instance": None})
     finally:
         client.cancel(list(futures))

@@ -69,3 +69,46 @@ def test_a_lost_worker_reports_the_log_it_wrote(tmp_path):
     log.unlink()
     row = sw._failed_row(task, "worker process died during this run (exit code -9)", 1.0)
     assert "FMU log: (none written before the worker was lost)" in row["error"]
+
+
+def test_a_remote_workers_published_log_is_quoted(tmp_path):
+    """On a cluster of other machines the log file is not readable here: the row quotes
+    the lines the worker published before it ended."""
+    task = {"run_id": 4, "sample": 4, "scenario": "x", "values": {"p": 1.0}, "params": ["p"],
+            "metrics": ["m"], "log_path": str(tmp_path / "elsewhere" / "run4.log")}
+    row = sw._failed_row(task, "worker died during this run", 1.0,
+                         remote_log=["Warning a", "Warning b", "Error c", "Error d"])
+    assert "FMU log (on the worker" in row["error"]
+    assert row["error"].endswith("Warning b | Error c | Error d")
+
+
+@pytest.mark.parametrize("ends", [False, True], ids=["publishes", "publishes_then_exits"])
+def test_a_hung_dask_worker_publishes_its_log_to_the_client(tmp_path, ends):
+    """Through a real scheduler: the watchdog's event reaches the client, also when the
+    worker process ends right after it (the timeout's path)."""
+    import logging
+
+    from dask.distributed import Client, LocalCluster
+    log = tmp_path / "run7.log"
+    log.write_text("Warning logStatusWarning: step size 1e-14 at t = 0.7\n")
+    task = {"run_id": 7, "log_path": str(log)}
+    with LocalCluster(n_workers=1, processes=True, threads_per_worker=1,
+                      dashboard_address=None, silence_logs=logging.ERROR) as cluster, \
+            Client(cluster) as client:
+        if ends:
+            fut = client.submit(sw._end_hung_worker, task, pure=False)
+        else:
+            fut = client.submit(sw._end_hung_worker, task, None, lambda code: None, 0.2,
+                                pure=False)
+        try:
+            fut.result(timeout=60)
+        except Exception:  # the worker ended: KilledWorker or a lost connection
+            assert ends
+        lines = None
+        import time
+        for _ in range(50):
+            lines = sw._published_log(client, 7)
+            if lines:
+                break
+            time.sleep(0.1)
+    assert lines == ["Warning logStatusWarning: step size 1e-14 at t = 0.7"]
