@@ -293,16 +293,18 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     else:
         log = LogCollector()
     t0 = _time.perf_counter()
+    # the model's states, read during the run, judge a failure (see _failure)
+    states = StateSampler(md, scenario.start_time, scenario.stop_time)
     if cs_loop.supports(md, scenario.fmi_type, scenario.inputs):
         res = _run_own_loop(scenario, info, fmu_instance, log, rtol, interval, start_values,
-                            outputs)
+                            outputs, states)
     else:
         res = _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval,
-                        start_values, outputs, md)
+                        start_values, outputs, md, states)
     wall = _time.perf_counter() - t0
     if len(res) == 0 or res["time"][-1] < scenario.stop_time - 1e-9 * max(1.0, scenario.stop_time):
         last = float(res["time"][-1]) if len(res) else scenario.start_time
-        raise _failure(scenario, last, "the simulation stopped early", log, res)
+        raise _failure(scenario, last, "the simulation stopped early", log, res, states)
 
     t = np.array(res["time"], dtype=float)
     signals = {s: np.array(res[s], dtype=float) for s in scenario.signals}
@@ -351,7 +353,8 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     return result
 
 
-def _run_own_loop(scenario, info, fmu_instance, log, rtol, interval, start_values, outputs):
+def _run_own_loop(scenario, info, fmu_instance, log, rtol, interval, start_values, outputs,
+                  states):
     """The harness's own Co-Simulation loop (:mod:`pyharness.cs_loop`): the values
     fmpy.simulate_fmu records, at a fraction of its cost per output point."""
     from fmpy.util import auto_interval
@@ -360,7 +363,6 @@ def _run_own_loop(scenario, info, fmu_instance, log, rtol, interval, start_value
         own = FMUInstance(info, "CoSimulation")
         fmu_instance = own.fmu
     reached = [scenario.start_time]
-    states = StateSampler(info.model_description, scenario.start_time, scenario.stop_time)
     try:
         return cs_loop.simulate_cs(
             fmu_instance, info.model_description, start_time=scenario.start_time,
@@ -382,11 +384,10 @@ def _run_own_loop(scenario, info, fmu_instance, log, rtol, interval, start_value
 
 
 def _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval, start_values,
-              outputs, md):
+              outputs, md, states):
     """fmpy.simulate_fmu: Model Exchange runs and runs with inputs."""
     reached = [scenario.start_time]
     recorders = []
-    states = StateSampler(md, scenario.start_time, scenario.stop_time)
     own = None
     if fmu_instance is None:
         # an instance of ours: its messages reach ``log`` through the process's one

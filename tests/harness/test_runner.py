@@ -262,3 +262,35 @@ def test_failure_kind_closed_forms():
     kind, detail = failure_kind(t, {"x": np.where(t > 0.95, np.nan, 1.0)})
     assert kind == "diverged" and "NaN" in detail
     assert failure_kind(t[:5], {"x": t[:5]})[0] == "unknown"
+
+
+RUNAWAY = '''
+model Runaway "x grows as exp(20 t) until the model terminates at x = 10"
+  Real x(start = 1e-3, fixed = true);
+  output Real u = 1;
+equation
+  der(x) = 20*x;
+  when x > 10 then
+    terminate("runaway");
+  end when;
+  annotation(experiment(StopTime = 1));
+end Runaway;
+'''
+
+
+@pytest.mark.parametrize("interface", ["cs", "me"])
+def test_a_run_the_model_ends_early_is_judged_by_its_states(tmp_path, interface):
+    """terminate() at x = 10 (t = ln(1e4)/20 = 0.46 s) ends the run without a solver error;
+    the one recorded signal is constant, the unrecorded state grew as exp(20 t)."""
+    from pyharness.exporter import build_fmu
+    (tmp_path / "Runaway.mo").write_text(RUNAWAY)
+    build_fmu(tmp_path / "Runaway.mo", "Runaway", tmp_path)
+    (tmp_path / "runaway.toml").write_text(
+        'description = "ends early"\nfmu = "Runaway"\nstop_time = 1.0\n'
+        f'output_interval = 1e-3\nsignals = ["u"]\ninterface = "{interface}"\n')
+    with pytest.raises(SimulationError) as info:
+        run_scenario(str(tmp_path / "runaway.toml"), fmu_dir=tmp_path, write=False)
+    exc = info.value
+    assert "stopped early" in str(exc)
+    assert exc.kind == "diverged", str(exc)
+    assert "|state x|" in exc.detail
