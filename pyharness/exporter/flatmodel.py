@@ -234,6 +234,19 @@ class FlatModel:
         v, k = self.sym_info[sym]
         return v.vr + k
 
+    def order_key(self, sym):
+        """Declaration order of a symbol (its value reference; symbols outside the model, such
+        as pre() and relation symbols, after them by name): the key of every iteration over a
+        set of symbols, so that the generated code does not depend on Python's hash seed."""
+        info = self.sym_info.get(sym)
+        if info is not None:
+            return (0, info[0].vr + info[1], "")
+        return (1, 0, str(sym))
+
+    def ordered(self, syms):
+        """``syms`` (a set) as a list in declaration order (:meth:`order_key`)."""
+        return sorted(syms, key=self.order_key)
+
     def der(self, sym):
         """The symbol of der(sym), created on first use."""
         if sym in self.der_syms:

@@ -1446,7 +1446,7 @@ class Flattener:
                         sign[x] = -1 if oa else 1
                         sign[y] = -1 if ob else 1
         groups = {}
-        for s in connected:
+        for s in self.fm.ordered(connected):
             groups.setdefault(find(s), []).append(s)
         for root, members in groups.items():
             members.sort(key=lambda s: self.fm.vr_of(s))

@@ -314,17 +314,18 @@ class Analyser:
                 depth += 1
                 if depth > 6:
                     self.singular(i, ce, cv)
+                cv = fm.ordered(cv)
+                if any(isinstance(e, tuple) for e in ce):
+                    raise UnsupportedConstruct(
+                        "index reduction through an algorithm section or function call",
+                        fm.file, 0)
                 for v in cv:
                     if v not in self.var_deriv:
                         d = fm.der(v)
                         self.var_deriv[v] = d
                         self.vars.add(d)
                         fm.sym_info[d][0].variability = "continuous"
-                for e in ce:
-                    if isinstance(e, tuple):
-                        raise UnsupportedConstruct(
-                            "index reduction through an algorithm section or function call",
-                            fm.file, 0)
+                for e in sorted(ce):
                     self.differentiate(e)
                 for v in cv:
                     match_v[self.var_deriv[v]] = self.deriv_eq[match_v[v]]
@@ -340,7 +341,7 @@ class Analyser:
             if _fixed_attr(v) is True and "start" in v.attrs and self.start_of is not None:
                 fm.initial_equations.append(Equation(s, self.start_of(s), v.file, v.line,
                                                      explicit=s, label=f"start of {s.name}"))
-        unknowns = [s for s in self.vars if s not in states]
+        unknowns = [s for s in fm.ordered(self.vars) if s not in states]
         state_list = sorted(states, key=fm.vr_of)
         deriv_list = [self.var_deriv[s] for s in state_list]
         for d in deriv_list:
@@ -510,7 +511,7 @@ class Analyser:
         eq = self.eqs[e]
         r = eq.residual
         d = sp.diff(r, TIME)
-        for s in r.free_symbols:
+        for s in self.fm.ordered(r.free_symbols):
             if s in self.vars:
                 if s not in self.var_deriv:
                     dv = self.fm.der(s)
@@ -557,7 +558,7 @@ class Analyser:
         names = sorted({s.name for e in ce for s in self.node_vars(e)})[:12]
         raise ModelError("structurally singular system: equations "
                          + ", ".join(f"{self.eqs[e].file.rsplit('/', 1)[-1]}:{self.eqs[e].line}"
-                                     for e in ce if not isinstance(e, tuple))
+                                     for e in sorted(e for e in ce if not isinstance(e, tuple)))
                          + f" cannot all be solved (they involve {', '.join(names)})",
                          self.fm.file, 0)
 
@@ -646,7 +647,7 @@ class Analyser:
         if len(match_v) != n:
             matched = set(match_v.values())
             bad = [eqs[i] for i in range(len(eqs)) if i not in matched][:5]
-            free = [s.name for s in unk if s not in match_v][:8]
+            free = [s.name for s in fm.ordered(unk) if s not in match_v][:8]
             raise ModelError("the system is structurally singular: "
                              + ", ".join(f"{e.file.rsplit('/', 1)[-1]}:{e.line}" for e in bad)
                              + f" cannot be matched; undetermined: {', '.join(free)}",
@@ -674,7 +675,7 @@ class Analyser:
                 b = blk_by_id[key]
                 syms = set(b.reads)
             out = []
-            for s in syms:
+            for s in fm.ordered(syms):
                 p = producer.get(s)
                 if p is not None and p != node:
                     out.append(p)

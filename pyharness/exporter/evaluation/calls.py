@@ -233,7 +233,7 @@ class Calls:
             raise UnsupportedConstruct("der() of an expression inside an algorithm",
                                        self.fm.file, 0, "use der() of a variable")
         out = sp.diff(x, TIME)
-        for s in x.free_symbols:
+        for s in self.fm.ordered(x.free_symbols):
             if s in self.fm.sym_info:
                 v, _ = self.fm.sym_info[s]
                 if v.variability in ("parameter", "constant", "discrete") or v.type != "Real":
