@@ -28,7 +28,7 @@ class Algorithms:
         if whens:
             clauses = [self.when_statement(w, ctx) for w in whens]
             writes = set().union(*[wc.writes for wc in clauses])
-            for s in writes:
+            for s in self.fm.ordered(writes):
                 other = self.fm.when_writer.get(s)
                 if other is not None and other not in clauses:
                     raise ModelError(f"{s.name} is assigned in two when-clauses (lines "

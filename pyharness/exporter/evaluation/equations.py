@@ -235,7 +235,7 @@ class Equations:
 
     def register_when(self, wc, ctx):
         """Single assignment rule (section 8.3.5.3): one when-clause per variable."""
-        for s in wc.writes:
+        for s in self.fm.ordered(wc.writes):
             other = self.fm.when_writer.get(s)
             if other is not None and other is not wc:
                 raise ModelError(f"{s.name} is assigned in two when-clauses (lines {other.line} "
