@@ -20,7 +20,8 @@ import numpy as np  # noqa: E402
 
 __all__ = ["DEFAULT_SCENARIOS", "scenario_figure", "animate", "contact_sheet", "main"]
 
-DEFAULT_SCENARIOS = ("pd", "ctc_structured", "ctc_ffc_unstructured", "line")
+DEFAULT_SCENARIOS = ("pd", "ctc_structured", "ctc_ffc_unstructured", "line",
+                     "otc_unstructured", "fel_structured")
 """Cases drawn by default for each robot (``--scenarios`` chooses others)."""
 
 
@@ -162,7 +163,8 @@ def main(robot, *, scenarios=None, out="docs/figures/robots", fmu_dir=None, anim
     ----------
     robot : {'puma560', 'scara'}
     scenarios : sequence of str, optional
-        Cases (``pd``, ``ctc``, ``ctc_structured``, ..., ``line``); default
+        Cases (``pd``, ``ctc``, ``ctc_structured``, ..., ``line``, and the study cases
+        ``otc``, ``fel``, ``motor_pd`` of ``scenarios/studies/``); default
         :data:`DEFAULT_SCENARIOS`.
     out : path-like
         Folder of the PNGs and the GIF.
@@ -175,14 +177,14 @@ def main(robot, *, scenarios=None, out="docs/figures/robots", fmu_dir=None, anim
         0.
     """
     from .runner import run_scenario
-    from .scenarios import load_scenario
+    from .scenarios import load_named_scenario
     out = Path(out)
     cases = list(scenarios or DEFAULT_SCENARIOS)
     if animation and animation not in cases:
         cases.append(animation)
     for case in cases:
         name = f"{robot}_{case}"
-        s = load_scenario(name)
+        s = load_named_scenario(name)
         r = run_scenario(s, write=False, fmu_dir=fmu_dir)
         if case in (scenarios or DEFAULT_SCENARIOS):
             ratio = float(dict(s.parameters).get("plant_length_ratio", 1.0))

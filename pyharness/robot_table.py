@@ -25,9 +25,6 @@ ROBOT_SCENARIOS = {
     for robot in ("puma560", "scara")}
 """The scenarios of each robot, in the table's order."""
 
-STUDY_CASES = ("motor_pd", "otc", "fel")
-"""Cases whose scenario files live in ``scenarios/studies/`` (no regression reference yet)."""
-
 PRISMATIC = {"puma560": (), "scara": (3,)}
 """Prismatic joints (1-based): their errors are printed in mm."""
 
@@ -67,15 +64,12 @@ def robot_rows(robot, *, fmu_dir=None, scenario_dir=None):
         (scenario, hold errors, move errors) per scenario.
     """
     from .runner import run_scenario
-    from .scenarios import load_scenario, load_study_scenario
+    from .scenarios import load_named_scenario
     if robot not in ROBOT_SCENARIOS:
         raise ValueError(f"unknown robot {robot!r}: choose one of {', '.join(ROBOT_SCENARIOS)}")
     rows = []
     for name in ROBOT_SCENARIOS[robot]:
-        if name.removeprefix(f"{robot}_").startswith(STUDY_CASES) and scenario_dir is None:
-            s = load_study_scenario(name)
-        else:
-            s = load_scenario(name, scenario_dir)
+        s = load_named_scenario(name, scenario_dir)
         r = run_scenario(s, write=False, fmu_dir=fmu_dir, scenario_dir=scenario_dir)
         n = len([k for k in r.signals if k.startswith("e[")])
         e = np.column_stack([r.signals[f"e[{j}]"] for j in range(1, n + 1)])

@@ -59,6 +59,7 @@ __all__ = [
     "DEFAULT_SCENARIO_DIR",
     "STUDY_DIR",
     "load_study_scenario",
+    "load_named_scenario",
     "DEFAULT_FMU_DIR",
     "PARAMETER_SETS_FILE",
     "load_parameter_sets",
@@ -535,6 +536,15 @@ def load_study_scenario(name, *, known_fmus=None):
     ``scenarios/`` (the study folder has no ``parameter_sets.toml`` of its own)."""
     return load_scenario(STUDY_DIR / f"{name}.toml", known_fmus=known_fmus,
                          parameter_sets=load_parameter_sets(DEFAULT_SCENARIO_DIR))
+
+
+def load_named_scenario(name, scenario_dir=None, *, known_fmus=None):
+    """A scenario by name from ``scenario_dir`` (default ``scenarios/``) or, when it is not
+    there and no folder was given, from ``scenarios/studies/`` (:func:`load_study_scenario`)."""
+    if scenario_dir is None and not (DEFAULT_SCENARIO_DIR / f"{name}.toml").is_file() \
+            and (STUDY_DIR / f"{name}.toml").is_file():
+        return load_study_scenario(name, known_fmus=known_fmus)
+    return load_scenario(name, scenario_dir, known_fmus=known_fmus)
 
 
 def _build(path, data):

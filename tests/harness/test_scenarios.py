@@ -127,3 +127,12 @@ def test_parameter_set_file_errors(tmp_path):
     assert "key 'a.values.x'" in msg
     assert "key 'b.from_reference[0].source'" in msg
     assert "'zz' is not a field of arm.accurate" in msg
+
+
+def test_a_named_scenario_is_found_in_scenarios_then_in_studies(tmp_path):
+    from pyharness.scenarios import DEFAULT_SCENARIO_DIR, STUDY_DIR, load_named_scenario
+    assert load_named_scenario("arm_pd").path.parent == DEFAULT_SCENARIO_DIR
+    assert load_named_scenario("puma560_fel").path.parent == STUDY_DIR
+    # a folder given is the only place looked in
+    with pytest.raises(FileNotFoundError, match="no scenario .puma560_fel."):
+        load_named_scenario("puma560_fel", tmp_path)
