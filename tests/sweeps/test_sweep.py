@@ -367,3 +367,18 @@ def test_repository_sweep_files_parse():
     for f in files:
         spec = sw.load_sweep(f)
         assert spec.ranges
+
+
+def test_the_10k_fel_sweep_spans_table_3_1():
+    """sweeps/fel_table31_10k.toml: each plant parameter between Table 3.1's two values
+    (pyharness.reference.params, the thesis's numbers typed once), 10,000 LHS samples."""
+    from pyharness.reference import params as rp
+    spec = sw.load_sweep(REPO / "sweeps" / "fel_table31_10k.toml")
+    assert spec.method == "lhs" and spec.samples == 10_000
+    pairs = {"plant_m1": "m1", "plant_m2": "m2", "plant_a1": "a1", "plant_a2": "a2"}
+    want = {k: (getattr(rp.ARM_NOMINAL, a), getattr(rp.ARM_ACCURATE, a)) for k, a in pairs.items()}
+    motor = {"plant_R": "R", "plant_L": "L", "plant_K": "Km"}
+    want.update({k: (getattr(rp.MOTOR_NOMINAL, a), getattr(rp.MOTOR_ACCURATE, a))
+                 for k, a in motor.items()})
+    got = {r.name: (r.low, r.high) for r in spec.ranges}
+    assert got == {k: (min(v), max(v)) for k, v in want.items()}
