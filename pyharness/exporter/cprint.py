@@ -46,9 +46,11 @@ class ModelPrinter(C99CodePrinter):
             return (f"model_rel(m, {k}, ({self._print(rel.lhs)}) {_REL_C[op]} "
                     f"({self._print(rel.rhs)}))")
         if name.startswith("pre(") and name.endswith(")"):
-            for s, p in fm.pre_syms.items():
-                if p is expr:
-                    return f"pre[{fm.vr_of(s)}]"
+            # by equality, not identity: sympy's symbol cache is bounded, so an equal pre
+            # symbol rebuilt after many models in one process is another object
+            s = fm.pre_of.get(expr)
+            if s is not None:
+                return f"pre[{fm.vr_of(s)}]"
         if getattr(expr, "is_integer", False) or name.startswith("i_"):
             return name
         raise KeyError(f"no storage for symbol {name}")

@@ -73,3 +73,20 @@ def test_guid_is_the_same(builds):
         g1 = [l for l in one[m]["c"].splitlines() if "model_guid" in l]
         g2 = [l for l in two[m]["c"].splitlines() if "model_guid" in l]
         assert g1 and g1 == g2, m
+
+
+def test_a_model_built_again_in_one_process_with_a_small_sympy_cache():
+    """sympy caches its symbols and expressions in a bounded cache: in a process that has
+    built other models (a test worker, a notebook, `make fmus`), an expression can come back
+    from the cache holding an equal but other pre() symbol than the model's own. The printer
+    found pre() storage by identity and failed with "no storage for symbol pre(_cond0)"
+    once the cache had evicted the symbol but kept the expression; SYMPY_CACHE_SIZE=2 makes
+    that happen on the second build of a model with a when-clause."""
+    code = ("from pyharness.exporter.fmu import Library, build_model\n"
+            "for _ in range(3):\n"
+            "    lib = Library(); lib.load(%r)\n"
+            "    build_model(lib, 'Events.BouncingBall')\n"
+            "print('built')\n") % str(REPO / "tests" / "exporter" / "models" / "Events.mo")
+    r = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True,
+                       env={**os.environ, "SYMPY_CACHE_SIZE": "2"}, timeout=300)
+    assert r.returncode == 0 and "built" in r.stdout, r.stderr[-2000:]
