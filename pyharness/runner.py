@@ -293,18 +293,30 @@ def run_scenario(scenario, *, overrides=None, extra_sets=(), out_dir=None, fmu_d
     else:
         log = LogCollector()
     t0 = _time.perf_counter()
-    # the model's states, read during the run, judge a failure (see _failure)
-    states = StateSampler(md, scenario.start_time, scenario.stop_time)
-    if cs_loop.supports(md, scenario.fmi_type, scenario.inputs):
-        res = _run_own_loop(scenario, info, fmu_instance, log, rtol, interval, start_values,
-                            outputs, states)
-    else:
-        res = _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval,
-                        start_values, outputs, md, states)
-    wall = _time.perf_counter() - t0
-    if len(res) == 0 or res["time"][-1] < scenario.stop_time - 1e-9 * max(1.0, scenario.stop_time):
-        last = float(res["time"][-1]) if len(res) else scenario.start_time
-        raise _failure(scenario, last, "the simulation stopped early", log, res, states)
+    own = None
+    if fmu_instance is None:
+        # an instance of this run: its messages reach its own log through the process's
+        # one logger (a logger= callback of fmpy's would leave fmpy's proxy pointing at
+        # freed memory once the run is over, see pyharness.fmu.restore_log_proxy)
+        own = FMUInstance(info, scenario.fmi_type)
+        fmu_instance, unzipdir, log = own.fmu, own.unzipdir, own.log
+    try:
+        # the model's states, read during the run, judge a failure (see _failure)
+        states = StateSampler(md, scenario.start_time, scenario.stop_time)
+        if cs_loop.supports(md, scenario.fmi_type, scenario.inputs):
+            res = _run_own_loop(scenario, info, fmu_instance, log, rtol, interval,
+                                start_values, outputs, states)
+        else:
+            res = _run_fmpy(fmpy, scenario, fmu_instance, unzipdir, log, rtol, interval,
+                            start_values, outputs, md, states)
+        wall = _time.perf_counter() - t0
+        if len(res) == 0 or \
+                res["time"][-1] < scenario.stop_time - 1e-9 * max(1.0, scenario.stop_time):
+            last = float(res["time"][-1]) if len(res) else scenario.start_time
+            raise _failure(scenario, last, "the simulation stopped early", log, res, states)
+    finally:
+        if own is not None:
+            own.close()
 
     t = np.array(res["time"], dtype=float)
     signals = {s: np.array(res[s], dtype=float) for s in scenario.signals}
@@ -358,10 +370,6 @@ def _run_own_loop(scenario, info, fmu_instance, log, rtol, interval, start_value
     """The harness's own Co-Simulation loop (:mod:`pyharness.cs_loop`): the values
     fmpy.simulate_fmu records, at a fraction of its cost per output point."""
     from fmpy.util import auto_interval
-    own = None
-    if fmu_instance is None:
-        own = FMUInstance(info, "CoSimulation")
-        fmu_instance = own.fmu
     reached = [scenario.start_time]
     try:
         return cs_loop.simulate_cs(
@@ -372,29 +380,15 @@ def _run_own_loop(scenario, info, fmu_instance, log, rtol, interval, start_value
             start_values=start_values, output=outputs, progress=reached, states=states)
     except Exception as exc:  # fmpy's FMICallException, or a failure of its setters
         states.read(fmu_instance, reached[0])   # the states at the failure
-        if own is not None:
-            log.messages.extend(own.log.messages)
-            own.log.messages.clear()
         raise _failure(scenario, reached[0], f"{type(exc).__name__}: {exc}", log,
                        getattr(exc, "recorded", None), states) from exc
-    finally:
-        if own is not None:
-            log.messages.extend(own.log.messages)
-            own.close()
 
 
-def _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval, start_values,
+def _run_fmpy(fmpy, scenario, fmu_instance, unzipdir, log, rtol, interval, start_values,
               outputs, md, states):
     """fmpy.simulate_fmu: Model Exchange runs and runs with inputs."""
     reached = [scenario.start_time]
     recorders = []
-    own = None
-    if fmu_instance is None:
-        # an instance of ours: its messages reach ``log`` through the process's one
-        # logger (a logger= callback of fmpy's would leave its proxy pointing at freed
-        # memory once the run is over, see pyharness.fmu.restore_log_proxy)
-        own = FMUInstance(info, scenario.fmi_type)
-        fmu_instance, unzipdir = own.fmu, own.unzipdir
 
     def step_finished(t, recorder):
         reached[0] = t
@@ -422,15 +416,8 @@ def _run_fmpy(fmpy, scenario, info, fmu_instance, unzipdir, log, rtol, interval,
                 recorded = recorders[0].result()
             except Exception:   # a recorder the failure left unreadable
                 recorded = None
-        if own is not None:
-            log.messages.extend(own.log.messages)
-            own.log.messages.clear()
         raise _failure(scenario, reached[0], f"{type(exc).__name__}: {exc}", log,
                        recorded, states) from exc
-    finally:
-        if own is not None:
-            log.messages.extend(own.log.messages)
-            own.close()
 
 
 def _failure(scenario, reached, cause, log, recorded, states=None):
