@@ -623,8 +623,8 @@ def restore_log_proxy():
     at every instantiation.
     """
     from fmpy.fmi2 import fmi2CallbackFunctions
-    spare = _DISPATCH.__dict__.setdefault("_spare", fmi2CallbackFunctions())
-    _point_proxy(spare, _DISPATCH._logger())
+    # the proxy keeps the logger's pointer, not the structure: a temporary one will do
+    _point_proxy(fmi2CallbackFunctions(), _DISPATCH._logger())
 
 
 # ---------------------------------------------------------------- instance

@@ -14,11 +14,7 @@ import shutil
 import fmpy
 import numpy as np
 import pytest
-from fmpy.fmi2 import (FMU2Model, FMU2Slave, fmi2CallbackAllocateMemoryTYPE,
-                       fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
-                       fmi2CallbackLoggerTYPE)
-
-from pyharness.fmu import LogCollector
+from fmpy.fmi2 import FMU2Model, FMU2Slave
 
 NAMES = ["h", "v", "x", "count", "held", "y"]
 H = 0.01
@@ -31,16 +27,9 @@ class _CS:
         self.s = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
                            modelIdentifier=self.md.coSimulation.modelIdentifier,
                            instanceName=name)
-        # a logger of its own, kept alive with the instance: fmpy's default callbacks
-        # forward through its logging proxy to the logger registered last, which may be
-        # the freed one of an earlier test (a crash when this FMU reports an error)
-        self.log = LogCollector()
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(self.log)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(fmpy.calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(fmpy.free)
-        self.callbacks = cb
-        self.s.instantiate(callbacks=cb)
+        # fmpy's default callbacks: their logging proxy points at the harness's live
+        # logger before every test (tests/conftest.py, pyharness.fmu.restore_log_proxy)
+        self.s.instantiate()
         self.s.setupExperiment(startTime=0.0)
         self.s.enterInitializationMode()
         self.s.exitInitializationMode()
